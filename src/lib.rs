@@ -1,0 +1,54 @@
+//! # tristimulus
+//!
+//! Colorimetry and radiometry numerics: spectral power distributions, CIE
+//! colour-matching functions and illuminants, and (as the library grows)
+//! colour-matching integration, colour models, chromaticity geometry,
+//! radiometric quantities and BRDFs. Results are checked against
+//! colour-science by the harness in `python-check/`.
+//!
+//! ## Where to start
+//! - A spectrum: [`spectrum::Spectrum`] — build one from samples, load a
+//!   built-in one with [`spectrum::Spectrum::named`] (`"D65"`, `"A"`,
+//!   `"F11"`, `"LED-B3"`), read one from CSV with [`spectrum::io`], or make a
+//!   blackbody with [`spectrum::Spectrum::blackbody`].
+//! - Colour-matching functions and other multi-column data:
+//!   [`spectrum::MultiSpectrum::named`] (`"cie1931-2"`, `"cie1964-10"`).
+//! - Resampling as colour-science does it: [`spectrum::Spectrum::interpolate`],
+//!   [`spectrum::Spectrum::extrapolate`], [`spectrum::Spectrum::align`],
+//!   [`spectrum::Spectrum::trim`].
+//! - What data there is: [`datasets::all`].
+//!
+//! ```
+//! use tristimulus::spectrum::{SpectralShape, Spectrum};
+//!
+//! let a = Spectrum::named("A")?;                       // 300–780 nm at 5 nm
+//! let shape = SpectralShape::new(360.0, 830.0, 1.0)?;
+//! let a_1nm = a.align(shape, None, None)?;             // linear, then constant
+//! assert_eq!(a_1nm.wavelengths().len(), 471);
+//! assert_eq!(a_1nm.value_at(560.0)?, 100.0);           // A is normalised at 560 nm
+//! # Ok::<(), tristimulus::Error>(())
+//! ```
+//!
+//! ## Units and scales
+//! - Wavelengths in nanometres, temperatures in kelvin, angles in radians.
+//! - Spectral radiance from Planck's law in W·sr⁻¹·m⁻²·nm⁻¹
+//!   ([`spectrum::blackbody`]), or per metre where a function says so.
+//! - XYZ relative with Y = 1 for the reference white ([`xyz`]).
+//!
+//! ## Errors
+//! Every fallible function returns [`Result`] with the one [`Error`] type;
+//! bad input (a malformed CSV, a NaN, an unknown name) gets an error naming
+//! what was wrong and where. Nothing panics on user input.
+//!
+//! ## Features
+//! - `cli` (default): the `tristim` binary and what only it needs.
+//! - `serde`: `Serialize`/`Deserialize` on the public value types.
+
+#![warn(missing_docs)]
+
+pub mod datasets;
+pub mod error;
+pub mod spectrum;
+pub mod xyz;
+
+pub use error::{Error, Result};

@@ -1,0 +1,150 @@
+//! The CIE D-series daylight illuminant, from a chromaticity or a CCT.
+//!
+//! `S(λ) = S0(λ) + M1·S1(λ) + M2·S2(λ)` with
+//!
+//! ```text
+//! M  = 0.0241 + 0.2562 x − 0.7341 y
+//! M1 = (−1.3515 − 1.7703 x + 5.9114 y) / M
+//! M2 = (0.0300 − 31.4424 x + 30.0717 y) / M
+//! ```
+//!
+//! CIE 015:2018 rounds M1 and M2 to three decimals before use, which is how
+//! the tabulated D50, D55, D65 and D75 were made; [`d_series_from_xy`] does so
+//! unless asked not to.
+//!
+//! The chromaticity of daylight at a CCT `T_cp` is (CIE 015:2018 §4.1.2)
+//!
+//! ```text
+//! x_D = −4.6070·10⁹/T³ + 2.9678·10⁶/T² + 0.09911·10³/T + 0.244063   4000 K ≤ T ≤ 7000 K
+//! x_D = −2.0064·10⁹/T³ + 1.9018·10⁶/T² + 0.24748·10³/T + 0.237040   7000 K < T ≤ 25000 K
+//! y_D = −3.000 x_D² + 2.870 x_D − 0.275
+//! ```
+//!
+//! `T_cp` here is on today's temperature scale (second radiation constant
+//! c2 = 1.4388 × 10⁻² m·K, ITS-90). The illuminants' names keep the nominal
+//! temperatures of the older scale (c2 = 1.4380 × 10⁻² m·K): D65 is named for
+//! 6500 K and has T_cp = 6500 × 1.4388/1.4380 ≈ 6504 K. [`d_series_from_cct`]
+//! takes T_cp; [`d_series_from_nominal_cct`] takes the nominal temperature
+//! and applies the factor [`C2_CORRECTION`], as colour-science's own tests do
+//! to rebuild D65.
+//!
+//! # References
+//! - Judd, D. B., MacAdam, D. L. & Wyszecki, G. (1964). Spectral distribution
+//!   of typical daylight as a function of correlated color temperature.
+//!   *J. Opt. Soc. Am.* 54(8), 1031–1040. doi:10.1364/JOSA.54.001031
+//! - CIE 015:2018 *Colorimetry*, 4th ed., §4.1.2 and Table 6 (S0, S1, S2).
+//!   doi:10.25039/TR.015.2018
+
+use super::{Interpolator, Spectrum};
+use crate::error::{Error, Result};
+use crate::xyz::Xy;
+
+/// The ratio of the current to the former second radiation constant,
+/// 1.4388 / 1.4380, by which nominal D-series temperatures are scaled.
+pub const C2_CORRECTION: f64 = 1.4388 / 1.4380;
+
+/// The CCT domain of the daylight-locus formula, K.
+pub const DAYLIGHT_CCT_DOMAIN: (f64, f64) = (4000.0, 25000.0);
+
+/// The chromaticity of CIE daylight at the correlated colour temperature
+/// `cct_k` (today's scale; colour-science's `CCT_to_xy_CIE_D`).
+///
+/// Errors outside 4000–25000 K, where CIE 015 does not define daylight
+/// (colour-science warns and extrapolates the polynomial).
+pub fn daylight_xy_from_cct(cct_k: f64) -> Result<Xy> {
+    let (min, max) = DAYLIGHT_CCT_DOMAIN;
+    if !(min..=max).contains(&cct_k) {
+        return Err(Error::OutOfDomain {
+            what: "CCT (K)",
+            value: cct_k,
+            min,
+            max,
+            method: "the CIE daylight locus (CIE 015:2018 §4.1.2)",
+        });
+    }
+    let t3 = cct_k.powi(3);
+    let t2 = cct_k.powi(2);
+    let x = if cct_k <= 7000.0 {
+        -4.607 * 1e9 / t3 + 2.9678 * 1e6 / t2 + 0.09911 * 1e3 / cct_k + 0.244063
+    } else {
+        -2.0064 * 1e9 / t3 + 1.9018 * 1e6 / t2 + 0.24748 * 1e3 / cct_k + 0.23704
+    };
+    Ok(Xy::new(x, daylight_locus_y(x)))
+}
+
+/// The CIE daylight locus: `y = −3.000 x² + 2.870 x − 0.275`.
+pub fn daylight_locus_y(x: f64) -> f64 {
+    -3.000 * x * x + 2.870 * x - 0.275
+}
+
+/// The daylight illuminant with chromaticity `xy`, on the basis functions'
+/// 300–830 nm at 5 nm, relative (S0 scale; near 100 at 560 nm) and
+/// interpolated linearly; colour-science's `sd_CIE_illuminant_D_series`.
+///
+/// `round_m1_m2` rounds M1 and M2 to three decimals (ties to even, as
+/// `numpy.around`), as CIE 015 does. Errors for non-finite xy or where
+/// `M = 0.0241 + 0.2562 x − 0.7341 y` vanishes.
+pub fn d_series_from_xy(xy: Xy, round_m1_m2: bool) -> Result<Spectrum> {
+    let (x, y) = (xy.x, xy.y);
+    if !x.is_finite() || !y.is_finite() {
+        return Err(Error::invalid(
+            "chromaticity",
+            format!("({x}, {y}) is not finite"),
+        ));
+    }
+    let m = 0.0241 + 0.2562 * x - 0.7341 * y;
+    if m == 0.0 {
+        return Err(Error::invalid(
+            "chromaticity",
+            format!("({x}, {y}) makes the D-series denominator M zero"),
+        ));
+    }
+    let mut m1 = (-1.3515 - 1.7703 * x + 5.9114 * y) / m;
+    let mut m2 = (0.0300 - 31.4424 * x + 30.0717 * y) / m;
+    if round_m1_m2 {
+        m1 = (m1 * 1000.0).round_ties_even() / 1000.0;
+        m2 = (m2 * 1000.0).round_ties_even() / 1000.0;
+    }
+    let basis = crate::datasets::find("d-series-basis")?;
+    let (s0, s1, s2) = (basis.values(0), basis.values(1), basis.values(2));
+    let values = (0..s0.len())
+        .map(|i| s0[i] + m1 * s1[i] + m2 * s2[i])
+        .collect();
+    Ok(
+        Spectrum::new(basis.wavelengths().to_vec(), values)?
+            .with_interpolator(Interpolator::Linear),
+    )
+}
+
+/// The daylight illuminant of correlated colour temperature `cct_k` (today's
+/// scale, c2 = 1.4388e-2 m·K); D65 is very nearly `d_series_from_cct(6504.0)`.
+///
+/// Errors where the daylight locus is undefined (see [`daylight_xy_from_cct`]).
+pub fn d_series_from_cct(cct_k: f64, round_m1_m2: bool) -> Result<Spectrum> {
+    d_series_from_xy(daylight_xy_from_cct(cct_k)?, round_m1_m2)
+}
+
+/// The daylight illuminant of nominal temperature `nominal_k` (the "6500" of
+/// D65): [`d_series_from_cct`] at `nominal_k × 1.4388/1.4380`.
+///
+/// ```
+/// use tristimulus::spectrum::{daylight::d_series_from_nominal_cct, Spectrum};
+/// let d65 = Spectrum::named("D65")?;
+/// let rebuilt = d_series_from_nominal_cct(6500.0, true)?;
+/// // The CIE table was computed with xy rounded as published, so the two
+/// // agree to the table's precision rather than bit for bit.
+/// let near = d65.values().iter().zip(rebuilt.values()).all(|(a, b)| (a - b).abs() < 0.05);
+/// assert!(near);
+/// # Ok::<(), tristimulus::Error>(())
+/// ```
+pub fn d_series_from_nominal_cct(nominal_k: f64, round_m1_m2: bool) -> Result<Spectrum> {
+    d_series_from_cct(nominal_k * C2_CORRECTION, round_m1_m2)
+}
+
+impl Spectrum {
+    /// The CIE daylight illuminant of chromaticity `xy` (M1, M2 rounded to
+    /// three decimals as CIE 015 does); see [`d_series_from_xy`].
+    pub fn cie_daylight(xy: Xy) -> Result<Spectrum> {
+        d_series_from_xy(xy, true)
+    }
+}

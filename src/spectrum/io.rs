@@ -1,0 +1,225 @@
+//! Reading and writing spectra as CSV.
+//!
+//! The format: the first column is the wavelength in nm, each further column
+//! one spectrum. A header line (its first cell not a number) is optional;
+//! lines starting with `#` are comments; blank lines are skipped; cells may be
+//! padded with spaces. Every fault is reported with the source name, line and
+//! column:
+//!
+//! ```text
+//! spectrum.csv line 12, column 1: wavelength 455 nm after 460 nm; wavelengths must increase
+//! ```
+
+use std::io::Write;
+use std::path::Path;
+
+use super::{MultiSpectrum, Spectrum};
+use crate::error::{Error, Location, Result};
+
+/// Parses CSV text holding one or more spectra; `source_name` names the
+/// source in error messages (a file name, `<stdin>`).
+///
+/// Columns without a header are labelled `s1`, `s2`, ...
+///
+/// ```
+/// use tristimulus::spectrum::io::parse_csv;
+/// let s = parse_csv("nm,a,b\n400,0.1,0.2\n410,0.3,0.4\n", "inline")?;
+/// assert_eq!(s.labels(), ["a", "b"]);
+/// let err = parse_csv("400,0.1\n390,0.2\n", "bad.csv").unwrap_err();
+/// assert_eq!(
+///     err.to_string(),
+///     "bad.csv line 2, column 1: wavelength 390 nm after 400 nm; wavelengths must increase"
+/// );
+/// # Ok::<(), tristimulus::Error>(())
+/// ```
+pub fn parse_csv(text: &str, source_name: &str) -> Result<MultiSpectrum> {
+    let at = |line: u64, column: Option<usize>| Location {
+        source_name: source_name.to_string(),
+        line,
+        column,
+    };
+    let fail = |line: u64, column: Option<usize>, message: String| Error::Csv {
+        location: at(line, column),
+        message,
+    };
+    let mut reader = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .flexible(true)
+        .comment(Some(b'#'))
+        .trim(csv::Trim::All)
+        .from_reader(text.as_bytes());
+
+    let mut labels: Option<Vec<String>> = None;
+    let mut width: Option<(usize, u64)> = None;
+    let mut wavelengths: Vec<f64> = Vec::new();
+    let mut wavelength_lines: Vec<u64> = Vec::new();
+    let mut columns: Vec<Vec<f64>> = Vec::new();
+    let mut first_record = true;
+
+    for record in reader.records() {
+        let record = record.map_err(|e| {
+            let line = e.position().map(|p| p.line()).unwrap_or(0);
+            fail(line, None, format!("unreadable CSV: {e}"))
+        })?;
+        let line = record.position().map(|p| p.line()).unwrap_or(0);
+        if record.iter().all(str::is_empty) {
+            continue;
+        }
+        if first_record {
+            first_record = false;
+            if record.get(0).is_some_and(|c| c.parse::<f64>().is_err()) {
+                if record.len() < 2 {
+                    return Err(fail(
+                        line,
+                        None,
+                        "header has one column; expected wavelength and at least one value column"
+                            .into(),
+                    ));
+                }
+                labels = Some(record.iter().skip(1).map(str::to_string).collect());
+                width = Some((record.len(), line));
+                continue;
+            }
+        }
+        match width {
+            None => width = Some((record.len(), line)),
+            Some((expected, since)) if record.len() != expected => {
+                return Err(fail(
+                    line,
+                    None,
+                    format!(
+                        "{} fields, expected {expected} as on line {since}",
+                        record.len()
+                    ),
+                ));
+            }
+            Some(_) => {}
+        }
+        if record.len() < 2 {
+            return Err(fail(
+                line,
+                None,
+                "one field; expected `wavelength,value[,value...]`".into(),
+            ));
+        }
+        if columns.is_empty() {
+            columns = vec![Vec::new(); record.len() - 1];
+        }
+        for (j, cell) in record.iter().enumerate() {
+            let column = Some(j + 1);
+            let what = if j == 0 { "wavelength" } else { "value" };
+            let v: f64 = cell
+                .parse()
+                .map_err(|_| fail(line, column, format!("{what} {cell:?} is not a number")))?;
+            if !v.is_finite() {
+                return Err(fail(line, column, format!("{what} {cell} is not finite")));
+            }
+            if j == 0 {
+                if v <= 0.0 {
+                    return Err(fail(
+                        line,
+                        column,
+                        format!("wavelength {cell} nm is not positive"),
+                    ));
+                }
+                if let Some(&last) = wavelengths.last() {
+                    if v == last {
+                        let first_line = wavelength_lines[wavelength_lines.len() - 1];
+                        return Err(fail(
+                            line,
+                            column,
+                            format!(
+                                "wavelength {v} nm repeats line {first_line}; each wavelength must appear once"
+                            ),
+                        ));
+                    }
+                    if v < last {
+                        return Err(fail(
+                            line,
+                            column,
+                            format!("wavelength {v} nm after {last} nm; wavelengths must increase"),
+                        ));
+                    }
+                }
+                wavelengths.push(v);
+                wavelength_lines.push(line);
+            } else {
+                columns[j - 1].push(v);
+            }
+        }
+    }
+    if wavelengths.is_empty() {
+        return Err(Error::EmptyInput {
+            source_name: source_name.to_string(),
+        });
+    }
+    let labels = labels.unwrap_or_else(|| (1..=columns.len()).map(|j| format!("s{j}")).collect());
+    MultiSpectrum::new(wavelengths, columns, labels)
+}
+
+/// Reads spectra from a CSV file; see [`parse_csv`] for the format.
+pub fn read_csv(path: impl AsRef<Path>) -> Result<MultiSpectrum> {
+    let path = path.as_ref();
+    let text = std::fs::read_to_string(path).map_err(|source| Error::Io {
+        action: "read",
+        path: path.to_path_buf(),
+        source,
+    })?;
+    parse_csv(&text, &path.display().to_string())
+}
+
+impl Spectrum {
+    /// Reads a two-column CSV file (wavelength, value); errors when it holds
+    /// more than one spectrum.
+    pub fn from_csv(path: impl AsRef<Path>) -> Result<Spectrum> {
+        let path = path.as_ref();
+        let multi = read_csv(path)?;
+        if multi.n_columns() != 1 {
+            return Err(Error::DatasetShape {
+                name: path.display().to_string(),
+                columns: multi.n_columns(),
+                message: "read it with spectrum::io::read_csv".into(),
+            });
+        }
+        multi.column(0)
+    }
+}
+
+/// Formats `v` in the shortest form that parses back to the same `f64`,
+/// switching to exponent notation for very small or large magnitudes.
+pub fn format_f64(v: f64) -> String {
+    let a = v.abs();
+    if a != 0.0 && !(1e-5..1e16).contains(&a) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
+/// Writes spectra as CSV: a header `wavelength_nm,<labels>`, then one line
+/// per wavelength, numbers in shortest round-trip form.
+pub fn write_csv(out: &mut impl Write, spectra: &MultiSpectrum) -> std::io::Result<()> {
+    write!(out, "wavelength_nm")?;
+    for label in spectra.labels() {
+        write!(out, ",{}", csv_cell(label))?;
+    }
+    writeln!(out)?;
+    for (i, w) in spectra.wavelengths().iter().enumerate() {
+        write!(out, "{}", format_f64(*w))?;
+        for j in 0..spectra.n_columns() {
+            let v = spectra.values(j).map_or(f64::NAN, |c| c[i]);
+            write!(out, ",{}", format_f64(v))?;
+        }
+        writeln!(out)?;
+    }
+    Ok(())
+}
+
+/// A label quoted when it holds a comma, quote or newline.
+fn csv_cell(label: &str) -> String {
+    if label.contains([',', '"', '\n']) {
+        format!("\"{}\"", label.replace('"', "\"\""))
+    } else {
+        label.to_string()
+    }
+}

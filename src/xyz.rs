@@ -1,0 +1,62 @@
+//! The tristimulus value types every module stands on: CIE XYZ, the
+//! chromaticity xy, and xyY.
+//!
+//! Scale convention: XYZ is relative, with Y = 1 for the reference white (the
+//! perfect reflecting diffuser under the illuminant); CIE's 0–100 form is
+//! this times 100. Conversions between these types arrive with the
+//! colorimetry and colour-model modules.
+
+/// CIE XYZ tristimulus values (Y = 1 for the reference white).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Xyz {
+    /// X, roughly the red–green response; 0 and up, about 0.95 for D65 white.
+    pub x: f64,
+    /// Y, the luminance factor; 0 for black, 1 for the reference white.
+    pub y: f64,
+    /// Z, roughly the blue response; 0 and up, about 1.09 for D65 white.
+    pub z: f64,
+}
+
+impl Xyz {
+    /// XYZ from its three components.
+    pub const fn new(x: f64, y: f64, z: f64) -> Self {
+        Xyz { x, y, z }
+    }
+}
+
+/// CIE 1931 (or 1964) chromaticity coordinates x = X/(X+Y+Z), y = Y/(X+Y+Z).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Xy {
+    /// x, between 0 and about 0.735 inside the spectral locus.
+    pub x: f64,
+    /// y, between 0 and about 0.834 inside the spectral locus.
+    pub y: f64,
+}
+
+impl Xy {
+    /// xy from its two components.
+    pub const fn new(x: f64, y: f64) -> Self {
+        Xy { x, y }
+    }
+}
+
+/// Chromaticity xy with the luminance factor Y.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct XyY {
+    /// Chromaticity x.
+    pub x: f64,
+    /// Chromaticity y.
+    pub y: f64,
+    /// Luminance factor Y (1 for the reference white).
+    pub big_y: f64,
+}
+
+impl XyY {
+    /// xyY from its three components.
+    pub const fn new(x: f64, y: f64, big_y: f64) -> Self {
+        XyY { x, y, big_y }
+    }
+}
