@@ -2,7 +2,7 @@
 
 Run from the repository root with the harness environment:
 
-    python-check/.venv/bin/python python-check/generate_data.py
+    python-check/.venv/bin/python python-check/generate_data.py [OUTPUT_DIR]
 
 Every value is written with Python's ``repr`` (the shortest decimal string
 that round-trips to the same binary64), so the Rust build, which parses these
@@ -32,7 +32,9 @@ from colour.colorimetry.datasets.illuminants import (  # noqa: E402
 )
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-DATA = os.path.join(ROOT, "data")
+# The output folder: data/ unless given as the first argument (the harness
+# regenerates into a temporary folder and compares).
+DATA = sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "data")
 
 CIE_015 = (
     "CIE 015:2018 Colorimetry, 4th edition, International Commission on "

@@ -186,7 +186,7 @@ pub(crate) fn trim_range(
 /// `factor / max(values)`, the scale of colour-science's `normalise`.
 pub(crate) fn normalisation_scale(values: &[f64], factor: f64) -> Result<f64> {
     let max = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    if !(max > 0.0) || !factor.is_finite() {
+    if max.is_nan() || max <= 0.0 || !factor.is_finite() {
         return Err(Error::invalid(
             "normalisation",
             format!(

@@ -138,7 +138,7 @@ impl std::fmt::Display for SpectralShape {
 /// values `start + i·δ`, with `δ = (start + step) − start` as numpy computes it.
 pub(crate) fn arange(start: f64, stop: f64, step: f64) -> Vec<f64> {
     let count = ((stop - start) / step).ceil();
-    if !(count > 0.0) {
+    if count.is_nan() || count <= 0.0 {
         return Vec::new();
     }
     let delta = (start + step) - start;

@@ -1,1 +1,94 @@
-fn main() {}
+//! `tristim`: the command-line face of the tristimulus library.
+//!
+//! A thin layer over the library's public API: argument parsing, reading
+//! files or stdin, formatting output. Errors go to stderr as
+//! `tristim: error: ...` with exit code 2; a closed pipe on stdout (as in
+//! `tristim ... | head`) ends the program quietly with success.
+
+mod eval;
+mod input;
+mod spectrum;
+
+use std::io::{self, Write};
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+/// Colorimetry and radiometry from the command line.
+#[derive(Debug, Parser)]
+#[command(name = "tristim", version, about, propagate_version = true)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Spectral distributions: list, show, resample, blackbody, daylight.
+    #[command(subcommand)]
+    Spectrum(spectrum::SpectrumCommand),
+    /// JSON-lines evaluation endpoint over the library's public functions
+    /// (one request per stdin line, one answer per stdout line); the
+    /// colour-science harness drives this.
+    Eval,
+}
+
+/// An error of the CLI: the library's, an I/O failure, or a usage mistake.
+#[derive(Debug)]
+pub enum CliError {
+    /// From the library.
+    Library(tristimulus::Error),
+    /// Writing output or reading input failed.
+    Io(io::Error),
+    /// Arguments that parse but make no sense together.
+    Usage(String),
+}
+
+impl std::fmt::Display for CliError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            CliError::Library(e) => {
+                write!(f, "{e}")?;
+                let mut source = std::error::Error::source(e);
+                while let Some(s) = source {
+                    write!(f, ": {s}")?;
+                    source = s.source();
+                }
+                Ok(())
+            }
+            CliError::Io(e) => write!(f, "{e}"),
+            CliError::Usage(m) => write!(f, "{m}"),
+        }
+    }
+}
+
+impl From<tristimulus::Error> for CliError {
+    fn from(e: tristimulus::Error) -> Self {
+        CliError::Library(e)
+    }
+}
+
+impl From<io::Error> for CliError {
+    fn from(e: io::Error) -> Self {
+        CliError::Io(e)
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let stdout = io::stdout();
+    let mut out = io::BufWriter::new(stdout.lock());
+    let result = match cli.command {
+        Command::Spectrum(command) => spectrum::run(command, &mut out),
+        Command::Eval => eval::run(io::stdin().lock(), &mut out),
+    };
+    let result = result.and_then(|()| out.flush().map_err(CliError::Io));
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(CliError::Io(e)) if e.kind() == io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("tristim: error: {e}");
+            ExitCode::from(2)
+        }
+    }
+}

@@ -1,0 +1,659 @@
+#!/usr/bin/env python3
+"""Check tristimulus against colour-science and print the table of errors.
+
+Usage (from anywhere):
+
+    python3 python-check/harness.py
+
+The first run creates ``python-check/.venv`` and installs the pinned
+``requirements.txt`` into it, then re-runs itself there. It builds the
+``tristim`` binary once (``cargo build --release``; set ``TRISTIM`` to use
+another binary), sends every case to one ``tristim eval`` process as JSON
+lines, computes the same quantities with colour-science, and prints one row
+per function:
+
+    function | reference | cases | max abs error | max rel error | tolerance | verdict
+
+Two relative measures are printed, and a row passes when both are at most
+its tolerance:
+
+- "max rel err": ``|a - b| / |b|`` over the reference values that are
+  significant in their case, ``|b| >= 1e-3 * scale``, where ``scale`` is the
+  largest ``|b|`` of that case;
+- "max err/scale": ``|a - b| / scale`` over all values, so that values near
+  zero are checked too, against the magnitude the computation worked with.
+
+The split exists because the reference's rounding noise near zero is not an
+error of ours: colour-science's Sprague interpolator evaluates the sample
+points themselves through the polynomial (at the first sample with a
+neighbour taken from the far end of the array), returning -1.7e-21 where the
+data hold 0, while tristimulus returns the sample. An elementwise relative
+error there reads 1.0 and says nothing about either implementation. A row
+passes when its errors are at most its tolerance. The exit status is non-zero if any row fails.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import venv
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+VENV = os.path.join(HERE, ".venv")
+REQUIREMENTS = os.path.join(HERE, "requirements.txt")
+
+
+def ensure_environment() -> None:
+    """Create the pinned environment on first run and re-exec inside it."""
+    python = os.path.join(VENV, "bin", "python")
+    if os.path.realpath(sys.prefix) == os.path.realpath(VENV):
+        return
+    with open(REQUIREMENTS, "rb") as f:
+        digest = hashlib.sha256(f.read()).hexdigest()
+    stamp = os.path.join(VENV, ".requirements-sha256")
+    current = open(stamp).read().strip() if os.path.exists(stamp) else None
+    if current != digest or not os.path.exists(python):
+        print("harness: installing the pinned Python environment in python-check/.venv", flush=True)
+        if not os.path.exists(python):
+            venv.create(VENV, with_pip=True)
+        subprocess.run(
+            [python, "-m", "pip", "install", "--quiet", "--disable-pip-version-check",
+             "-r", REQUIREMENTS],
+            check=True,
+        )
+        with open(stamp, "w") as f:
+            f.write(digest + "\n")
+    os.execv(python, [python, os.path.abspath(__file__), *sys.argv[1:]])
+
+
+ensure_environment()
+
+import warnings  # noqa: E402
+
+warnings.filterwarnings("ignore")
+
+import numpy as np  # noqa: E402
+import colour  # noqa: E402
+from colour import SpectralDistribution, SpectralShape  # noqa: E402
+from colour.algebra import (  # noqa: E402
+    CubicSplineInterpolator,
+    LinearInterpolator,
+    SpragueInterpolator,
+)
+from colour.characterisation import SDS_COLOURCHECKERS  # noqa: E402
+from colour.colorimetry import (  # noqa: E402
+    MSDS_CMFS,
+    SDS_ILLUMINANTS,
+    SDS_LEFS_PHOTOPIC,
+    SDS_LEFS_SCOTOPIC,
+    planck_law,
+    sd_blackbody,
+    sd_CIE_illuminant_D_series,
+)
+from colour.colorimetry.datasets.illuminants import (  # noqa: E402
+    SDS_BASIS_FUNCTIONS_CIE_ILLUMINANT_D_SERIES,
+)
+from colour.temperature import CCT_to_xy_CIE_D  # noqa: E402
+
+colour.utilities.set_caching_enable(False)
+
+# Tolerances, relative. Each names why it is what it is.
+#: The same binary64 numbers: the data tables are colour-science's, parsed
+#: from shortest round-trip decimal strings.
+EXACT = 0.0
+#: The same algorithm in f64 with operations in a different order (numpy's
+#: BLAS dot products, pow against repeated multiplication): a few ulps,
+#: amplified at most by the condition of the sum.
+SAME_ALGORITHM = 1e-12
+#: The not-a-knot cubic spline solved as a tridiagonal system in second
+#: derivatives (tristimulus) rather than as a B-spline collocation system
+#: (scipy); both are backward stable, so they agree to the conditioning of the
+#: spline problem times machine epsilon.
+SAME_SPLINE_OTHER_SOLVER = 1e-12
+
+#: Reference values at least this fraction of their case's largest enter the
+#: elementwise relative error (see the module docs).
+SIGNIFICANT = 1e-3
+
+INTERPOLATORS = {
+    "linear": LinearInterpolator,
+    "sprague": SpragueInterpolator,
+    "cubic": CubicSplineInterpolator,
+}
+RNG = np.random.default_rng(20261214)
+
+
+def tristim_binary() -> str:
+    if os.environ.get("TRISTIM"):
+        return os.environ["TRISTIM"]
+    subprocess.run(
+        ["cargo", "build", "--release", "--quiet", "--bin", "tristim"], cwd=ROOT, check=True
+    )
+    return os.path.join(ROOT, "target", "release", "tristim")
+
+
+class Row:
+    """One function's cases: requests to tristimulus and reference answers."""
+
+    def __init__(self, name, reference, tolerance, covers, note=""):
+        self.name = name
+        self.reference = reference
+        self.tolerance = tolerance
+        self.covers = covers
+        self.note = note
+        self.cases = []  # (request, expected, extract)
+        self.max_abs = 0.0
+        self.max_rel = 0.0
+        self.max_scaled = 0.0
+        self.failures = []
+
+    def case(self, request, expected, extract=None):
+        """Expect ``extract(answer)`` (default: the answer) to equal ``expected``;
+        ``expected`` None means tristimulus must answer with an error."""
+        self.cases.append((request, expected, extract))
+
+
+def flat(value) -> np.ndarray:
+    if isinstance(value, dict):
+        parts = [flat(value[k]) for k in sorted(value)]
+        return np.concatenate(parts) if parts else np.array([])
+    return np.ravel(np.asarray(value, dtype=float))
+
+
+def spectrum_answer(answer):
+    return {"values": answer["values"], "wavelengths": answer["wavelengths"]}
+
+
+def sd_expected(sd: SpectralDistribution):
+    return {"values": sd.values.tolist(), "wavelengths": sd.wavelengths.tolist()}
+
+
+def run_rows(rows, binary):
+    requests = []
+    for r, row in enumerate(rows):
+        for c, (request, _, _) in enumerate(row.cases):
+            requests.append(json.dumps({"id": [r, c], **request}, allow_nan=False))
+    proc = subprocess.run(
+        [binary, "eval"], input="\n".join(requests) + "\n", capture_output=True, text=True
+    )
+    if proc.returncode != 0:
+        sys.exit(f"harness: tristim eval failed ({proc.returncode}): {proc.stderr}")
+    answers = {}
+    for line in proc.stdout.splitlines():
+        a = json.loads(line)
+        answers[tuple(a["id"])] = a
+    for r, row in enumerate(rows):
+        for c, (request, expected, extract) in enumerate(row.cases):
+            a = answers.get((r, c))
+            label = f"case {c} ({request['fn']})"
+            if a is None:
+                row.failures.append(f"{label}: no answer")
+                continue
+            if expected is None:
+                if "error" not in a:
+                    row.failures.append(f"{label}: expected an error, got a value")
+                continue
+            if "error" in a:
+                row.failures.append(f"{label}: error: {a['error']}")
+                continue
+            got = flat(extract(a["ok"]) if extract else a["ok"])
+            want = flat(expected)
+            if got.shape != want.shape:
+                row.failures.append(f"{label}: {got.size} values, expected {want.size}")
+                continue
+            diff = np.abs(got - want)
+            scale = float(np.max(np.abs(want))) if want.size else 0.0
+            significant = np.abs(want) >= SIGNIFICANT * scale
+            if diff.size:
+                row.max_abs = max(row.max_abs, float(np.max(diff)))
+                if scale > 0:
+                    row.max_scaled = max(row.max_scaled, float(np.max(diff)) / scale)
+                elif np.max(diff) > 0:
+                    row.max_scaled = np.inf
+                if np.any(significant):
+                    rel = diff[significant] / np.abs(want[significant])
+                    row.max_rel = max(row.max_rel, float(np.max(rel)))
+            if not np.all(np.isfinite(got)):
+                row.failures.append(f"{label}: non-finite values")
+
+
+# --------------------------------------------------------------------------
+# Rows
+
+
+def dataset_rows():
+    """Every data table against the colour-science object it was made from."""
+    tables = [
+        ("cie1931-2", MSDS_CMFS["CIE 1931 2 Degree Standard Observer"]),
+        ("cie1964-10", MSDS_CMFS["CIE 1964 10 Degree Standard Observer"]),
+        ("cie2015-2", MSDS_CMFS["CIE 2015 2 Degree Standard Observer"]),
+        ("cie2015-10", MSDS_CMFS["CIE 2015 10 Degree Standard Observer"]),
+        ("wright-guild1931-2", MSDS_CMFS["Wright & Guild 1931 2 Degree RGB CMFs"]),
+        ("stiles-burch1955-2", MSDS_CMFS["Stiles & Burch 1955 2 Degree RGB CMFs"]),
+        ("stiles-burch1959-10", MSDS_CMFS["Stiles & Burch 1959 10 Degree RGB CMFs"]),
+        ("cie1924-photopic", SDS_LEFS_PHOTOPIC["CIE 1924 Photopic Standard Observer"]),
+        ("cie1951-scotopic", SDS_LEFS_SCOTOPIC["CIE 1951 Scotopic Standard Observer"]),
+    ]
+    for key in ["A", "C", "D50", "D55", "D65", "D75", "E"]:
+        tables.append((key, SDS_ILLUMINANTS[key]))
+    for key in ["S0", "S1", "S2"]:
+        tables.append((key, SDS_BASIS_FUNCTIONS_CIE_ILLUMINANT_D_SERIES[key]))
+    for key in [f"FL{i}" for i in range(1, 13)] + [f"FL3.{i}" for i in range(1, 16)] + [
+        f"LED-B{i}" for i in range(1, 6)
+    ]:
+        tables.append((key, SDS_ILLUMINANTS[key]))
+    checker = SDS_COLOURCHECKERS["ColorChecker N Ohta"]
+    for key, sd in checker.items():
+        tables.append((f"colorchecker-ohta/{key}", sd))
+
+    row = Row("datasets (every table, value for value)", "colour-science datasets", EXACT,
+              ["datasets::find", "datasets::all", "Spectrum::named", "MultiSpectrum::named"])
+    for name, obj in tables:
+        values = obj.values
+        columns = values.T.tolist() if values.ndim == 2 else [values.tolist()]
+        row.case(
+            {"fn": "dataset", "name": name},
+            {"wavelengths": obj.wavelengths.tolist(), "columns": columns},
+            lambda a: {"wavelengths": a["wavelengths"], "columns": a["columns"]},
+        )
+    # colour-science's own keys reach the same tables.
+    row.case({"fn": "dataset", "name": "CIE 1931 2 Degree Standard Observer"},
+             {"columns": MSDS_CMFS["CIE 1931 2 Degree Standard Observer"].values.T.tolist()},
+             lambda a: {"columns": a["columns"]})
+    row.note = f"{len(tables)} datasets"
+    return [row]
+
+
+def smooth_values(wavelengths):
+    """A smooth positive random spectrum: a few Gaussians on a floor."""
+    w = np.asarray(wavelengths, dtype=float)
+    v = np.full(w.shape, 0.05)
+    for _ in range(3):
+        mu = RNG.uniform(w[0], w[-1])
+        sigma = RNG.uniform(15, 80)
+        v += RNG.uniform(0.1, 1.0) * np.exp(-0.5 * ((w - mu) / sigma) ** 2)
+    return v
+
+
+def irregular_wavelengths(n, start=380.0, end=780.0, least_gap=1.0):
+    """n wavelengths at random, no two closer than ``least_gap`` nm (as in
+    measured data; knots closer than that make the spline problem ill-posed)."""
+    gaps = RNG.uniform(0.0, 1.0, n - 1)
+    gaps = least_gap + gaps / gaps.sum() * (end - start - least_gap * (n - 1))
+    w = start + np.concatenate([[0.0], np.cumsum(gaps)])
+    w[-1] = end
+    return np.round(w, 3)
+
+
+def regular_inputs():
+    """(label, wavelengths, values) of regularly sampled inputs."""
+    out = []
+    cmfs = MSDS_CMFS["CIE 1931 2 Degree Standard Observer"]
+    five = cmfs.copy().trim(SpectralShape(360, 830, 1))
+    for j in range(3):
+        w = five.wavelengths[::5]
+        out.append((f"cie1931 {cmfs.labels[j]} at 5 nm", w, five.values[::5, j]))
+    for key in ["A", "D65", "FL2", "FL11", "LED-B3"]:
+        sd = SDS_ILLUMINANTS[key]
+        out.append((key, sd.wavelengths, sd.values))
+    checker = SDS_COLOURCHECKERS["ColorChecker N Ohta"]
+    for key in ["dark skin", "blue sky", "yellow", "white 9.5 (.05 D)"]:
+        sd = checker[key]
+        out.append((key, sd.wavelengths, sd.values))
+    for interval in [10.0, 20.0]:
+        w = np.arange(380.0, 780.0 + interval / 2, interval)
+        out.append((f"random at {interval} nm", w, smooth_values(w)))
+    return out
+
+
+def irregular_inputs():
+    out = []
+    for n in [8, 25, 60]:
+        w = irregular_wavelengths(n)
+        out.append((f"random irregular n={len(w)}", w, smooth_values(w)))
+    # A measured-like file: 2 nm then 5 nm steps.
+    w = np.concatenate([np.arange(400, 500, 2.0), np.arange(500, 701, 5.0)])
+    out.append(("2 nm then 5 nm", w, smooth_values(w)))
+    return out
+
+
+def sd_of(w, v):
+    return SpectralDistribution(np.asarray(v, dtype=float), np.asarray(w, dtype=float))
+
+
+def interpolation_rows():
+    rows = []
+    targets = [
+        lambda w: SpectralShape(w[0], w[-1], 1),
+        lambda w: SpectralShape(w[0] + 2.5, w[-1] - 7.5, 0.5),
+        lambda w: SpectralShape(300, 900, 1),  # clipped to the data by interpolate
+    ]
+    for name, cls in INTERPOLATORS.items():
+        for regularity, inputs in [("regular", regular_inputs()), ("irregular", irregular_inputs())]:
+            if name == "sprague" and regularity == "irregular":
+                continue
+            tol = SAME_SPLINE_OTHER_SOLVER if name == "cubic" else SAME_ALGORITHM
+            row = Row(f"Spectrum::interpolate {name}, {regularity}",
+                      f"SpectralDistribution.interpolate({cls.__name__})", tol,
+                      ["Spectrum::interpolate"])
+            for _, w, v in inputs:
+                for target in targets:
+                    shape = target(w)
+                    sd = sd_of(w, v).interpolate(shape, interpolator=cls)
+                    row.case({"fn": "interpolate", "wavelengths": list(map(float, w)),
+                              "values": list(map(float, v)),
+                              "shape": [shape.start, shape.end, shape.interval],
+                              "interpolator": name},
+                             sd_expected(sd), spectrum_answer)
+            rows.append(row)
+    # The default (CIE 167) choice: Sprague if regular, cubic spline if not.
+    row = Row("Spectrum::interpolate default (CIE 167 choice)",
+              "SpectralDistribution.interpolate()", SAME_ALGORITHM, ["Spectrum::interpolate"])
+    for _, w, v in regular_inputs() + irregular_inputs():
+        shape = SpectralShape(w[0], w[-1], 1)
+        sd = sd_of(w, v).interpolate(shape)
+        row.case({"fn": "interpolate", "wavelengths": list(map(float, w)),
+                  "values": list(map(float, v)), "shape": [shape.start, shape.end, 1.0]},
+                 sd_expected(sd), spectrum_answer)
+    rows.append(row)
+    # Direct evaluation anywhere, inside and outside the data (sd[x]).
+    row = Row("Spectrum::sample (inside and beyond the data)",
+              "SpectralDistribution[x] with the same interpolator", SAME_ALGORITHM,
+              ["Spectrum::sample", "Spectrum::value_at"])
+    for name, cls in INTERPOLATORS.items():
+        for _, w, v in regular_inputs()[:6] + (irregular_inputs() if name != "sprague" else []):
+            at = np.sort(RNG.uniform(w[0] - 30, w[-1] + 30, 50))
+            sd = SpectralDistribution(np.asarray(v, float), np.asarray(w, float), interpolator=cls)
+            row.case({"fn": "sample", "wavelengths": list(map(float, w)),
+                      "values": list(map(float, v)), "at": at.tolist(), "interpolator": name},
+                     sd[at].tolist())
+    rows.append(row)
+    # Failing gracefully: too few samples, Sprague on irregular data.
+    row = Row("interpolation where it breaks down (errors expected)",
+              "colour-science raises too", EXACT, ["Spectrum::interpolate"])
+    row.case({"fn": "interpolate", "wavelengths": [400, 410, 420, 430, 440],
+              "values": [1, 2, 3, 4, 5], "shape": [400, 440, 1], "interpolator": "sprague"}, None)
+    row.case({"fn": "interpolate", "wavelengths": [400, 410, 420],
+              "values": [1, 2, 3], "shape": [400, 420, 1], "interpolator": "cubic"}, None)
+    w = irregular_wavelengths(10)
+    row.case({"fn": "interpolate", "wavelengths": w.tolist(), "values": smooth_values(w).tolist(),
+              "shape": [400, 700, 1], "interpolator": "sprague"}, None)
+    row.case({"fn": "interpolate", "wavelengths": [400, 410, 420, 430, 440, 450],
+              "values": [1, 2, 3, 4, 5, 6], "shape": [500, 600, 1]}, None)
+    rows.append(row)
+    return rows
+
+
+def reshape_rows():
+    rows = []
+    inputs = regular_inputs() + irregular_inputs()
+    shapes = [SpectralShape(360, 830, 1), SpectralShape(350.5, 800, 5), SpectralShape(300, 780, 10)]
+    for method in ["constant", "linear"]:
+        row = Row(f"Spectrum::extrapolate {method}",
+                  f"SpectralDistribution.extrapolate(method={method.title()!r})", SAME_ALGORITHM,
+                  ["Spectrum::extrapolate"])
+        for _, w, v in inputs:
+            for shape in shapes:
+                sd = sd_of(w, v).extrapolate(shape, extrapolator_kwargs={
+                    "method": method.title(), "left": None, "right": None})
+                row.case({"fn": "extrapolate", "wavelengths": list(map(float, w)),
+                          "values": list(map(float, v)),
+                          "shape": [shape.start, shape.end, shape.interval],
+                          "extrapolator": method}, sd_expected(sd), spectrum_answer)
+        rows.append(row)
+    row = Row("Spectrum::align (interpolate, then extrapolate)", "SpectralDistribution.align",
+              SAME_ALGORITHM, ["Spectrum::align"])
+    for _, w, v in inputs:
+        for shape in shapes:
+            sd = sd_of(w, v).align(shape)
+            row.case({"fn": "align", "wavelengths": list(map(float, w)),
+                      "values": list(map(float, v)),
+                      "shape": [shape.start, shape.end, shape.interval]},
+                     sd_expected(sd), spectrum_answer)
+    # Illuminants keep their linear interpolator when aligned to the CMFs' shape.
+    for key in ["A", "D65", "FL11", "LED-B1"]:
+        sd = SDS_ILLUMINANTS[key]
+        want = sd.copy().align(SpectralShape(360, 830, 1))
+        row.case({"fn": "align", "wavelengths": sd.wavelengths.tolist(),
+                  "values": sd.values.tolist(), "own_interpolator": "linear",
+                  "shape": [360, 830, 1]}, sd_expected(want), spectrum_answer)
+    rows.append(row)
+    row = Row("Spectrum::trim", "SpectralDistribution.trim", EXACT, ["Spectrum::trim"])
+    for _, w, v in inputs:
+        for shape in [SpectralShape(400, 700, 1), SpectralShape(300, 900, 1),
+                      SpectralShape(401.3, 650.2, 1)]:
+            sd = sd_of(w, v).trim(shape)
+            row.case({"fn": "trim", "wavelengths": list(map(float, w)),
+                      "values": list(map(float, v)),
+                      "shape": [shape.start, shape.end, shape.interval]},
+                     sd_expected(sd), spectrum_answer)
+    rows.append(row)
+    row = Row("Spectrum::normalise", "SpectralDistribution.normalise", SAME_ALGORITHM,
+              ["Spectrum::normalise"])
+    for _, w, v in inputs:
+        for factor in [1.0, 100.0]:
+            sd = sd_of(w, v).normalise(factor)
+            row.case({"fn": "normalise", "wavelengths": list(map(float, w)),
+                      "values": list(map(float, v)), "factor": factor},
+                     sd_expected(sd), spectrum_answer)
+    rows.append(row)
+    row = Row("Spectrum::try_mul (on the overlap)",
+              "SpectralDistribution * SpectralDistribution, on the overlap", SAME_ALGORITHM,
+              ["Spectrum::try_mul"],
+              note="colour-science marks non-shared wavelengths NaN; compared where both exist")
+    checker = SDS_COLOURCHECKERS["ColorChecker N Ohta"]
+    for key in ["D65", "A", "FL11"]:
+        illuminant = SDS_ILLUMINANTS[key]
+        for patch in ["dark skin", "blue sky", "white 9.5 (.05 D)"]:
+            r = checker[patch]
+            product = (r.copy() * illuminant)
+            w = r.wavelengths
+            keep = (w >= illuminant.wavelengths[0]) & (w <= illuminant.wavelengths[-1])
+            row.case({"fn": "multiply", "wavelengths": w.tolist(), "values": r.values.tolist(),
+                      "own_interpolator": "sprague",
+                      "other_wavelengths": illuminant.wavelengths.tolist(),
+                      "other_values": illuminant.values.tolist()},
+                     {"wavelengths": w[keep].tolist(), "values": product[w[keep]].tolist()},
+                     spectrum_answer)
+    rows.append(row)
+    row = Row("SpectralShape::wavelengths", "SpectralShape.wavelengths (numpy.linspace)", EXACT,
+              ["SpectralShape::wavelengths", "SpectralShape::new", "SpectralShape::len"])
+    for s in [(360, 830, 1), (360, 830, 5), (360, 830, 20), (380, 780, 0.1), (400.5, 700.25, 3.3)]:
+        row.case({"fn": "shape_wavelengths", "shape": list(map(float, s))},
+                 SpectralShape(*s).wavelengths.tolist())
+    rows.append(row)
+    return rows
+
+
+def planck_rows():
+    rows = []
+    row = Row("blackbody::planck_law", "colour.colorimetry.planck_law", SAME_ALGORITHM,
+              ["blackbody::planck_law"])
+    wavelengths_m = np.concatenate([np.linspace(200e-9, 2500e-9, 120), [1e-6, 5e-6, 1e-4]])
+    for t in [300.0, 1000.0, 1500.0, 2856.0, 5000.0, 6500.0, 10000.0, 25000.0, 1e5, 1e6]:
+        row.case({"fn": "planck_law", "wavelength_m": wavelengths_m.tolist(), "temperature": t},
+                 planck_law(wavelengths_m, t).tolist())
+    # Other constants and a medium (n = 1.00028, air).
+    row.case({"fn": "planck_law", "wavelength_m": wavelengths_m.tolist(), "temperature": 3000.0,
+              "c1": 3.741771852e-16, "c2": 1.438776877e-2, "n": 1.00028},
+             planck_law(wavelengths_m, 3000.0, 3.741771852e-16, 1.438776877e-2, 1.00028).tolist())
+    rows.append(row)
+    row = Row("blackbody::blackbody (sd_blackbody)", "colour.sd_blackbody", SAME_ALGORITHM,
+              ["blackbody::blackbody", "Spectrum::blackbody"])
+    for t, shape in [(6500.0, SpectralShape(360, 830, 1)), (2856.0, SpectralShape(300, 780, 5)),
+                     (1000.0, SpectralShape(380, 780, 10)), (20000.0, SpectralShape(360, 830, 0.5))]:
+        row.case({"fn": "blackbody", "temperature": t,
+                  "shape": [shape.start, shape.end, shape.interval]},
+                 sd_expected(sd_blackbody(t, shape)), spectrum_answer)
+    rows.append(row)
+    row = Row("planck_law where it breaks down (errors expected)", "colour-science raises for λ ≤ 0",
+              EXACT, ["blackbody::planck_law"])
+    for lam, t in [(0.0, 6500.0), (-5e-7, 6500.0), (5e-7, 0.0), (5e-7, -10.0)]:
+        row.case({"fn": "planck_law", "wavelength_m": [lam], "temperature": t}, None)
+    rows.append(row)
+    return rows
+
+
+def daylight_rows():
+    rows = []
+    row = Row("daylight::daylight_xy_from_cct", "colour.temperature.CCT_to_xy_CIE_D",
+              SAME_ALGORITHM, ["daylight::daylight_xy_from_cct", "daylight::daylight_locus_y"])
+    for cct in np.concatenate([np.linspace(4000, 25000, 43), [6500 * 1.4388 / 1.4380, 7000.0]]):
+        row.case({"fn": "daylight_xy_from_cct", "cct": float(cct)},
+                 CCT_to_xy_CIE_D(cct).tolist())
+    rows.append(row)
+    row = Row("daylight::d_series_from_xy", "colour.sd_CIE_illuminant_D_series", SAME_ALGORITHM,
+              ["daylight::d_series_from_xy", "Spectrum::cie_daylight"])
+    for cct in np.linspace(4000, 25000, 22):
+        xy = CCT_to_xy_CIE_D(cct)
+        for rounding in [True, False]:
+            row.case({"fn": "d_series_from_xy", "xy": xy.tolist(), "round": rounding},
+                     sd_expected(sd_CIE_illuminant_D_series(xy, M1_M2_rounding=rounding)),
+                     spectrum_answer)
+    for xy in [(0.3127, 0.3290), (0.34567, 0.35850), (0.3, 0.3)]:
+        row.case({"fn": "d_series_from_xy", "xy": list(xy)},
+                 sd_expected(sd_CIE_illuminant_D_series(np.array(xy))), spectrum_answer)
+    rows.append(row)
+    row = Row("daylight::d_series_from_nominal_cct (×1.4388/1.4380)",
+              "sd_CIE_illuminant_D_series(CCT_to_xy_CIE_D(T·1.4388/1.4380))", SAME_ALGORITHM,
+              ["daylight::d_series_from_cct", "daylight::d_series_from_nominal_cct"])
+    for nominal in [5000.0, 5500.0, 6500.0, 7500.0, 9300.0]:
+        xy = CCT_to_xy_CIE_D(nominal * 1.4388 / 1.4380)
+        row.case({"fn": "d_series_from_cct", "cct": nominal, "nominal": True},
+                 sd_expected(sd_CIE_illuminant_D_series(xy)), spectrum_answer)
+        row.case({"fn": "d_series_from_cct", "cct": nominal * 1.4388 / 1.4380},
+                 sd_expected(sd_CIE_illuminant_D_series(xy)), spectrum_answer)
+    rows.append(row)
+    row = Row("daylight outside 4000–25000 K (errors expected)",
+              "CIE 015 defines daylight only there (colour-science warns)", EXACT,
+              ["daylight::daylight_xy_from_cct"])
+    for cct in [3999.0, 25001.0, 0.0, -6500.0]:
+        row.case({"fn": "daylight_xy_from_cct", "cct": cct}, None)
+    rows.append(row)
+    return rows
+
+
+def regeneration_row():
+    """The committed data/*.csv are exactly what the generator writes today."""
+    row = Row("data/*.csv regenerate identically", "python-check/generate_data.py", EXACT, [])
+    with tempfile.TemporaryDirectory() as tmp:
+        subprocess.run([sys.executable, os.path.join(HERE, "generate_data.py"), tmp], check=True)
+        data = os.path.join(ROOT, "data")
+        committed = sorted(f for f in os.listdir(data) if f.endswith(".csv"))
+        fresh = sorted(os.listdir(tmp))
+        if committed != fresh:
+            row.failures.append(f"file lists differ: {sorted(set(committed) ^ set(fresh))}")
+        for f in fresh:
+            a = open(os.path.join(tmp, f), "rb").read()
+            b = open(os.path.join(data, f), "rb").read() if f in committed else b""
+            if a != b:
+                row.failures.append(f"data/{f} differs from a fresh generation")
+        row.note = f"{len(fresh)} files"
+        row.static_cases = len(fresh)
+    return row
+
+
+# --------------------------------------------------------------------------
+# Coverage: public library functions with and without a row.
+
+
+def public_functions():
+    """`Type::name` or `module::name` for every `pub fn` in src/ (not the binary)."""
+    import re
+
+    found = set()
+    src = os.path.join(ROOT, "src")
+    for dirpath, _, files in os.walk(src):
+        if os.path.join("src", "bin") in dirpath:
+            continue
+        for f in files:
+            if not f.endswith(".rs"):
+                continue
+            module = os.path.splitext(f)[0]
+            if module == "mod":
+                module = os.path.basename(dirpath)
+            impl = None
+            depth = 0
+            impl_depth = None
+            in_tests = False
+            for line in open(os.path.join(dirpath, f), encoding="utf-8"):
+                stripped = line.strip()
+                if stripped.startswith("#[cfg(test)]"):
+                    in_tests = True
+                m = re.match(r"impl(?:<[^>]*>)?\s+(?:[\w:<>, ]+\s+for\s+)?([A-Z]\w*)", stripped)
+                if m and impl is None and not stripped.startswith("impl std::") and " for " not in stripped:
+                    impl, impl_depth = m.group(1), depth
+                m = re.match(r"pub(?:\(crate\))?\s+(?:const\s+)?fn\s+(\w+)", stripped)
+                if m and not stripped.startswith("pub(crate)") and not in_tests:
+                    found.add(f"{impl}::{m.group(1)}" if impl else f"{module}::{m.group(1)}")
+                depth += line.count("{") - line.count("}")
+                if impl is not None and depth <= impl_depth:
+                    impl = None
+    return found
+
+
+def main() -> int:
+    binary = tristim_binary()
+    rows = []
+    rows += dataset_rows()
+    rows += interpolation_rows()
+    rows += reshape_rows()
+    rows += planck_rows()
+    rows += daylight_rows()
+    run_rows(rows, binary)
+    rows.append(regeneration_row())
+
+    header = ["function", "reference", "cases", "max abs err", "max rel err", "max err/scale",
+              "tolerance", "verdict"]
+    table = []
+    failed = 0
+    for row in rows:
+        ok = not row.failures and max(row.max_rel, row.max_scaled) <= row.tolerance
+        failed += not ok
+        cases = len(row.cases) or getattr(row, "static_cases", 0)
+        table.append([row.name, row.reference, str(cases), f"{row.max_abs:.3g}",
+                      f"{row.max_rel:.3g}", f"{row.max_scaled:.3g}", f"{row.tolerance:.0e}" if row.tolerance else "0 (exact)",
+                      "pass" if ok else "FAIL"])
+    widths = [max(len(r[i]) for r in table + [header]) for i in range(len(header))]
+    line = " | ".join(h.ljust(w) for h, w in zip(header, widths))
+    print(line)
+    print("-+-".join("-" * w for w in widths))
+    for r in table:
+        print(" | ".join(c.ljust(w) for c, w in zip(r, widths)))
+    for row in rows:
+        for failure in row.failures[:5]:
+            print(f"FAIL {row.name}: {failure}")
+        if row.note:
+            print(f"note {row.name}: {row.note}")
+
+    # Coverage.
+    proc = subprocess.run([binary, "eval"], input='{"fn": "functions"}\n', capture_output=True,
+                          text=True, check=True)
+    reachable = set()
+    for entry in json.loads(proc.stdout)["ok"]:
+        reachable.update(entry["covers"])
+    covered = set()
+    for row in rows:
+        covered.update(row.covers)
+    public = public_functions()
+    # Accessors and builders are checked through the rows that use them, not on their own.
+    trivial = {f for f in public if f.split("::")[1] in {
+        "new", "start", "end", "interval", "wavelengths", "values", "len", "name", "from_name",
+        "with_interpolator", "with_extrapolator", "interpolator", "extrapolator", "labels",
+        "n_columns", "range", "aliases", "title", "publication", "source", "file", "kind",
+        "columns", "column", "default", "fmt"}}
+    uncovered = sorted(public - covered - trivial)
+    print(f"\ncoverage: {len(public & covered)} of {len(public)} public library functions have a "
+          f"row ({len(trivial - covered)} accessors/constructors exercised through other rows); "
+          f"no row yet: {', '.join(uncovered) if uncovered else 'none'}")
+    print(f"\n{len(rows) - failed} passed, {failed} failed")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,323 @@
+//! `tristim eval`: a JSON-lines endpoint over the library's public functions.
+//!
+//! Each stdin line is one request, `{"id": ..., "fn": "<name>", ...args}`;
+//! each stdout line the answer, `{"id": ..., "ok": <result>}` or
+//! `{"id": ..., "error": "<message>"}`, in order. A malformed line gets an
+//! error answer and the stream goes on. Numbers travel as JSON numbers in
+//! shortest round-trip form, so nothing is lost either way.
+//!
+//! Spectra travel as `{"wavelengths": [...], "values": [...]}` and shapes as
+//! `[start, end, interval]`. `interpolator` is `cie167 | linear | sprague |
+//! cubic`, `extrapolator` is `constant | linear | zero`.
+
+use std::io::{BufRead, Write};
+
+use serde_json::{Value, json};
+use tristimulus::datasets;
+use tristimulus::spectrum::blackbody::{self, PlanckConstants};
+use tristimulus::spectrum::daylight;
+use tristimulus::spectrum::io::parse_csv;
+use tristimulus::spectrum::{Extrapolator, Interpolator, SpectralShape, Spectrum};
+use tristimulus::xyz::Xy;
+
+use crate::CliError;
+
+/// The functions this endpoint serves, with the library items each reaches.
+/// The harness reads this list (`{"fn": "functions"}`) for its coverage line.
+pub const FUNCTIONS: &[(&str, &[&str])] = &[
+    (
+        "dataset",
+        &[
+            "datasets::find",
+            "datasets::all",
+            "Spectrum::named",
+            "MultiSpectrum::named",
+        ],
+    ),
+    (
+        "shape_wavelengths",
+        &[
+            "SpectralShape::new",
+            "SpectralShape::wavelengths",
+            "SpectralShape::len",
+        ],
+    ),
+    (
+        "sample",
+        &["Spectrum::new", "Spectrum::sample", "Spectrum::value_at"],
+    ),
+    ("interpolate", &["Spectrum::interpolate"]),
+    ("extrapolate", &["Spectrum::extrapolate"]),
+    ("align", &["Spectrum::align"]),
+    ("trim", &["Spectrum::trim"]),
+    ("normalise", &["Spectrum::normalise"]),
+    ("multiply", &["Spectrum::try_mul", "Spectrum::zip_with"]),
+    ("planck_law", &["blackbody::planck_law"]),
+    (
+        "blackbody",
+        &["blackbody::blackbody", "Spectrum::blackbody"],
+    ),
+    (
+        "daylight_xy_from_cct",
+        &[
+            "daylight::daylight_xy_from_cct",
+            "daylight::daylight_locus_y",
+        ],
+    ),
+    (
+        "d_series_from_xy",
+        &["daylight::d_series_from_xy", "Spectrum::cie_daylight"],
+    ),
+    (
+        "d_series_from_cct",
+        &[
+            "daylight::d_series_from_cct",
+            "daylight::d_series_from_nominal_cct",
+        ],
+    ),
+    ("parse_csv", &["io::parse_csv"]),
+];
+
+pub fn run(input: impl BufRead, out: &mut impl Write) -> Result<(), CliError> {
+    for line in input.lines() {
+        let line = line?;
+        if line.trim().is_empty() {
+            continue;
+        }
+        let answer = match serde_json::from_str::<Value>(&line) {
+            Ok(request) => {
+                let id = request.get("id").cloned().unwrap_or(Value::Null);
+                match dispatch(&request) {
+                    Ok(result) => json!({"id": id, "ok": result}),
+                    Err(message) => json!({"id": id, "error": message}),
+                }
+            }
+            Err(e) => json!({"id": null, "error": format!("invalid JSON request: {e}")}),
+        };
+        writeln!(out, "{answer}")?;
+    }
+    Ok(())
+}
+
+type Answer = Result<Value, String>;
+
+fn field<'a>(request: &'a Value, key: &str) -> Result<&'a Value, String> {
+    request
+        .get(key)
+        .ok_or_else(|| format!("missing argument {key:?}"))
+}
+
+fn number(request: &Value, key: &str) -> Result<f64, String> {
+    field(request, key)?
+        .as_f64()
+        .ok_or_else(|| format!("argument {key:?} must be a number"))
+}
+
+fn numbers(request: &Value, key: &str) -> Result<Vec<f64>, String> {
+    field(request, key)?
+        .as_array()
+        .ok_or_else(|| format!("argument {key:?} must be an array of numbers"))?
+        .iter()
+        .map(|v| {
+            v.as_f64()
+                .ok_or_else(|| format!("argument {key:?} holds a non-number {v}"))
+        })
+        .collect()
+}
+
+fn optional_number(request: &Value, key: &str, default: f64) -> Result<f64, String> {
+    match request.get(key) {
+        None | Some(Value::Null) => Ok(default),
+        Some(_) => number(request, key),
+    }
+}
+
+fn text<'a>(request: &'a Value, key: &str) -> Result<&'a str, String> {
+    field(request, key)?
+        .as_str()
+        .ok_or_else(|| format!("argument {key:?} must be a string"))
+}
+
+fn shape(request: &Value) -> Result<SpectralShape, String> {
+    match numbers(request, "shape")?[..] {
+        [s, e, i] => SpectralShape::new(s, e, i).map_err(|e| e.to_string()),
+        _ => Err("argument \"shape\" must be [start, end, interval]".into()),
+    }
+}
+
+fn interpolator(request: &Value) -> Result<Option<Interpolator>, String> {
+    request
+        .get("interpolator")
+        .and_then(Value::as_str)
+        .map(|s| Interpolator::from_name(s).map_err(|e| e.to_string()))
+        .transpose()
+}
+
+fn extrapolator(request: &Value) -> Result<Option<Extrapolator>, String> {
+    request
+        .get("extrapolator")
+        .and_then(Value::as_str)
+        .map(|s| Extrapolator::from_name(s).map_err(|e| e.to_string()))
+        .transpose()
+}
+
+/// The request's spectrum, with its `own_interpolator` if given.
+fn spectrum(request: &Value) -> Result<Spectrum, String> {
+    let s = Spectrum::new(
+        numbers(request, "wavelengths")?,
+        numbers(request, "values")?,
+    )
+    .map_err(|e| e.to_string())?;
+    let s = match request.get("own_interpolator").and_then(Value::as_str) {
+        Some(name) => {
+            s.with_interpolator(Interpolator::from_name(name).map_err(|e| e.to_string())?)
+        }
+        None => s,
+    };
+    Ok(match extrapolator(request)? {
+        Some(e) => s.with_extrapolator(e),
+        None => s,
+    })
+}
+
+fn spectrum_json(s: &Spectrum) -> Value {
+    json!({"wavelengths": s.wavelengths(), "values": s.values()})
+}
+
+fn lib<T>(r: tristimulus::Result<T>) -> Result<T, String> {
+    r.map_err(|e| e.to_string())
+}
+
+fn constants(request: &Value) -> Result<PlanckConstants, String> {
+    let d = PlanckConstants::CIE_015;
+    Ok(PlanckConstants {
+        c1: optional_number(request, "c1", d.c1)?,
+        c2: optional_number(request, "c2", d.c2)?,
+        n: optional_number(request, "n", d.n)?,
+    })
+}
+
+fn dispatch(request: &Value) -> Answer {
+    let name = text(request, "fn")?;
+    match name {
+        "functions" => Ok(json!(
+            FUNCTIONS
+                .iter()
+                .map(|(f, items)| json!({"fn": f, "covers": items}))
+                .collect::<Vec<_>>()
+        )),
+        "dataset" => {
+            let d = lib(datasets::find(text(request, "name")?))?;
+            let columns: Vec<&[f64]> = (0..d.columns().len()).map(|j| d.values(j)).collect();
+            Ok(json!({
+                "name": d.name(),
+                "kind": d.kind().name(),
+                "labels": d.columns(),
+                "wavelengths": d.wavelengths(),
+                "columns": columns,
+                "interpolator": d.interpolator().name(),
+            }))
+        }
+        "datasets" => Ok(json!(
+            datasets::all()
+                .iter()
+                .map(|d| json!({"name": d.name(), "aliases": d.aliases(), "kind": d.kind().name()}))
+                .collect::<Vec<_>>()
+        )),
+        "shape_wavelengths" => Ok(json!(shape(request)?.wavelengths())),
+        "sample" => {
+            let s = spectrum(request)?;
+            let s = match interpolator(request)? {
+                Some(i) => s.with_interpolator(i),
+                None => s,
+            };
+            Ok(json!(lib(s.sample(&numbers(request, "at")?))?))
+        }
+        "interpolate" => {
+            let s = lib(spectrum(request)?.interpolate(shape(request)?, interpolator(request)?))?;
+            Ok(spectrum_json(&s))
+        }
+        "extrapolate" => {
+            let s = spectrum(request)?.extrapolate(shape(request)?, extrapolator(request)?);
+            Ok(spectrum_json(&s))
+        }
+        "align" => {
+            let s = lib(spectrum(request)?.align(
+                shape(request)?,
+                interpolator(request)?,
+                extrapolator(request)?,
+            ))?;
+            Ok(spectrum_json(&s))
+        }
+        "trim" => Ok(spectrum_json(&lib(
+            spectrum(request)?.trim(shape(request)?)
+        )?)),
+        "normalise" => {
+            let factor = optional_number(request, "factor", 1.0)?;
+            Ok(spectrum_json(&lib(spectrum(request)?.normalise(factor))?))
+        }
+        "multiply" => {
+            let a = spectrum(request)?;
+            let b = Spectrum::new(
+                numbers(request, "other_wavelengths")?,
+                numbers(request, "other_values")?,
+            )
+            .map_err(|e| e.to_string())?;
+            Ok(spectrum_json(&lib(a.try_mul(&b))?))
+        }
+        "planck_law" => {
+            let c = constants(request)?;
+            let t = number(request, "temperature")?;
+            let values = numbers(request, "wavelength_m")?
+                .iter()
+                .map(|&l| lib(blackbody::planck_law(l, t, &c)))
+                .collect::<Result<Vec<f64>, String>>()?;
+            Ok(json!(values))
+        }
+        "blackbody" => {
+            let s = lib(blackbody::blackbody(
+                number(request, "temperature")?,
+                shape(request)?,
+                &constants(request)?,
+            ))?;
+            Ok(spectrum_json(&s))
+        }
+        "daylight_xy_from_cct" => {
+            let xy = lib(daylight::daylight_xy_from_cct(number(request, "cct")?))?;
+            Ok(json!([xy.x, xy.y]))
+        }
+        "d_series_from_xy" => {
+            let xy = numbers(request, "xy")?;
+            let [x, y] = xy[..] else {
+                return Err("argument \"xy\" must be [x, y]".into());
+            };
+            let round = request
+                .get("round")
+                .and_then(Value::as_bool)
+                .unwrap_or(true);
+            Ok(spectrum_json(&lib(daylight::d_series_from_xy(
+                Xy::new(x, y),
+                round,
+            ))?))
+        }
+        "d_series_from_cct" => {
+            let round = request
+                .get("round")
+                .and_then(Value::as_bool)
+                .unwrap_or(true);
+            let s = match request.get("nominal").and_then(Value::as_bool) {
+                Some(true) => daylight::d_series_from_nominal_cct(number(request, "cct")?, round),
+                _ => daylight::d_series_from_cct(number(request, "cct")?, round),
+            };
+            Ok(spectrum_json(&lib(s)?))
+        }
+        "parse_csv" => {
+            let m = lib(parse_csv(text(request, "text")?, "<eval>"))?;
+            let columns: Vec<&[f64]> = (0..m.n_columns()).filter_map(|j| m.values(j)).collect();
+            Ok(json!({"labels": m.labels(), "wavelengths": m.wavelengths(), "columns": columns}))
+        }
+        other => Err(format!(
+            "unknown function {other:?}; {{\"fn\": \"functions\"}} lists them"
+        )),
+    }
+}
