@@ -34,44 +34,18 @@ passes when its errors are at most its tolerance. The exit status is non-zero if
 
 from __future__ import annotations
 
-import hashlib
 import json
 import os
 import subprocess
 import sys
 import tempfile
-import venv
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
-VENV = os.path.join(HERE, ".venv")
-REQUIREMENTS = os.path.join(HERE, "requirements.txt")
+sys.path.insert(0, HERE)
+from bootstrap import ensure_environment  # noqa: E402
 
-
-def ensure_environment() -> None:
-    """Create the pinned environment on first run and re-exec inside it."""
-    python = os.path.join(VENV, "bin", "python")
-    if os.path.realpath(sys.prefix) == os.path.realpath(VENV):
-        return
-    with open(REQUIREMENTS, "rb") as f:
-        digest = hashlib.sha256(f.read()).hexdigest()
-    stamp = os.path.join(VENV, ".requirements-sha256")
-    current = open(stamp).read().strip() if os.path.exists(stamp) else None
-    if current != digest or not os.path.exists(python):
-        print("harness: installing the pinned Python environment in python-check/.venv", flush=True)
-        if not os.path.exists(python):
-            venv.create(VENV, with_pip=True)
-        subprocess.run(
-            [python, "-m", "pip", "install", "--quiet", "--disable-pip-version-check",
-             "-r", REQUIREMENTS],
-            check=True,
-        )
-        with open(stamp, "w") as f:
-            f.write(digest + "\n")
-    os.execv(python, [python, os.path.abspath(__file__), *sys.argv[1:]])
-
-
-ensure_environment()
+ensure_environment(__file__)
 
 import warnings  # noqa: E402
 
@@ -538,6 +512,127 @@ def daylight_rows():
     return rows
 
 
+def multi_rows():
+    """MultiSpectrum reshaping against MultiSpectralDistributions."""
+    row = Row("MultiSpectrum reshaping (CMFs, ColorChecker)",
+              "MultiSpectralDistributions.interpolate/extrapolate/align/trim/normalise",
+              SAME_ALGORITHM,
+              ["MultiSpectrum::new", "MultiSpectrum::interpolate", "MultiSpectrum::extrapolate",
+               "MultiSpectrum::align", "MultiSpectrum::trim", "MultiSpectrum::normalise",
+               "MultiSpectrum::from_spectra", "MultiSpectrum::to_spectra"])
+    cmfs = MSDS_CMFS["CIE 1964 10 Degree Standard Observer"]
+    coarse = colour.MultiSpectralDistributions(cmfs.values[::5], cmfs.wavelengths[::5])
+    checker = SDS_COLOURCHECKERS["ColorChecker N Ohta"]
+    patches = colour.MultiSpectralDistributions(
+        np.stack([sd.values for sd in checker.values()], axis=1),
+        next(iter(checker.values())).wavelengths)
+    irregular = irregular_wavelengths(30)
+    wild = colour.MultiSpectralDistributions(
+        np.stack([smooth_values(irregular) for _ in range(4)], axis=1), irregular)
+    shapes = [SpectralShape(360, 830, 1), SpectralShape(400, 700, 2), SpectralShape(300, 900, 5)]
+    for m in [coarse, patches, wild]:
+        base = {"fn": "multi", "wavelengths": m.wavelengths.tolist(),
+                "columns": m.values.T.tolist()}
+        for shape in shapes:
+            s3 = [shape.start, shape.end, shape.interval]
+            for op in ["interpolate", "extrapolate", "align", "trim"]:
+                ref = getattr(m.copy(), op)(shape)
+                row.case({**base, "op": op, "shape": s3},
+                         {"wavelengths": ref.wavelengths.tolist(), "columns": ref.values.T.tolist()},
+                         lambda a: {"wavelengths": a["wavelengths"], "columns": a["columns"]})
+        ref = m.copy().normalise(100)
+        row.case({**base, "op": "normalise", "factor": 100.0},
+                 {"columns": ref.values.T.tolist()}, lambda a: {"columns": a["columns"]})
+    return [row]
+
+
+def csv_rows():
+    """CSV parsing against Python's correctly rounded float()."""
+    row = Row("io::parse_csv (numbers as written)", "Python float() on the same text", EXACT,
+              ["io::parse_csv"])
+    for case in range(6):
+        n = 40
+        # Whole steps plus a fraction under 0.4: distinct after any rounding.
+        w = np.round(300 + np.cumsum(RNG.integers(1, 6, n)) + RNG.uniform(0, 0.4, n), case % 4)
+        values = RNG.lognormal(0, 6, (n, 3)) * RNG.choice([-1, 1], (n, 3))
+        lines = ["# a comment", "nm, a, b, c"] if case % 2 else []
+        for i in range(n):
+            cells = [repr(float(w[i]))] + [
+                (f"{v:.17g}" if case < 3 else f"{v:.6e}") for v in values[i]]
+            lines.append(" , ".join(cells) if case == 5 else ",".join(cells))
+            if i == 10:
+                lines.append("")
+        text = ("\r\n" if case == 4 else "\n").join(lines) + "\n"
+        parsed = [[float(c) for c in line.split(",")] for line in lines
+                  if line and not line.startswith("#") and not line.startswith("nm")]
+        parsed = np.array(parsed)
+        row.case({"fn": "parse_csv", "text": text},
+                 {"wavelengths": parsed[:, 0].tolist(), "columns": parsed[:, 1:].T.tolist()},
+                 lambda a: {"wavelengths": a["wavelengths"], "columns": a["columns"]})
+    return [row]
+
+
+def cli_rows(binary):
+    """The CLI's own output, parsed back, against colour-science."""
+    rows = []
+
+    def run(*args):
+        proc = subprocess.run([binary, *args], capture_output=True, text=True)
+        if proc.returncode != 0:
+            raise RuntimeError(f"tristim {' '.join(args)}: {proc.stderr.strip()}")
+        return proc.stdout
+
+    def pairs(text):
+        return np.array([[float(c) for c in line.split(",")] for line in text.splitlines()])
+
+    def csv_table(text):
+        lines = text.splitlines()[1:]  # header
+        return np.array([[float(c) for c in line.split(",")] for line in lines])
+
+    def compare(row, got, want):
+        row.cli_cases = getattr(row, "cli_cases", 0) + 1
+        if got.shape != want.shape:
+            row.failures.append(f"shape {got.shape}, expected {want.shape}")
+            return
+        diff = np.abs(got - want)
+        scale = np.max(np.abs(want))
+        significant = np.abs(want) >= SIGNIFICANT * scale
+        row.max_abs = max(row.max_abs, float(diff.max()))
+        row.max_scaled = max(row.max_scaled, float(diff.max() / scale))
+        row.max_rel = max(row.max_rel, float(np.max(diff[significant] / np.abs(want[significant]))))
+
+    row = Row("tristim spectrum blackbody (CLI output)", "colour.sd_blackbody", SAME_ALGORITHM,
+              ["blackbody::blackbody", "io::format_f64"])
+    for t, (a, b, c) in [(6500, (360, 830, 1)), (2856, (300, 780, 5)), (1500, (380, 2500, 10))]:
+        got = pairs(run("spectrum", "blackbody", "--temperature", str(t), "--range", f"{a},{b},{c}"))
+        sd = sd_blackbody(t, SpectralShape(a, b, c))
+        compare(row, got, np.stack([sd.wavelengths, sd.values], axis=1))
+    rows.append(row)
+
+    row = Row("tristim spectrum resample (CLI output)",
+              "SpectralDistribution / MultiSpectralDistributions .align", SAME_ALGORITHM,
+              ["io::write_csv", "MultiSpectrum::align"])
+    cases = [
+        (["--interval", "1", "D65"], SDS_ILLUMINANTS["D65"], None, SpectralShape(300, 780, 1)),
+        (["--interval", "1", "--range", "360,830", "A"], SDS_ILLUMINANTS["A"], None,
+         SpectralShape(360, 830, 1)),
+        (["--interval", "1", "--method", "sprague", "FL11"], SDS_ILLUMINANTS["FL11"],
+         SpragueInterpolator, SpectralShape(380, 780, 1)),
+        (["--interval", "2", "--method", "cubic", "colorchecker-ohta/dark skin"],
+         SDS_COLOURCHECKERS["ColorChecker N Ohta"]["dark skin"], CubicSplineInterpolator,
+         SpectralShape(380, 780, 2)),
+        (["--interval", "5", "cie1931-2"], MSDS_CMFS["CIE 1931 2 Degree Standard Observer"],
+         None, SpectralShape(360, 830, 5)),
+    ]
+    for args, obj, interpolator, shape in cases:
+        got = csv_table(run("spectrum", "resample", *args))
+        ref = obj.copy().align(shape, interpolator=interpolator)
+        values = ref.values if ref.values.ndim == 2 else ref.values[:, None]
+        compare(row, got, np.concatenate([ref.wavelengths[:, None], values], axis=1))
+    rows.append(row)
+    return rows
+
+
 def regeneration_row():
     """The committed data/*.csv are exactly what the generator writes today."""
     row = Row("data/*.csv regenerate identically", "python-check/generate_data.py", EXACT, [])
@@ -605,7 +700,10 @@ def main() -> int:
     rows += reshape_rows()
     rows += planck_rows()
     rows += daylight_rows()
+    rows += multi_rows()
+    rows += csv_rows()
     run_rows(rows, binary)
+    rows += cli_rows(binary)
     rows.append(regeneration_row())
 
     header = ["function", "reference", "cases", "max abs err", "max rel err", "max err/scale",
@@ -615,7 +713,7 @@ def main() -> int:
     for row in rows:
         ok = not row.failures and max(row.max_rel, row.max_scaled) <= row.tolerance
         failed += not ok
-        cases = len(row.cases) or getattr(row, "static_cases", 0)
+        cases = len(row.cases) or getattr(row, "static_cases", 0) or getattr(row, "cli_cases", 0)
         table.append([row.name, row.reference, str(cases), f"{row.max_abs:.3g}",
                       f"{row.max_rel:.3g}", f"{row.max_scaled:.3g}", f"{row.tolerance:.0e}" if row.tolerance else "0 (exact)",
                       "pass" if ok else "FAIL"])

@@ -20,6 +20,7 @@
 //! # Ok::<(), tristimulus::Error>(())
 //! ```
 
+use std::collections::HashMap;
 use std::sync::OnceLock;
 
 use crate::error::{Error, Result};
@@ -218,12 +219,19 @@ fn normalise_name(name: &str) -> String {
 ///
 /// Errors with the closest names as a hint when nothing matches.
 pub fn find(name: &str) -> Result<&'static Dataset> {
+    static INDEX: OnceLock<HashMap<String, usize>> = OnceLock::new();
+    let index = INDEX.get_or_init(|| {
+        let mut index = HashMap::new();
+        for (i, d) in all().iter().enumerate() {
+            for n in std::iter::once(&d.name).chain(&d.aliases) {
+                index.entry(normalise_name(n)).or_insert(i);
+            }
+        }
+        index
+    });
     let wanted = normalise_name(name);
-    let matches = |d: &Dataset| {
-        normalise_name(&d.name) == wanted || d.aliases.iter().any(|a| normalise_name(a) == wanted)
-    };
-    if let Some(d) = all().iter().find(|d| matches(d)) {
-        return Ok(d);
+    if let Some(&i) = index.get(&wanted) {
+        return Ok(&all()[i]);
     }
     let mut near: Vec<&str> = all()
         .iter()

@@ -120,7 +120,11 @@ pub fn planck_law(lambda_m: f64, t_k: f64, constants: &PlanckConstants) -> Resul
 fn planck_unchecked(lambda_m: f64, t_k: f64, constants: &PlanckConstants) -> f64 {
     let PlanckConstants { c1, c2, n } = *constants;
     let d = 1.0 / (c2 / (n * lambda_m * t_k)).exp_m1();
-    ((c1 * n.powi(-2) * lambda_m.powf(-5.0)) / std::f64::consts::PI) * d
+    // λ⁻⁵ by multiplication rather than `powf`: within an ulp or two, and
+    // several times faster.
+    let l2 = lambda_m * lambda_m;
+    let inv_l5 = 1.0 / (l2 * l2 * lambda_m);
+    ((c1 / (n * n) * inv_l5) / std::f64::consts::PI) * d
 }
 
 /// Spectral radiance in W·sr⁻¹·m⁻²·nm⁻¹ at `lambda_nm` nanometres and `t_k`

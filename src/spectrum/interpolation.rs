@@ -107,9 +107,7 @@ pub(crate) enum Interpolant<'a> {
     Sprague {
         x: &'a [f64],
         y: &'a [f64],
-        /// The abscissae padded with two points each side.
-        xp: Vec<f64>,
-        /// The ordinates padded with CIE 167's boundary values.
+        /// The ordinates padded with two CIE 167 boundary values each side.
         yp: Vec<f64>,
     },
     Cubic {
@@ -161,11 +159,6 @@ impl<'a> Interpolant<'a> {
                         "needs regularly spaced wavelengths; use the cubic spline (CIE 167) for irregular data",
                     ));
                 }
-                let h = x[1] - x[0];
-                let mut xp = Vec::with_capacity(n + 4);
-                xp.extend([x[0] - h * 2.0, x[0] - h]);
-                xp.extend_from_slice(x);
-                xp.extend([x[n - 1] + h, x[n - 1] + h * 2.0]);
                 let head = &y[..6];
                 let tail = &y[n - 6..];
                 let pad = |c: &[f64; 6], v: &[f64]| -> f64 {
@@ -175,7 +168,7 @@ impl<'a> Interpolant<'a> {
                 yp.extend([pad(&SPRAGUE_C[0], head), pad(&SPRAGUE_C[1], head)]);
                 yp.extend_from_slice(y);
                 yp.extend([pad(&SPRAGUE_C[2], tail), pad(&SPRAGUE_C[3], tail)]);
-                Ok(Interpolant::Sprague { x, y, xp, yp })
+                Ok(Interpolant::Sprague { x, y, yp })
             }
             Interpolator::CubicSpline => {
                 if n < 4 {
@@ -193,53 +186,62 @@ impl<'a> Interpolant<'a> {
         }
     }
 
-    /// The abscissae.
-    fn x(&self) -> &[f64] {
-        match self {
-            Interpolant::Linear { x, .. }
-            | Interpolant::Sprague { x, .. }
-            | Interpolant::Cubic { x, .. } => x,
-        }
+    /// Evaluates at `xq`, which must lie in `[x[0], x[n−1]]`. Exact at the samples.
+    #[cfg(test)]
+    pub(crate) fn eval(&self, xq: f64) -> f64 {
+        self.eval_near(xq, &mut Cursor::default())
     }
 
-    /// Evaluates at `xq`, which must lie in `[x[0], x[n−1]]`. Exact at the samples.
-    pub(crate) fn eval(&self, xq: f64) -> f64 {
-        let x = self.x();
-        // The interval [x[j], x[j+1]] holding xq, or an exact sample hit.
-        let j = match x.binary_search_by(|v| v.total_cmp(&xq)) {
-            Ok(k) => {
-                return match self {
-                    Interpolant::Linear { y, .. }
-                    | Interpolant::Sprague { y, .. }
-                    | Interpolant::Cubic { y, .. } => y[k],
-                };
-            }
-            Err(k) => k.saturating_sub(1).min(x.len().saturating_sub(2)),
+    /// Evaluates at `xq` in `[x[0], x[n−1]]`, starting the search for its
+    /// interval where `cursor` was left, so that ascending queries cost O(1)
+    /// each and Sprague's coefficients are computed once per interval.
+    pub(crate) fn eval_near(&self, xq: f64, cursor: &mut Cursor) -> f64 {
+        let (x, y) = match self {
+            Interpolant::Linear { x, y }
+            | Interpolant::Sprague { x, y, .. }
+            | Interpolant::Cubic { x, y, .. } => (*x, *y),
         };
+        let n = x.len();
+        if n == 1 {
+            return y[0];
+        }
+        // The interval [x[j], x[j+1]] holding xq.
+        let mut j = cursor.interval.min(n - 2);
+        if !(x[j] <= xq && xq <= x[j + 1]) {
+            if j + 2 < n && x[j + 1] <= xq && xq <= x[j + 2] {
+                j += 1;
+            } else {
+                j = x.partition_point(|&v| v <= xq).saturating_sub(1).min(n - 2);
+            }
+        }
+        cursor.interval = j;
+        // Exact at the samples.
+        if xq == x[j] {
+            return y[j];
+        }
+        if xq == x[j + 1] {
+            return y[j + 1];
+        }
         match self {
-            Interpolant::Linear { x, y } => {
-                if x.len() == 1 {
-                    return y[0];
-                }
+            Interpolant::Linear { .. } => {
                 // numpy.interp: slope·(x − x_j) + y_j.
                 let slope = (y[j + 1] - y[j]) / (x[j + 1] - x[j]);
                 slope * (xq - x[j]) + y[j]
             }
-            Interpolant::Sprague { xp, yp, .. } => {
-                // Padded index of the left end of the interval.
-                let i = j + 2;
-                let t = (xq - xp[i]) / (xp[i + 1] - xp[i]);
-                let r = &yp[i - 2..=i + 3];
-                let mut sum = 0.0;
-                let mut t_pow = 1.0;
-                for w in &SPRAGUE_W {
-                    let a = w.iter().zip(r).map(|(w, r)| w * r).sum::<f64>() / 24.0;
-                    t_pow *= t;
-                    sum += a * t_pow;
+            Interpolant::Sprague { yp, .. } => {
+                if cursor.coefficients_of != Some(j) {
+                    // Interval j spans padded ordinates j+2, j+3; its quintic
+                    // uses padded j ..= j+5.
+                    let r = &yp[j..j + 6];
+                    cursor.coefficients =
+                        SPRAGUE_W.map(|w| w.iter().zip(r).map(|(w, r)| w * r).sum::<f64>() / 24.0);
+                    cursor.coefficients_of = Some(j);
                 }
-                yp[i] + sum
+                let t = (xq - x[j]) / (x[j + 1] - x[j]);
+                let [a1, a2, a3, a4, a5] = cursor.coefficients;
+                y[j] + t * (a1 + t * (a2 + t * (a3 + t * (a4 + t * a5))))
             }
-            Interpolant::Cubic { x, y, m } => {
+            Interpolant::Cubic { m, .. } => {
                 let h = x[j + 1] - x[j];
                 let a = x[j + 1] - xq;
                 let b = xq - x[j];
@@ -250,6 +252,15 @@ impl<'a> Interpolant<'a> {
             }
         }
     }
+}
+
+/// Where the last evaluation left off: its interval, and the Sprague
+/// coefficients computed for an interval.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct Cursor {
+    interval: usize,
+    coefficients_of: Option<usize>,
+    coefficients: [f64; 5],
 }
 
 /// Second derivatives of the not-a-knot cubic spline through `(x, y)`, n ≥ 4.

@@ -46,7 +46,6 @@ pub fn parse_csv(text: &str, source_name: &str) -> Result<MultiSpectrum> {
         .has_headers(false)
         .flexible(true)
         .comment(Some(b'#'))
-        .trim(csv::Trim::All)
         .from_reader(text.as_bytes());
 
     let mut labels: Option<Vec<String>> = None;
@@ -56,18 +55,26 @@ pub fn parse_csv(text: &str, source_name: &str) -> Result<MultiSpectrum> {
     let mut columns: Vec<Vec<f64>> = Vec::new();
     let mut first_record = true;
 
-    for record in reader.records() {
-        let record = record.map_err(|e| {
+    // One record reused for every line.
+    let mut record = csv::StringRecord::new();
+    loop {
+        let more = reader.read_record(&mut record).map_err(|e| {
             let line = e.position().map(|p| p.line()).unwrap_or(0);
             fail(line, None, format!("unreadable CSV: {e}"))
         })?;
+        if !more {
+            break;
+        }
         let line = record.position().map(|p| p.line()).unwrap_or(0);
-        if record.iter().all(str::is_empty) {
+        if record.iter().all(|c| c.trim().is_empty()) {
             continue;
         }
         if first_record {
             first_record = false;
-            if record.get(0).is_some_and(|c| c.parse::<f64>().is_err()) {
+            if record
+                .get(0)
+                .is_some_and(|c| c.trim().parse::<f64>().is_err())
+            {
                 if record.len() < 2 {
                     return Err(fail(
                         line,
@@ -76,7 +83,13 @@ pub fn parse_csv(text: &str, source_name: &str) -> Result<MultiSpectrum> {
                             .into(),
                     ));
                 }
-                labels = Some(record.iter().skip(1).map(str::to_string).collect());
+                labels = Some(
+                    record
+                        .iter()
+                        .skip(1)
+                        .map(|c| c.trim().to_string())
+                        .collect(),
+                );
                 width = Some((record.len(), line));
                 continue;
             }
@@ -106,6 +119,7 @@ pub fn parse_csv(text: &str, source_name: &str) -> Result<MultiSpectrum> {
             columns = vec![Vec::new(); record.len() - 1];
         }
         for (j, cell) in record.iter().enumerate() {
+            let cell = cell.trim();
             let column = Some(j + 1);
             let what = if j == 0 { "wavelength" } else { "value" };
             let v: f64 = cell

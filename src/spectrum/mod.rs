@@ -105,13 +105,14 @@ pub(crate) fn resample(
 ) -> Result<Vec<f64>> {
     let interpolant = Interpolant::new(interpolator, x, y)?;
     let (first, last) = (x[0], x[x.len() - 1]);
+    let mut cursor = interpolation::Cursor::default();
     Ok(targets
         .iter()
         .map(|&t| {
             if t < first || t > last {
                 extrapolator.eval(x, y, t)
             } else {
-                interpolant.eval(t)
+                interpolant.eval_near(t, &mut cursor)
             }
         })
         .collect())

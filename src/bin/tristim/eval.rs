@@ -17,7 +17,7 @@ use tristimulus::datasets;
 use tristimulus::spectrum::blackbody::{self, PlanckConstants};
 use tristimulus::spectrum::daylight;
 use tristimulus::spectrum::io::parse_csv;
-use tristimulus::spectrum::{Extrapolator, Interpolator, SpectralShape, Spectrum};
+use tristimulus::spectrum::{Extrapolator, Interpolator, MultiSpectrum, SpectralShape, Spectrum};
 use tristimulus::xyz::Xy;
 
 use crate::CliError;
@@ -76,6 +76,19 @@ pub const FUNCTIONS: &[(&str, &[&str])] = &[
         ],
     ),
     ("parse_csv", &["io::parse_csv"]),
+    (
+        "multi",
+        &[
+            "MultiSpectrum::new",
+            "MultiSpectrum::interpolate",
+            "MultiSpectrum::extrapolate",
+            "MultiSpectrum::align",
+            "MultiSpectrum::trim",
+            "MultiSpectrum::normalise",
+            "MultiSpectrum::from_spectra",
+            "MultiSpectrum::to_spectra",
+        ],
+    ),
 ];
 
 pub fn run(input: impl BufRead, out: &mut impl Write) -> Result<(), CliError> {
@@ -315,6 +328,40 @@ fn dispatch(request: &Value) -> Answer {
             let m = lib(parse_csv(text(request, "text")?, "<eval>"))?;
             let columns: Vec<&[f64]> = (0..m.n_columns()).filter_map(|j| m.values(j)).collect();
             Ok(json!({"labels": m.labels(), "wavelengths": m.wavelengths(), "columns": columns}))
+        }
+        "multi" => {
+            let wavelengths = numbers(request, "wavelengths")?;
+            let columns = field(request, "columns")?
+                .as_array()
+                .ok_or("argument \"columns\" must be an array of arrays")?
+                .iter()
+                .map(|c| {
+                    c.as_array()
+                        .ok_or("a column must be an array of numbers".to_string())?
+                        .iter()
+                        .map(|v| v.as_f64().ok_or("a column holds a non-number".to_string()))
+                        .collect::<Result<Vec<f64>, String>>()
+                })
+                .collect::<Result<Vec<Vec<f64>>, String>>()?;
+            let labels = (1..=columns.len()).map(|j| format!("s{j}")).collect();
+            let mut m = lib(MultiSpectrum::new(wavelengths, columns, labels))?;
+            if let Some(name) = request.get("own_interpolator").and_then(Value::as_str) {
+                m = m.with_interpolator(Interpolator::from_name(name).map_err(|e| e.to_string())?);
+            }
+            let m = match text(request, "op")? {
+                "interpolate" => lib(m.interpolate(shape(request)?, interpolator(request)?))?,
+                "extrapolate" => lib(m.extrapolate(shape(request)?, extrapolator(request)?))?,
+                "align" => lib(m.align(
+                    shape(request)?,
+                    interpolator(request)?,
+                    extrapolator(request)?,
+                ))?,
+                "trim" => lib(m.trim(shape(request)?))?,
+                "normalise" => lib(m.normalise(optional_number(request, "factor", 1.0)?))?,
+                other => return Err(format!("unknown multi op {other:?}")),
+            };
+            let columns: Vec<&[f64]> = (0..m.n_columns()).filter_map(|j| m.values(j)).collect();
+            Ok(json!({"wavelengths": m.wavelengths(), "columns": columns}))
         }
         other => Err(format!(
             "unknown function {other:?}; {{\"fn\": \"functions\"}} lists them"

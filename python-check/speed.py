@@ -1,0 +1,74 @@
+#!/usr/bin/env python3
+"""Time spectrum operations in colour-science and tristimulus on the same
+inputs, in one script, and print the ratio.
+
+    python3 python-check/speed.py
+
+colour-science is timed with ``timeit`` (best of 7 repeats, caching off);
+tristimulus by ``examples/spectrum_speed.rs`` (best of 7 batches of about 20
+ms each), built in release mode. Machines here are noisy; the ratio of the
+two, measured minutes apart on the same machine, is the number to read.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import timeit
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+sys.path.insert(0, HERE)
+from bootstrap import ensure_environment  # noqa: E402
+
+ensure_environment(__file__)
+
+import warnings  # noqa: E402
+
+warnings.filterwarnings("ignore")
+import numpy as np  # noqa: E402
+import colour  # noqa: E402
+from colour import SpectralDistribution, SpectralShape  # noqa: E402
+from colour.algebra import CubicSplineInterpolator  # noqa: E402
+from colour.colorimetry import planck_law, sd_blackbody, sd_CIE_illuminant_D_series  # noqa: E402
+
+colour.utilities.set_caching_enable(False)
+
+
+def best(stmt, number=None):
+    timer = timeit.Timer(stmt)
+    if number is None:
+        number, _ = timer.autorange()
+    return min(timer.repeat(7, number)) / number * 1e9
+
+
+def main() -> int:
+    patch = colour.SDS_COLOURCHECKERS["ColorChecker N Ohta"]["dark skin"]
+    d65 = colour.SDS_ILLUMINANTS["D65"]
+    one_nm = SpectralShape(380, 780, 1)
+    full = SpectralShape(360, 830, 1)
+    w = 380.0 + 400.0 * (np.arange(60) / 59.0) ** 1.3
+    irregular = SpectralDistribution(0.5 + 0.4 * np.sin((w - 380.0) / 50.0), w)
+
+    ours = json.loads(subprocess.run(
+        ["cargo", "run", "--release", "--quiet", "--example", "spectrum_speed"],
+        cwd=ROOT, check=True, capture_output=True, text=True).stdout)
+    theirs = {
+        "sprague_5nm_to_1nm": best(lambda: patch.copy().interpolate(one_nm)),
+        "cubic_irregular60_to_1nm": best(
+            lambda: irregular.copy().interpolate(one_nm, interpolator=CubicSplineInterpolator)),
+        "linear_align_d65_360_830": best(lambda: d65.copy().align(full)),
+        "blackbody_6500k_360_830": best(lambda: sd_blackbody(6500, full)),
+        "d_series_from_xy": best(lambda: sd_CIE_illuminant_D_series(np.array([0.3127, 0.329]))),
+        "planck_law_one_value": best(lambda: planck_law(555e-9, 6500)),
+    }
+    print(f"{'operation':<28} {'colour-science':>16} {'tristimulus':>14} {'ratio':>10}")
+    for key, t in theirs.items():
+        print(f"{key:<28} {t / 1e3:>13.1f} µs {ours[key]:>11.1f} ns {t / ours[key]:>9.0f}×")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
