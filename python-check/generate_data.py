@@ -147,6 +147,59 @@ def family(file, keys, *, name, title, publication, kind, aliases_of=lambda k: (
     )
 
 
+def write_readme() -> None:
+    """data/README.md: how the files are made, and one line per file from its header."""
+    out = [
+        "# Reference data", "",
+        "<!-- Written by python-check/generate_data.py; do not edit. -->", "",
+        "Every table the library compiles in. `build.rs` turns these files into constant",
+        "tables at build time (`$OUT_DIR/datasets.rs`); nothing is parsed at run time and",
+        "nothing is fetched.", "",
+        "## How the files are produced", "",
+        "All of them are written by `python-check/generate_data.py` from colour-science",
+        f"{colour.__version__}'s datasets, each value as Python's `repr` of colour-science's",
+        "binary64 number (the shortest decimal that round-trips), so the Rust tables hold",
+        "exactly the numbers colour-science holds. Do not edit them by hand; regenerate with",
+        "", "    python-check/.venv/bin/python python-check/generate_data.py", "",
+        "The harness (`python3 python-check/harness.py`) regenerates them into a",
+        "temporary folder and fails if any byte differs, and checks every table value for",
+        "value against the colour-science object it came from.", "",
+        "## Format", "",
+        "`# key: value` provenance lines (`title`, `publication`, `source`, `produced`,",
+        "`name`, `aliases`, `kind`, `interpolator`, `extrapolator`, and for tables whose",
+        "columns are datasets of their own `columns-are-datasets` and `column-aliases`),",
+        "then a header `wavelength_nm,<column>...`, then one row per wavelength in nm.",
+        "`interpolator` is the one colour-science attaches to the dataset: `linear` for",
+        "the illuminant tables, `sprague` (the CIE 167 choice) for the rest.", "",
+        "## Files", "",
+        "| file | dataset name(s) | wavelengths | columns | publication | taken from |",
+        "|---|---|---|---|---|---|",
+    ]
+    for f in sorted(os.listdir(DATA)):
+        if not f.endswith(".csv"):
+            continue
+        meta, columns, rows = {}, None, []
+        with open(os.path.join(DATA, f), encoding="utf-8") as handle:
+            for line in handle:
+                if line.startswith("#"):
+                    key, _, value = line[1:].partition(":")
+                    meta.setdefault(key.strip(), value.strip())
+                elif columns is None:
+                    columns = line.strip().split(",")[1:]
+                else:
+                    rows.append(line.split(",", 1)[0])
+        names = f"`{meta['name']}`"
+        if "columns-are-datasets" in meta:
+            prefix = "" if meta["columns-are-datasets"] == "-" else meta["columns-are-datasets"]
+            shown = ", ".join(f"`{prefix}{c}`" for c in columns[:3])
+            names += f" (and each column: {shown}{', …' if len(columns) > 3 else ''})"
+        listed = ", ".join(columns) if len(columns) <= 4 else f"{len(columns)} spectra"
+        out.append(f"| `{f}` | {names} | {rows[0]}–{rows[-1]} nm, {len(rows)} rows | {listed} "
+                   f"| {meta['publication']} | {meta['source']} |")
+    with open(os.path.join(DATA, "README.md"), "w", encoding="utf-8", newline="\n") as handle:
+        handle.write("\n".join(out) + "\n")
+
+
 def main() -> int:
     os.makedirs(DATA, exist_ok=True)
 
@@ -242,6 +295,7 @@ def main() -> int:
           columns=[(k, sd.values) for k, sd in zip(names, sds)],
           aliases=("ColorChecker N Ohta", "cc_ohta"),
           columns_are_datasets=True, column_prefix="colorchecker-ohta/")
+    write_readme()
     return 0
 
 

@@ -635,11 +635,12 @@ def cli_rows(binary):
 
 def regeneration_row():
     """The committed data/*.csv are exactly what the generator writes today."""
-    row = Row("data/*.csv regenerate identically", "python-check/generate_data.py", EXACT, [])
+    row = Row("data/ (CSV and README) regenerates identically", "python-check/generate_data.py",
+              EXACT, [])
     with tempfile.TemporaryDirectory() as tmp:
         subprocess.run([sys.executable, os.path.join(HERE, "generate_data.py"), tmp], check=True)
         data = os.path.join(ROOT, "data")
-        committed = sorted(f for f in os.listdir(data) if f.endswith(".csv"))
+        committed = sorted(f for f in os.listdir(data) if f.endswith(".csv") or f == "README.md")
         fresh = sorted(os.listdir(tmp))
         if committed != fresh:
             row.failures.append(f"file lists differ: {sorted(set(committed) ^ set(fresh))}")

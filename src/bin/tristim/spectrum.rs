@@ -274,6 +274,24 @@ fn resample(
     };
     let shape = tristimulus::spectrum::SpectralShape::new(start, end, interval)?;
     let resampled: MultiSpectrum = spectra.align(shape, method, Some(extrapolator))?;
+    let w = resampled.wavelengths();
+    let (first, last) = (w[0], w[w.len() - 1]);
+    let uneven = w
+        .windows(2)
+        .any(|p| ((p[1] - p[0]) - interval).abs() > 1e-9 * interval);
+    if uneven || first != start || last != end {
+        eprintln!(
+            "tristim: warning: the output has {} samples over {first}–{last} nm{}: the data's own \
+             range is interpolated on a grid that fits it, then extended by whole steps, as \
+             colour-science's align does",
+            w.len(),
+            if uneven {
+                ", not all evenly spaced"
+            } else {
+                ""
+            }
+        );
+    }
     write_csv(out, &resampled)?;
     Ok(())
 }

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Every test of tristimulus: formatting, lints, docs, the Rust tests and the
+# colour-science harness (which installs its own pinned Python environment in
+# python-check/.venv on first run). Run from anywhere: bash scripts/test.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+echo "== cargo fmt --check"
+cargo fmt --all -- --check
+echo "== cargo clippy --all-targets -- -D warnings"
+cargo clippy --all-targets -- -D warnings
+echo "== cargo doc (warnings are errors)"
+RUSTDOCFLAGS="-D warnings" cargo doc --no-deps --quiet
+echo "== cargo test"
+cargo test
+echo "== cargo build --release --bin tristim"
+cargo build --release --bin tristim
+echo "== python-check/harness.py (tristimulus against colour-science)"
+TRISTIM="$PWD/target/release/tristim" python3 python-check/harness.py
