@@ -94,7 +94,9 @@ fn check_constants(constants: &PlanckConstants) -> Result<()> {
 /// wavelength) at `lambda_m` metres and `t_k` kelvin; colour-science's
 /// `planck_law`.
 ///
-/// Errors when the wavelength or temperature is not positive and finite.
+/// Errors when the wavelength or temperature is not positive and finite, or
+/// when the radiance exceeds f64. Far in the Wien tail it is 0, far in the
+/// Rayleigh–Jeans tail `c1·T / (π n c2 λ⁴)`, never NaN.
 ///
 /// ```
 /// use tristimulus::spectrum::blackbody::{planck_law, PlanckConstants};
@@ -112,19 +114,42 @@ pub fn planck_law(lambda_m: f64, t_k: f64, constants: &PlanckConstants) -> Resul
     }
     check_temperature(t_k)?;
     check_constants(constants)?;
-    Ok(planck_unchecked(lambda_m, t_k, constants))
+    finite_radiance(planck_unchecked(lambda_m, t_k, constants), lambda_m, t_k)
 }
 
 /// Planck's law without argument checks (inputs known positive and finite).
+///
+/// Where `c2/(nλT)` underflows to zero or is so small that `1/expm1` is
+/// infinite, the Rayleigh–Jeans limit `c1·T / (π n c2 λ⁴)` takes over (it is
+/// exact there to the last bit); where λ⁻⁵ overflows while the exponential
+/// factor underflows, the exponential wins and the radiance is 0. The result
+/// may still be +∞ where the radiance itself exceeds f64 (λ below ~1e-62 m at
+/// huge T); the callers turn that into an error.
 #[inline]
 fn planck_unchecked(lambda_m: f64, t_k: f64, constants: &PlanckConstants) -> f64 {
     let PlanckConstants { c1, c2, n } = *constants;
     let d = 1.0 / (c2 / (n * lambda_m * t_k)).exp_m1();
+    let l2 = lambda_m * lambda_m;
+    if d.is_infinite() {
+        return c1 * t_k / (std::f64::consts::PI * n * c2) / (l2 * l2);
+    }
     // λ⁻⁵ by multiplication rather than `powf`: within an ulp or two, and
     // several times faster.
-    let l2 = lambda_m * lambda_m;
     let inv_l5 = 1.0 / (l2 * l2 * lambda_m);
-    ((c1 / (n * n) * inv_l5) / std::f64::consts::PI) * d
+    let p = ((c1 / (n * n) * inv_l5) / std::f64::consts::PI) * d;
+    // ∞ · 0: λ⁻⁵ overflowed and exp(−c2/nλT) underflowed; the latter wins.
+    if p.is_nan() { 0.0 } else { p }
+}
+
+fn finite_radiance(value: f64, lambda_m: f64, t_k: f64) -> Result<f64> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(Error::invalid(
+            "Planck's law",
+            format!("the spectral radiance at {lambda_m} m and {t_k} K exceeds f64"),
+        ))
+    }
 }
 
 /// Spectral radiance in W·sr⁻¹·m⁻²·nm⁻¹ at `lambda_nm` nanometres and `t_k`

@@ -42,6 +42,35 @@ pub fn parse_csv(text: &str, source_name: &str) -> Result<MultiSpectrum> {
         location: at(line, column),
         message,
     };
+    // Line endings are made `\n` first (a lone `\r` ends a line too), so
+    // that lines can be counted from byte offsets; the csv crate's own count
+    // lags after `\r\n` (rust-csv issue #395) and blank lines.
+    let text: std::borrow::Cow<str> = if text.contains('\r') {
+        text.replace("\r\n", "\n").replace('\r', "\n").into()
+    } else {
+        text.into()
+    };
+    let newlines: Vec<usize> = text
+        .bytes()
+        .enumerate()
+        .filter_map(|(i, b)| (b == b'\n').then_some(i))
+        .collect();
+    // The line a record starts on, from the byte offset the csv crate
+    // reports, which can point at blank or comment lines skipped before it.
+    let line_of = |mut byte: usize| {
+        let bytes = text.as_bytes();
+        while byte < bytes.len() {
+            match bytes[byte] {
+                b'\n' => byte += 1,
+                b'#' => match text[byte..].find('\n') {
+                    Some(end) => byte += end + 1,
+                    None => break,
+                },
+                _ => break,
+            }
+        }
+        newlines.partition_point(|&n| n < byte) as u64 + 1
+    };
     let mut reader = csv::ReaderBuilder::new()
         .has_headers(false)
         .flexible(true)
@@ -59,14 +88,27 @@ pub fn parse_csv(text: &str, source_name: &str) -> Result<MultiSpectrum> {
     let mut record = csv::StringRecord::new();
     loop {
         let more = reader.read_record(&mut record).map_err(|e| {
-            let line = e.position().map(|p| p.line()).unwrap_or(0);
+            let line = e
+                .position()
+                .map(|p| line_of(p.byte() as usize))
+                .unwrap_or(0);
             fail(line, None, format!("unreadable CSV: {e}"))
         })?;
         if !more {
             break;
         }
-        let line = record.position().map(|p| p.line()).unwrap_or(0);
-        if record.iter().all(|c| c.trim().is_empty()) {
+        // The record's line from its byte offset: the csv crate's own line
+        // count skips blank lines.
+        let line = record
+            .position()
+            .map(|p| line_of(p.byte() as usize))
+            .unwrap_or(0);
+        // Blank lines, and comments indented with spaces, carry no data.
+        if record.iter().all(|c| c.trim().is_empty())
+            || record
+                .get(0)
+                .is_some_and(|c| c.trim_start().starts_with('#'))
+        {
             continue;
         }
         if first_record {
@@ -101,8 +143,9 @@ pub fn parse_csv(text: &str, source_name: &str) -> Result<MultiSpectrum> {
                     line,
                     None,
                     format!(
-                        "{} fields, expected {expected} as on line {since}",
-                        record.len()
+                        "{} field{}, expected {expected} as on line {since}",
+                        record.len(),
+                        if record.len() == 1 { "" } else { "s" }
                     ),
                 ));
             }

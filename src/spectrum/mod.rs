@@ -103,10 +103,16 @@ pub(crate) fn resample(
     extrapolator: Extrapolator,
     targets: &[f64],
 ) -> Result<Vec<f64>> {
+    if let Some(t) = targets.iter().find(|t| !t.is_finite()) {
+        return Err(Error::invalid(
+            "wavelength",
+            format!("{t} nm cannot be evaluated; wavelengths must be finite"),
+        ));
+    }
     let interpolant = Interpolant::new(interpolator, x, y)?;
     let (first, last) = (x[0], x[x.len() - 1]);
     let mut cursor = interpolation::Cursor::default();
-    Ok(targets
+    let values: Vec<f64> = targets
         .iter()
         .map(|&t| {
             if t < first || t > last {
@@ -115,7 +121,18 @@ pub(crate) fn resample(
                 interpolant.eval_near(t, &mut cursor)
             }
         })
-        .collect())
+        .collect();
+    // Linear extrapolation far out, or a non-finite fill value, can leave f64.
+    if let Some(i) = values.iter().position(|v| !v.is_finite()) {
+        return Err(Error::invalid(
+            "extrapolation",
+            format!(
+                "{:?} gives {} at {} nm; spectrum values must be finite",
+                extrapolator, values[i], targets[i]
+            ),
+        ));
+    }
+    Ok(values)
 }
 
 /// The grid `interpolate` samples: `shape` clipped to `[first, last]`.
@@ -137,7 +154,7 @@ pub(crate) fn interpolation_grid(first: f64, last: f64, shape: SpectralShape) ->
 pub(crate) fn extrapolation_wavelengths(
     wavelengths: &[f64],
     shape: SpectralShape,
-) -> (Vec<f64>, Vec<f64>) {
+) -> Result<(Vec<f64>, Vec<f64>)> {
     let first = wavelengths[0];
     let last = wavelengths[wavelengths.len() - 1];
     // A single sample has no interval of its own: step by the shape's.
@@ -145,12 +162,12 @@ pub(crate) fn extrapolation_wavelengths(
         i if i > 0.0 => i,
         _ => shape.interval(),
     };
-    let below = shape::arange(shape.start(), first, interval);
-    let above = shape::arange(last, shape.end(), interval)
+    let below = shape::arange(shape.start(), first, interval)?;
+    let above = shape::arange(last, shape.end(), interval)?
         .into_iter()
         .map(|w| w + interval)
         .collect();
-    (below, above)
+    Ok((below, above))
 }
 
 /// The least spacing between neighbouring wavelengths, or 0 for one sample.

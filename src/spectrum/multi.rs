@@ -200,7 +200,7 @@ impl MultiSpectrum {
         shape: SpectralShape,
         extrapolator: Option<Extrapolator>,
     ) -> Result<MultiSpectrum> {
-        self.per_column(|s| Ok(s.extrapolate(shape, extrapolator)))
+        self.per_column(|s| s.extrapolate(shape, extrapolator))
     }
 
     /// Every column interpolated then extrapolated, as [`Spectrum::align`].

@@ -65,11 +65,11 @@ impl SpectralShape {
             end: end_nm,
             interval: interval_nm,
         };
-        if shape.len() > 100_000_000 {
+        if shape.len() > MAX_SAMPLES {
             return Err(Error::invalid(
                 "spectral shape",
                 format!(
-                    "{start_nm}–{end_nm} nm every {interval_nm} nm has {} samples; at most 100 million",
+                    "{start_nm}–{end_nm} nm every {interval_nm} nm has {} samples; at most {MAX_SAMPLES}",
                     shape.len()
                 ),
             ));
@@ -96,7 +96,14 @@ impl SpectralShape {
     /// (ties to even, as Python's `round`), at least 1.
     #[allow(clippy::len_without_is_empty)]
     pub fn len(&self) -> usize {
-        let samples = ((self.interval + self.end - self.start) / self.interval).round_ties_even();
+        // colour-science's `round((interval + end − start) / interval)`; the
+        // sum can overflow for bounds near f64::MAX, where the count is
+        // `(end − start) / interval + 1` all the same.
+        let mut samples =
+            ((self.interval + self.end - self.start) / self.interval).round_ties_even();
+        if !samples.is_finite() {
+            samples = ((self.end - self.start) / self.interval).round_ties_even() + 1.0;
+        }
         (samples as usize).max(1)
     }
 
@@ -134,17 +141,31 @@ impl std::fmt::Display for SpectralShape {
     }
 }
 
+/// The most wavelengths a grid or an extension may hold.
+pub(crate) const MAX_SAMPLES: usize = 100_000_000;
+
 /// `numpy.arange(start, stop, step)` for floats: `ceil((stop − start)/step)`
 /// values `start + i·δ`, with `δ = (start + step) − start` as numpy computes it.
-pub(crate) fn arange(start: f64, stop: f64, step: f64) -> Vec<f64> {
+///
+/// Errors when that is more than [`MAX_SAMPLES`] values (a tiny step over a
+/// wide span), rather than trying to allocate them.
+pub(crate) fn arange(start: f64, stop: f64, step: f64) -> Result<Vec<f64>> {
     let count = ((stop - start) / step).ceil();
     if count.is_nan() || count <= 0.0 {
-        return Vec::new();
+        return Ok(Vec::new());
+    }
+    if count > MAX_SAMPLES as f64 {
+        return Err(Error::invalid(
+            "spectral shape",
+            format!(
+                "stepping from {start} to {stop} nm every {step} nm takes {count} samples; at most {MAX_SAMPLES}"
+            ),
+        ));
     }
     let delta = (start + step) - start;
-    (0..count as usize)
+    Ok((0..count as usize)
         .map(|i| start + i as f64 * delta)
-        .collect()
+        .collect())
 }
 
 #[cfg(test)]
@@ -181,8 +202,9 @@ mod tests {
 
     #[test]
     fn arange_matches_numpy_lengths() {
-        assert_eq!(arange(350.0, 360.0, 1.0).len(), 10);
-        assert_eq!(arange(830.0, 832.0, 5.0), vec![830.0]);
-        assert!(arange(360.0, 360.0, 1.0).is_empty());
+        assert_eq!(arange(350.0, 360.0, 1.0).unwrap().len(), 10);
+        assert_eq!(arange(830.0, 832.0, 5.0).unwrap(), vec![830.0]);
+        assert!(arange(360.0, 360.0, 1.0).unwrap().is_empty());
+        assert!(arange(1.0, 1e5, f64::EPSILON).is_err());
     }
 }

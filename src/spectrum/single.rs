@@ -162,8 +162,10 @@ impl Spectrum {
 
     /// The value at `lambda_nm`, interpolated or extrapolated.
     ///
-    /// Errors only when the spectrum's interpolator cannot serve its data
-    /// (Sprague asked for on irregular data) or `lambda_nm` is NaN.
+    /// Errors when the spectrum's interpolator cannot serve its data
+    /// (Sprague asked for on irregular data), when `lambda_nm` is not finite,
+    /// or when the extrapolated value is not (a NaN fill value, a linear
+    /// extension that overflows f64).
     /// Evaluating many wavelengths at once with [`Spectrum::sample`] builds
     /// the interpolant once.
     pub fn value_at(&self, lambda_nm: f64) -> Result<f64> {
@@ -172,12 +174,6 @@ impl Spectrum {
 
     /// The values at each of `wavelengths_nm`, interpolated or extrapolated.
     pub fn sample(&self, wavelengths_nm: &[f64]) -> Result<Vec<f64>> {
-        if let Some(w) = wavelengths_nm.iter().find(|w| w.is_nan()) {
-            return Err(Error::invalid(
-                "wavelength",
-                format!("{w} nm cannot be evaluated"),
-            ));
-        }
         resample(
             &self.wavelengths,
             &self.values,
@@ -223,26 +219,33 @@ impl Spectrum {
     /// Below the first sample the new wavelengths are `shape.start + k·Δ`
     /// while under the first sample; above the last they are `last + k·Δ`,
     /// `k = 1, 2, ...`, up to the first one at or past `shape.end`.
+    ///
+    /// Errors when that would add more than 100 million samples (a tiny
+    /// data interval over a wide shape) or when an extrapolated value is not
+    /// finite (a NaN fill value, a linear extension that overflows).
     pub fn extrapolate(
         &self,
         shape: SpectralShape,
         extrapolator: Option<Extrapolator>,
-    ) -> Spectrum {
+    ) -> Result<Spectrum> {
         let kind = extrapolator.unwrap_or(self.extrapolator);
-        let (below, above) = extrapolation_wavelengths(&self.wavelengths, shape);
+        let (below, above) = extrapolation_wavelengths(&self.wavelengths, shape)?;
         let x = &self.wavelengths;
         let y = &self.values;
-        let mut wavelengths = below.clone();
-        let mut values: Vec<f64> = below.iter().map(|&w| kind.eval(x, y, w)).collect();
+        let mut wavelengths = Vec::with_capacity(below.len() + x.len() + above.len());
+        let mut values = Vec::with_capacity(wavelengths.capacity());
+        values.extend(below.iter().map(|&w| kind.eval(x, y, w)));
+        wavelengths.extend(below);
         wavelengths.extend_from_slice(x);
         values.extend_from_slice(y);
         values.extend(above.iter().map(|&w| kind.eval(x, y, w)));
         wavelengths.extend(above);
-        Spectrum {
+        validate_values("extrapolation", &wavelengths, &values)?;
+        Ok(Spectrum {
             wavelengths,
             values,
             ..*self
-        }
+        })
     }
 
     /// Interpolates onto `shape` then extrapolates to its bounds;
@@ -253,9 +256,8 @@ impl Spectrum {
         interpolator: Option<Interpolator>,
         extrapolator: Option<Extrapolator>,
     ) -> Result<Spectrum> {
-        Ok(self
-            .interpolate(shape, interpolator)?
-            .extrapolate(shape, extrapolator))
+        self.interpolate(shape, interpolator)?
+            .extrapolate(shape, extrapolator)
     }
 
     /// Keeps the samples within `shape`'s bounds, without resampling;

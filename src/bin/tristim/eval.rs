@@ -251,7 +251,7 @@ fn dispatch(request: &Value) -> Answer {
             Ok(spectrum_json(&s))
         }
         "extrapolate" => {
-            let s = spectrum(request)?.extrapolate(shape(request)?, extrapolator(request)?);
+            let s = lib(spectrum(request)?.extrapolate(shape(request)?, extrapolator(request)?))?;
             Ok(spectrum_json(&s))
         }
         "align" => {

@@ -1,0 +1,350 @@
+//! The `tristim` binary end to end: what it prints, that its numbers are the
+//! library's bit for bit, and that every error exits 2 with a
+//! `tristim: error: ...` line and no panic.
+
+#![cfg(feature = "cli")]
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+
+use tristimulus::spectrum::io::parse_csv;
+use tristimulus::spectrum::{SpectralShape, Spectrum};
+
+fn tristim() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_tristim"))
+}
+
+/// Runs `tristim args...` with empty stdin.
+fn run(args: &[&str]) -> Output {
+    tristim()
+        .args(args)
+        .stdin(Stdio::null())
+        .output()
+        .expect("run tristim")
+}
+
+/// Runs `tristim args...` feeding `stdin`.
+fn run_with_stdin(args: &[&str], stdin: &str) -> Output {
+    let mut child = tristim()
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("spawn tristim");
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(stdin.as_bytes())
+        .unwrap();
+    child.wait_with_output().expect("wait for tristim")
+}
+
+fn stdout(out: &Output) -> String {
+    String::from_utf8(out.stdout.clone()).expect("stdout is UTF-8")
+}
+
+fn stderr(out: &Output) -> String {
+    String::from_utf8(out.stderr.clone()).expect("stderr is UTF-8")
+}
+
+fn assert_success(out: &Output) -> String {
+    assert!(
+        out.status.success(),
+        "exit {:?}, stderr: {}",
+        out.status.code(),
+        stderr(out)
+    );
+    stdout(out)
+}
+
+/// Asserts the run failed as the CLI promises and returns its stderr.
+fn assert_clean_failure(out: &Output) -> String {
+    let err = stderr(out);
+    assert!(!err.contains("panicked"), "panic: {err}");
+    assert_eq!(out.status.code(), Some(2), "stderr: {err}");
+    assert!(err.starts_with("tristim: error: "), "stderr: {err}");
+    assert!(out.stdout.is_empty(), "stdout: {}", stdout(out));
+    err
+}
+
+/// A fresh directory under the system temporary directory, removed on drop.
+struct TempDir(PathBuf);
+
+impl TempDir {
+    fn new(name: &str) -> TempDir {
+        let path = std::env::temp_dir().join(format!("tristim-cli-{}-{name}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&path);
+        std::fs::create_dir_all(&path).expect("create temporary directory");
+        TempDir(path)
+    }
+
+    fn file(&self, name: &str, contents: &str) -> PathBuf {
+        let path = self.0.join(name);
+        std::fs::write(&path, contents).expect("write temporary file");
+        path
+    }
+
+    fn path(&self) -> &Path {
+        &self.0
+    }
+}
+
+impl Drop for TempDir {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+// Output.
+
+#[test]
+fn spectrum_list_names_d65_and_cie1931_2() {
+    let text = assert_success(&run(&["spectrum", "list"]));
+    let names: Vec<&str> = text
+        .lines()
+        .skip(1)
+        .filter_map(|l| l.split_whitespace().next())
+        .collect();
+    assert!(names.contains(&"D65"), "{text}");
+    assert!(names.contains(&"cie1931-2"), "{text}");
+}
+
+#[test]
+fn spectrum_show_d65_gives_300_to_780_nm_and_97_samples() {
+    let text = assert_success(&run(&["spectrum", "show", "D65"]));
+    assert!(text.contains("300–780 nm"), "{text}");
+    assert!(text.contains("97 samples"), "{text}");
+    assert!(text.contains("dataset:      D65"), "{text}");
+}
+
+#[test]
+fn spectrum_blackbody_prints_the_librarys_values_bit_for_bit() {
+    let text = assert_success(&run(&[
+        "spectrum",
+        "blackbody",
+        "--temperature",
+        "6500",
+        "--range",
+        "360,830,1",
+    ]));
+    let expected =
+        Spectrum::blackbody(6500.0, SpectralShape::new(360.0, 830.0, 1.0).unwrap()).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines.len(), 471);
+    for ((line, &w), &v) in lines
+        .iter()
+        .zip(expected.wavelengths())
+        .zip(expected.values())
+    {
+        let (a, b) = line
+            .split_once(',')
+            .unwrap_or_else(|| panic!("line {line:?} is not `wavelength,value`"));
+        let (a, b): (f64, f64) = (a.parse().unwrap(), b.parse().unwrap());
+        assert_eq!(a.to_bits(), w.to_bits(), "{line}");
+        assert_eq!(b.to_bits(), v.to_bits(), "{line}: library gives {v}");
+    }
+}
+
+#[test]
+fn spectrum_resample_d65_at_1_nm_parses_back_with_481_rows() {
+    let text = assert_success(&run(&["spectrum", "resample", "--interval", "1", "D65"]));
+    let s = parse_csv(&text, "resampled").unwrap();
+    assert_eq!(s.wavelengths().len(), 481);
+    assert_eq!(s.wavelengths()[0], 300.0);
+    assert_eq!(s.wavelengths()[480], 780.0);
+    // Linear (D65's own interpolator) keeps the tabulated 5 nm values.
+    let d65 = Spectrum::named("D65").unwrap();
+    let column = s.column(0).unwrap();
+    assert_eq!(column.value_at(560.0).unwrap(), 100.0);
+    for (&w, &v) in d65.wavelengths().iter().zip(d65.values()) {
+        assert_eq!(column.value_at(w).unwrap(), v, "{w} nm");
+    }
+}
+
+// Errors: exit 2, `tristim: error: ...`, no panic.
+
+#[test]
+fn unknown_dataset_exits_2_with_a_suggestion() {
+    let err = assert_clean_failure(&run(&["spectrum", "show", "D66"]));
+    assert!(err.contains("unknown dataset \"D66\""), "{err}");
+    assert!(err.contains("did you mean"), "{err}");
+}
+
+#[test]
+fn bad_blackbody_range_exits_2() {
+    for range in ["360,830", "a,b,c", "830,360,1", "360,830,0", "360,830,nan"] {
+        let err = assert_clean_failure(&run(&[
+            "spectrum",
+            "blackbody",
+            "--temperature",
+            "6500",
+            "--range",
+            range,
+        ]));
+        assert!(
+            err.contains("--range") || err.contains("spectral shape"),
+            "{range}: {err}"
+        );
+    }
+}
+
+#[test]
+fn bad_resample_range_exits_2() {
+    let err = assert_clean_failure(&run(&[
+        "spectrum",
+        "resample",
+        "--interval",
+        "1",
+        "--range",
+        "380",
+        "D65",
+    ]));
+    assert!(err.contains("--range \"380\""), "{err}");
+}
+
+#[test]
+fn invalid_temperature_exits_2() {
+    for t in ["0", "-1", "nan", "inf"] {
+        // `--temperature=-1`: as a separate word clap would take -1 for a flag.
+        let arg = format!("--temperature={t}");
+        let err = assert_clean_failure(&run(&["spectrum", "blackbody", &arg]));
+        assert!(err.contains("temperature"), "{t}: {err}");
+    }
+}
+
+#[test]
+fn nonexistent_csv_file_exits_2_naming_it() {
+    let dir = TempDir::new("nonexistent");
+    let path = dir.path().join("file.csv");
+    let path = path.to_str().unwrap();
+    for command in ["show", "resample"] {
+        let mut args = vec!["spectrum", command];
+        if command == "resample" {
+            args.extend(["--interval", "1"]);
+        }
+        args.push(path);
+        let err = assert_clean_failure(&run(&args));
+        assert!(err.contains(path), "{command}: {err}");
+    }
+}
+
+#[test]
+fn show_missing_csv_names_the_file() {
+    let dir = TempDir::new("missing");
+    let out = tristim()
+        .args(["spectrum", "show", "missing.csv"])
+        .current_dir(dir.path())
+        .stdin(Stdio::null())
+        .output()
+        .unwrap();
+    let err = assert_clean_failure(&out);
+    assert!(err.contains("\"missing.csv\""), "{err}");
+}
+
+#[test]
+fn malformed_csv_file_exits_2_naming_file_line_and_column() {
+    let dir = TempDir::new("malformed");
+    let path = dir.file("bad.csv", "# a comment\nnm,value\n400,0.1\n390,0.2\n");
+    let err = assert_clean_failure(&run(&["spectrum", "show", path.to_str().unwrap()]));
+    assert_eq!(
+        err.trim_end(),
+        format!(
+            "tristim: error: {} line 4, column 1: wavelength 390 nm after 400 nm; wavelengths must increase",
+            path.display()
+        )
+    );
+}
+
+#[test]
+fn csv_file_with_nan_or_ragged_rows_exits_2() {
+    let dir = TempDir::new("faults");
+    for (name, text, needle) in [
+        (
+            "nan.csv",
+            "400,1\n410,NaN\n",
+            "line 2, column 2: value NaN is not finite",
+        ),
+        (
+            "ragged.csv",
+            "400,1\n410,1,2\n",
+            "line 2: 3 fields, expected 2",
+        ),
+        ("empty.csv", "", "no data rows"),
+    ] {
+        let path = dir.file(name, text);
+        let err = assert_clean_failure(&run(&[
+            "spectrum",
+            "resample",
+            "--interval",
+            "1",
+            path.to_str().unwrap(),
+        ]));
+        assert!(err.contains(needle), "{name}: {err}");
+    }
+}
+
+// eval.
+
+fn answers(text: &str) -> Vec<serde_json::Value> {
+    text.lines()
+        .map(|l| serde_json::from_str(l).unwrap_or_else(|e| panic!("{l:?}: {e}")))
+        .collect()
+}
+
+#[test]
+fn eval_answers_a_bad_json_line_with_an_error_and_goes_on() {
+    let input = concat!(
+        "this is not json\n",
+        "{\"id\": 7, \"fn\": \"planck_law\", \"wavelength_m\": [555e-9], \"temperature\": 6500}\n",
+        "{\"id\": 8, \"fn\": \"no_such_function\"}\n",
+        "{\"id\": 9, \"fn\": \"planck_law\", \"wavelength_m\": [0], \"temperature\": 6500}\n",
+    );
+    let out = run_with_stdin(&["eval"], input);
+    let text = assert_success(&out);
+    let a = answers(&text);
+    assert_eq!(a.len(), 4, "{text}");
+    assert!(a[0]["id"].is_null(), "{}", a[0]);
+    assert!(
+        a[0]["error"]
+            .as_str()
+            .unwrap()
+            .starts_with("invalid JSON request"),
+        "{}",
+        a[0]
+    );
+    assert_eq!(a[1]["id"], 7);
+    // colour-science 0.4.7: planck_law(555e-9, 6500) = 42703527303812.36.
+    let l = a[1]["ok"][0].as_f64().unwrap();
+    assert!((l / 42703527303812.36 - 1.0).abs() < 1e-12, "{l}");
+    assert_eq!(a[2]["id"], 8);
+    assert!(
+        a[2]["error"].as_str().unwrap().contains("unknown function"),
+        "{}",
+        a[2]
+    );
+    assert_eq!(a[3]["id"], 9);
+    assert!(
+        a[3]["error"].as_str().unwrap().contains("wavelength"),
+        "{}",
+        a[3]
+    );
+}
+
+#[test]
+fn eval_extrapolate_with_a_tiny_data_interval_does_not_panic() {
+    // Spectrum::extrapolate steps by the data's interval (one ulp of 1 nm
+    // here) and panics with "capacity overflow" on the way to 100 000 nm.
+    let input = concat!(
+        "{\"id\": 1, \"fn\": \"extrapolate\", \"wavelengths\": [1.0, 1.0000000000000002], ",
+        "\"values\": [1, 2], \"shape\": [1, 100000, 1]}\n",
+    );
+    let out = run_with_stdin(&["eval"], input);
+    let err = stderr(&out);
+    assert!(!err.contains("panicked"), "panic: {err}");
+    let a = answers(&assert_success(&out));
+    assert_eq!(a.len(), 1);
+    assert!(a[0].get("error").is_some(), "{}", a[0]);
+}
