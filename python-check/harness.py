@@ -73,6 +73,7 @@ from colour.colorimetry.datasets.illuminants import (  # noqa: E402
     SDS_BASIS_FUNCTIONS_CIE_ILLUMINANT_D_SERIES,
 )
 from colour.temperature import CCT_to_xy_CIE_D  # noqa: E402
+import scipy.optimize  # noqa: E402
 
 colour.utilities.set_caching_enable(False)
 
@@ -416,24 +417,53 @@ def reshape_rows():
                       "values": list(map(float, v)), "factor": factor},
                      sd_expected(sd), spectrum_answer)
     rows.append(row)
-    row = Row("Spectrum::try_mul (on the overlap)",
-              "SpectralDistribution * SpectralDistribution, on the overlap", SAME_ALGORITHM,
-              ["Spectrum::try_mul"],
-              note="colour-science marks non-shared wavelengths NaN; compared where both exist")
+    row = Row("Spectrum arithmetic (+ − × ÷ on the overlap, × scalar)",
+              "SpectralDistribution operators, compared on the overlap", SAME_ALGORITHM,
+              ["Spectrum::try_add", "Spectrum::try_sub", "Spectrum::try_mul", "Spectrum::try_div",
+               "Spectrum::zip_with", "Spectrum::scaled", "Spectrum::map"],
+              note="colour-science extrapolates the second operand and marks the wavelengths the "
+                   "two do not share NaN; tristimulus keeps the overlap, compared there")
     checker = SDS_COLOURCHECKERS["ColorChecker N Ohta"]
-    for key in ["D65", "A", "FL11"]:
-        illuminant = SDS_ILLUMINANTS[key]
+    operators = {"add": lambda a, b: a + b, "sub": lambda a, b: a - b,
+                 "mul": lambda a, b: a * b, "div": lambda a, b: a / b}
+    seconds = [SDS_ILLUMINANTS[k] for k in ["D65", "A", "FL11"]]
+    w2 = np.arange(400.0, 701.0, 2.0)  # a second operand on another, finer grid
+    seconds.append(SpectralDistribution(smooth_values(w2), w2, interpolator=LinearInterpolator))
+    for second in seconds:
         for patch in ["dark skin", "blue sky", "white 9.5 (.05 D)"]:
             r = checker[patch]
-            product = (r.copy() * illuminant)
             w = r.wavelengths
-            keep = (w >= illuminant.wavelengths[0]) & (w <= illuminant.wavelengths[-1])
-            row.case({"fn": "multiply", "wavelengths": w.tolist(), "values": r.values.tolist(),
-                      "own_interpolator": "sprague",
-                      "other_wavelengths": illuminant.wavelengths.tolist(),
-                      "other_values": illuminant.values.tolist()},
-                     {"wavelengths": w[keep].tolist(), "values": product[w[keep]].tolist()},
-                     spectrum_answer)
+            keep = (w >= second.wavelengths[0]) & (w <= second.wavelengths[-1])
+            for op, f in operators.items():
+                result = f(r.copy(), second.copy())
+                row.case({"fn": "arithmetic", "op": op, "wavelengths": w.tolist(),
+                          "values": r.values.tolist(), "own_interpolator": "sprague",
+                          "other_wavelengths": second.wavelengths.tolist(),
+                          "other_values": second.values.tolist(),
+                          "other_interpolator": "linear"},
+                         {"wavelengths": w[keep].tolist(), "values": result[w[keep]].tolist()},
+                         spectrum_answer)
+    for factor in [0.5, 100.0, -3.0]:
+        r = checker["foliage"]
+        row.case({"fn": "arithmetic", "op": "scale", "factor": factor,
+                  "wavelengths": r.wavelengths.tolist(), "values": r.values.tolist()},
+                 sd_expected(r.copy() * factor), spectrum_answer)
+    rows.append(row)
+
+    row = Row("Spectrum peak, regularity, interval, CIE 167 choice",
+              "numpy argmax, colour.utilities.is_uniform, SpectralShape.interval", EXACT,
+              ["Spectrum::peak", "Spectrum::is_regular", "Spectrum::shape", "Spectrum::interval",
+               "interpolation::is_uniform", "Interpolator::resolve"])
+    for _, w, v in inputs:
+        sd = sd_of(w, v)
+        k = int(np.argmax(sd.values))
+        uniform = colour.utilities.is_uniform(sd.wavelengths)
+        row.case({"fn": "describe", "wavelengths": list(map(float, w)),
+                  "values": list(map(float, v))},
+                 [sd.wavelengths[k], sd.values[k], float(uniform), sd.shape.interval,
+                  float(uniform and len(w) >= 6)],
+                 lambda a: [a["peak"][0], a["peak"][1], float(a["regular"]), a["interval"],
+                            float(a["cie167_resolves_to"] == "sprague")])
     rows.append(row)
     row = Row("SpectralShape::wavelengths", "SpectralShape.wavelengths (numpy.linspace)", EXACT,
               ["SpectralShape::wavelengths", "SpectralShape::new", "SpectralShape::len"])
@@ -464,6 +494,21 @@ def planck_rows():
         row.case({"fn": "blackbody", "temperature": t,
                   "shape": [shape.start, shape.end, shape.interval]},
                  sd_expected(sd_blackbody(t, shape)), spectrum_answer)
+    rows.append(row)
+    row = Row("blackbody::spectral_radiance (per nm)", "planck_law(λ·1e-9, T)·1e-9", SAME_ALGORITHM,
+              ["blackbody::spectral_radiance"])
+    nm = np.linspace(300, 1000, 71)
+    for t in [1000.0, 2856.0, 6500.0]:
+        row.case({"fn": "spectral_radiance", "wavelength_nm": nm.tolist(), "temperature": t},
+                 (planck_law(nm * 1e-9, t) * 1e-9).tolist())
+    rows.append(row)
+    row = Row("blackbody::wien_peak_nm", "c2/(x·n·T), x the root of (x−5)eˣ+5 (scipy brentq)",
+              SAME_ALGORITHM, ["blackbody::wien_peak_nm"])
+    x = scipy.optimize.brentq(lambda x: (x - 5) * np.exp(x) + 5, 4, 6, xtol=1e-15, rtol=1e-15)
+    for t in [300.0, 2856.0, 5778.0, 6500.0, 1e5]:
+        for c2, n in [(1.4388e-2, 1.0), (1.438776877e-2, 1.00028)]:
+            row.case({"fn": "wien_peak_nm", "temperature": t, "c2": c2, "n": n},
+                     [c2 / (x * n * t) * 1e9], lambda a: [a])
     rows.append(row)
     row = Row("planck_law where it breaks down (errors expected)", "colour-science raises for λ ≤ 0",
               EXACT, ["blackbody::planck_law"])
@@ -569,7 +614,31 @@ def csv_rows():
         row.case({"fn": "parse_csv", "text": text},
                  {"wavelengths": parsed[:, 0].tolist(), "columns": parsed[:, 1:].T.tolist()},
                  lambda a: {"wavelengths": a["wavelengths"], "columns": a["columns"]})
-    return [row]
+    rows = [row]
+    row = Row("io::read_csv (files with a header)", "colour.io.read_sds_from_csv_file", EXACT,
+              ["io::read_csv", "Spectrum::from_csv"])
+    tmp = tempfile.mkdtemp(prefix="tristim-harness-")
+    checker = SDS_COLOURCHECKERS["ColorChecker N Ohta"]
+    for i, keys in enumerate([["dark skin"], ["blue sky", "foliage", "cyan"]]):
+        path = os.path.join(tmp, f"measured-{i}.csv")
+        w = checker[keys[0]].wavelengths
+        with open(path, "w") as f:
+            f.write(",".join(["wavelength"] + [k.replace(" ", "_") for k in keys]) + "\n")
+            for j, wl in enumerate(w):
+                f.write(",".join([repr(float(wl))] + [repr(float(checker[k].values[j]))
+                                                       for k in keys]) + "\n")
+        ref = colour.io.read_sds_from_csv_file(path)
+        labels = list(ref.keys())
+        want = {"wavelengths": ref[labels[0]].wavelengths.tolist(),
+                "columns": [ref[k].values.tolist() for k in labels]}
+        row.case({"fn": "read_csv", "path": path}, want,
+                 lambda a: {"wavelengths": a["wavelengths"], "columns": a["columns"]})
+        if len(keys) == 1:
+            row.case({"fn": "read_csv", "path": path, "single": True},
+                     {"wavelengths": want["wavelengths"], "values": want["columns"][0]},
+                     spectrum_answer)
+    rows.append(row)
+    return rows
 
 
 def cli_rows(binary):

@@ -131,10 +131,17 @@ pub fn d_series_from_cct(cct_k: f64, round_m1_m2: bool) -> Result<Spectrum> {
 /// use tristimulus::spectrum::{daylight::d_series_from_nominal_cct, Spectrum};
 /// let d65 = Spectrum::named("D65")?;
 /// let rebuilt = d_series_from_nominal_cct(6500.0, true)?;
-/// // The CIE table was computed with xy rounded as published, so the two
-/// // agree to the table's precision rather than bit for bit.
-/// let near = d65.values().iter().zip(rebuilt.values()).all(|(a, b)| (a - b).abs() < 0.05);
-/// assert!(near);
+/// // The CIE table is published to six significant figures (at most four
+/// // decimals), its 5 nm values interpolated from the 10 nm ones, so the two
+/// // agree to the table's last digit rather than bit for bit: the largest
+/// // difference is 8.5e-4, at 545 nm.
+/// let worst = d65
+///     .values()
+///     .iter()
+///     .zip(rebuilt.values())
+///     .map(|(a, b)| (a - b).abs())
+///     .fold(0.0, f64::max);
+/// assert!(worst < 1e-3);
 /// # Ok::<(), tristimulus::Error>(())
 /// ```
 pub fn d_series_from_nominal_cct(nominal_k: f64, round_m1_m2: bool) -> Result<Spectrum> {

@@ -51,7 +51,32 @@ pub const FUNCTIONS: &[(&str, &[&str])] = &[
     ("align", &["Spectrum::align"]),
     ("trim", &["Spectrum::trim"]),
     ("normalise", &["Spectrum::normalise"]),
-    ("multiply", &["Spectrum::try_mul", "Spectrum::zip_with"]),
+    (
+        "arithmetic",
+        &[
+            "Spectrum::try_add",
+            "Spectrum::try_sub",
+            "Spectrum::try_mul",
+            "Spectrum::try_div",
+            "Spectrum::zip_with",
+            "Spectrum::scaled",
+            "Spectrum::map",
+        ],
+    ),
+    (
+        "describe",
+        &[
+            "Spectrum::peak",
+            "Spectrum::is_regular",
+            "Spectrum::shape",
+            "Spectrum::interval",
+            "interpolation::is_uniform",
+            "Interpolator::resolve",
+        ],
+    ),
+    ("spectral_radiance", &["blackbody::spectral_radiance"]),
+    ("wien_peak_nm", &["blackbody::wien_peak_nm"]),
+    ("read_csv", &["io::read_csv", "Spectrum::from_csv"]),
     ("planck_law", &["blackbody::planck_law"]),
     (
         "blackbody",
@@ -269,14 +294,66 @@ fn dispatch(request: &Value) -> Answer {
             let factor = optional_number(request, "factor", 1.0)?;
             Ok(spectrum_json(&lib(spectrum(request)?.normalise(factor))?))
         }
-        "multiply" => {
+        "arithmetic" => {
             let a = spectrum(request)?;
-            let b = Spectrum::new(
-                numbers(request, "other_wavelengths")?,
-                numbers(request, "other_values")?,
-            )
-            .map_err(|e| e.to_string())?;
-            Ok(spectrum_json(&lib(a.try_mul(&b))?))
+            let result = match text(request, "op")? {
+                "scale" => a.scaled(number(request, "factor")?),
+                op => {
+                    let mut b = Spectrum::new(
+                        numbers(request, "other_wavelengths")?,
+                        numbers(request, "other_values")?,
+                    )
+                    .map_err(|e| e.to_string())?;
+                    if let Some(name) = request.get("other_interpolator").and_then(Value::as_str) {
+                        b = b.with_interpolator(
+                            Interpolator::from_name(name).map_err(|e| e.to_string())?,
+                        );
+                    }
+                    match op {
+                        "add" => a.try_add(&b),
+                        "sub" => a.try_sub(&b),
+                        "mul" => a.try_mul(&b),
+                        "div" => a.try_div(&b),
+                        other => return Err(format!("unknown arithmetic op {other:?}")),
+                    }
+                }
+            };
+            Ok(spectrum_json(&lib(result)?))
+        }
+        "describe" => {
+            let s = spectrum(request)?;
+            let (peak_nm, peak) = s.peak();
+            let shape = s
+                .shape()
+                .map(|sh| json!([sh.start(), sh.end(), sh.interval()]));
+            Ok(json!({
+                "peak": [peak_nm, peak],
+                "regular": s.is_regular(),
+                "interval": s.interval(),
+                "shape": shape,
+                "cie167_resolves_to": Interpolator::Cie167.resolve(s.wavelengths()).name(),
+            }))
+        }
+        "spectral_radiance" => {
+            let t = number(request, "temperature")?;
+            let values = numbers(request, "wavelength_nm")?
+                .iter()
+                .map(|&l| lib(blackbody::spectral_radiance(l, t)))
+                .collect::<Result<Vec<f64>, String>>()?;
+            Ok(json!(values))
+        }
+        "wien_peak_nm" => Ok(json!(lib(blackbody::wien_peak_nm(
+            number(request, "temperature")?,
+            &constants(request)?
+        ))?)),
+        "read_csv" => {
+            let path = text(request, "path")?;
+            if request.get("single").and_then(Value::as_bool) == Some(true) {
+                return Ok(spectrum_json(&lib(Spectrum::from_csv(path))?));
+            }
+            let m = lib(tristimulus::spectrum::io::read_csv(path))?;
+            let columns: Vec<&[f64]> = (0..m.n_columns()).filter_map(|j| m.values(j)).collect();
+            Ok(json!({"labels": m.labels(), "wavelengths": m.wavelengths(), "columns": columns}))
         }
         "planck_law" => {
             let c = constants(request)?;
