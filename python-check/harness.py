@@ -465,6 +465,19 @@ def reshape_rows():
                  lambda a: [a["peak"][0], a["peak"][1], float(a["regular"]), a["interval"],
                             float(a["cie167_resolves_to"] == "sprague")])
     rows.append(row)
+    row = Row("dense::DenselySampled (1 nm table, linear lookup)",
+              "numpy.interp over colour-science's sd[grid], constant beyond", SAME_ALGORITHM,
+              ["DenselySampled::new", "DenselySampled::evaluate"])
+    for _, w, v in inputs:
+        sd = sd_of(w, v)
+        grid = SpectralShape(360, 830, 1).wavelengths
+        table = sd[grid]
+        at = np.concatenate([RNG.uniform(340, 850, 60), grid[::37]])
+        row.case({"fn": "dense", "wavelengths": list(map(float, w)), "values": list(map(float, v)),
+                  "shape": [360.0, 830.0, 1.0], "at": at.tolist(),
+                  "interpolator": "sprague" if colour.utilities.is_uniform(w) else "cubic"},
+                 np.interp(at, grid, table).tolist())
+    rows.append(row)
     row = Row("SpectralShape::wavelengths", "SpectralShape.wavelengths (numpy.linspace)", EXACT,
               ["SpectralShape::wavelengths", "SpectralShape::new", "SpectralShape::len"])
     for s in [(360, 830, 1), (360, 830, 5), (360, 830, 20), (380, 780, 0.1), (400.5, 700.25, 3.3)]:
@@ -509,6 +522,21 @@ def planck_rows():
         for c2, n in [(1.4388e-2, 1.0), (1.438776877e-2, 1.00028)]:
             row.case({"fn": "wien_peak_nm", "temperature": t, "c2": c2, "n": n},
                      [c2 / (x * n * t) * 1e9], lambda a: [a])
+    rows.append(row)
+    row = Row("dense::Blackbody (absolute and peak-normalised)",
+              "planck_law(λ·1e-9, T)·1e-9, divided by its value at Wien's peak", SAME_ALGORITHM,
+              ["Blackbody::new", "Blackbody::normalised", "Blackbody::evaluate",
+               "Blackbody::max_value"])
+    nm = np.linspace(300, 1000, 36)
+    for t in [1000.0, 2856.0, 6500.0, 25000.0]:
+        peak_nm = 1.4388e-2 / (x * t) * 1e9
+        peak = float(planck_law(peak_nm * 1e-9, t) * 1e-9)
+        absolute = (planck_law(nm * 1e-9, t) * 1e-9).tolist()
+        row.case({"fn": "blackbody_function", "temperature": t, "at": nm.tolist()},
+                 {"values": absolute, "max": [peak]}, lambda a: {"values": a["values"], "max": [a["max"]]})
+        row.case({"fn": "blackbody_function", "temperature": t, "at": nm.tolist(), "normalised": True},
+                 {"values": (np.array(absolute) / peak).tolist(), "max": [1.0]},
+                 lambda a: {"values": a["values"], "max": [a["max"]]})
     rows.append(row)
     row = Row("planck_law where it breaks down (errors expected)", "colour-science raises for λ ≤ 0",
               EXACT, ["blackbody::planck_law"])

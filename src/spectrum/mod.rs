@@ -20,10 +20,13 @@
 //!
 //! Also here: Planck's law and blackbody spectra ([`blackbody`]), the CIE
 //! D-series daylight illuminant ([`daylight`]), named reference datasets
-//! ([`Spectrum::named`]) and CSV reading and writing ([`io`]).
+//! ([`Spectrum::named`]), CSV reading and writing ([`io`]), and spectra as
+//! infallible constant-time functions of wavelength for inner loops such as
+//! a renderer's ([`dense`]).
 
 pub mod blackbody;
 pub mod daylight;
+pub mod dense;
 pub mod extrapolation;
 pub mod interpolation;
 pub mod io;

@@ -16,6 +16,7 @@ use serde_json::{Value, json};
 use tristimulus::datasets;
 use tristimulus::spectrum::blackbody::{self, PlanckConstants};
 use tristimulus::spectrum::daylight;
+use tristimulus::spectrum::dense::{Blackbody, DenselySampled, SpectralFunction};
 use tristimulus::spectrum::io::parse_csv;
 use tristimulus::spectrum::{Extrapolator, Interpolator, MultiSpectrum, SpectralShape, Spectrum};
 use tristimulus::xyz::Xy;
@@ -77,6 +78,19 @@ pub const FUNCTIONS: &[(&str, &[&str])] = &[
     ("spectral_radiance", &["blackbody::spectral_radiance"]),
     ("wien_peak_nm", &["blackbody::wien_peak_nm"]),
     ("read_csv", &["io::read_csv", "Spectrum::from_csv"]),
+    (
+        "dense",
+        &["DenselySampled::new", "DenselySampled::evaluate"],
+    ),
+    (
+        "blackbody_function",
+        &[
+            "Blackbody::new",
+            "Blackbody::normalised",
+            "Blackbody::evaluate",
+            "Blackbody::max_value",
+        ],
+    ),
     ("planck_law", &["blackbody::planck_law"]),
     (
         "blackbody",
@@ -346,6 +360,30 @@ fn dispatch(request: &Value) -> Answer {
             number(request, "temperature")?,
             &constants(request)?
         ))?)),
+        "dense" => {
+            let s = spectrum(request)?;
+            let s = match request.get("own_interpolator").and_then(Value::as_str) {
+                Some(_) => s,
+                None => s.with_interpolator(interpolator(request)?.unwrap_or_default()),
+            };
+            let table = lib(DenselySampled::new(&s, shape(request)?))?;
+            let at = numbers(request, "at")?;
+            Ok(json!(
+                at.iter().map(|&w| table.evaluate(w)).collect::<Vec<f64>>()
+            ))
+        }
+        "blackbody_function" => {
+            let mut b = lib(Blackbody::new(
+                number(request, "temperature")?,
+                constants(request)?,
+            ))?;
+            if request.get("normalised").and_then(Value::as_bool) == Some(true) {
+                b = b.normalised();
+            }
+            let at = numbers(request, "at")?;
+            let values: Vec<f64> = at.iter().map(|&w| b.evaluate(w)).collect();
+            Ok(json!({"values": values, "max": b.max_value()}))
+        }
         "read_csv" => {
             let path = text(request, "path")?;
             if request.get("single").and_then(Value::as_bool) == Some(true) {

@@ -1,0 +1,239 @@
+//! Spectra as functions of wavelength for inner loops: the
+//! [`SpectralFunction`] interface (value at λ, largest value), a densely
+//! sampled table with O(1) lookup, and the blackbody as a function.
+//!
+//! A renderer evaluates a spectrum at a few wavelengths per path, millions of
+//! times; it wants an infallible, allocation-free `evaluate(λ)`. [`Spectrum`]
+//! answers arbitrary questions (and can fail: Sprague on irregular data, a
+//! NaN wavelength); [`DenselySampled`] is built from it once, through the
+//! spectrum's own interpolator, and then answers in constant time.
+//! The design follows pbrt-v4's `DenselySampledSpectrum` and
+//! `BlackbodySpectrum` (Pharr, Jakob & Humphreys, *Physically Based
+//! Rendering*, 4th ed., 2023, §4.5).
+
+use super::blackbody::{PlanckConstants, planck_law, wien_peak_nm};
+use super::{Extrapolator, SpectralShape, Spectrum};
+use crate::error::{Error, Result};
+
+/// A spectrum as a function of wavelength: what a renderer needs of one.
+pub trait SpectralFunction {
+    /// The value at `lambda_nm`. Never panics; NaN in gives NaN out.
+    fn evaluate(&self, lambda_nm: f64) -> f64;
+
+    /// An upper bound of the value over all wavelengths (the largest sample
+    /// for tables, the Wien peak for a blackbody), for importance sampling
+    /// and normalisation.
+    fn max_value(&self) -> f64;
+}
+
+/// A spectrum tabulated on a regular grid, looked up in constant time with
+/// linear interpolation between the table's points.
+///
+/// Built from a [`Spectrum`] by sampling it (through its own interpolator and
+/// extrapolator) on the grid, typically every 1 nm over 360–830 nm; at the
+/// grid points it returns exactly those samples. Beyond the grid it extends
+/// as the spectrum's extrapolator says (constant, linear from the table's
+/// end points, or fixed values).
+///
+/// ```
+/// use tristimulus::spectrum::{SpectralShape, Spectrum};
+/// use tristimulus::spectrum::dense::{DenselySampled, SpectralFunction};
+///
+/// let d65 = Spectrum::named("D65")?;
+/// let table = DenselySampled::new(&d65, SpectralShape::CIE_FULL)?;
+/// assert_eq!(table.evaluate(560.0), 100.0);
+/// // D65 is linear between its 5 nm samples, so the 1 nm table lies on the same line.
+/// assert!((table.evaluate(560.5) - d65.value_at(560.5)?).abs() < 1e-12);
+/// # Ok::<(), tristimulus::Error>(())
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct DenselySampled {
+    start_nm: f64,
+    step_nm: f64,
+    values: Vec<f64>,
+    extrapolator: Extrapolator,
+    max: f64,
+}
+
+impl DenselySampled {
+    /// Tabulates `spectrum` on `shape`'s grid.
+    ///
+    /// Errors when the spectrum cannot be evaluated there (see
+    /// [`Spectrum::sample`]) or the grid has a single point.
+    pub fn new(spectrum: &Spectrum, shape: SpectralShape) -> Result<Self> {
+        let wavelengths = shape.wavelengths();
+        if wavelengths.len() < 2 {
+            return Err(Error::invalid(
+                "spectral shape",
+                format!("{shape} has one wavelength; a table needs at least two"),
+            ));
+        }
+        let values = spectrum.sample(&wavelengths)?;
+        let max = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        let max = match spectrum.extrapolator() {
+            Extrapolator::Fill { left, right } => max.max(left).max(right),
+            _ => max,
+        };
+        Ok(DenselySampled {
+            start_nm: shape.start(),
+            step_nm: shape.effective_interval(),
+            values,
+            extrapolator: spectrum.extrapolator(),
+            max,
+        })
+    }
+
+    /// The first grid wavelength, nm.
+    pub fn start_nm(&self) -> f64 {
+        self.start_nm
+    }
+
+    /// The grid spacing, nm.
+    pub fn step_nm(&self) -> f64 {
+        self.step_nm
+    }
+
+    /// The tabulated values, one per grid wavelength.
+    pub fn values(&self) -> &[f64] {
+        &self.values
+    }
+}
+
+impl SpectralFunction for DenselySampled {
+    #[inline]
+    fn evaluate(&self, lambda_nm: f64) -> f64 {
+        let n = self.values.len();
+        let u = (lambda_nm - self.start_nm) / self.step_nm;
+        let last = (n - 1) as f64;
+        if u >= 0.0 && u <= last {
+            let i = (u as usize).min(n - 2);
+            let t = u - i as f64;
+            if t == 0.0 {
+                return self.values[i];
+            }
+            return self.values[i] + t * (self.values[i + 1] - self.values[i]);
+        }
+        if u.is_nan() {
+            return f64::NAN;
+        }
+        let below = u < 0.0;
+        match self.extrapolator {
+            Extrapolator::Constant => {
+                if below {
+                    self.values[0]
+                } else {
+                    self.values[n - 1]
+                }
+            }
+            Extrapolator::Fill { left, right } => {
+                if below {
+                    left
+                } else {
+                    right
+                }
+            }
+            Extrapolator::Linear => {
+                if below {
+                    self.values[0] + u * (self.values[1] - self.values[0])
+                } else {
+                    self.values[n - 1] + (u - last) * (self.values[n - 1] - self.values[n - 2])
+                }
+            }
+        }
+    }
+
+    fn max_value(&self) -> f64 {
+        self.max
+    }
+}
+
+/// A blackbody's spectral radiance as a function, W·sr⁻¹·m⁻²·nm⁻¹, optionally
+/// scaled so that its peak is 1 (as pbrt's `BlackbodySpectrum`, which keeps
+/// colour and brightness apart).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Blackbody {
+    t_k: f64,
+    constants: PlanckConstants,
+    scale: f64,
+    peak: f64,
+}
+
+impl Blackbody {
+    /// The blackbody at `t_k` kelvin in absolute units (W·sr⁻¹·m⁻²·nm⁻¹).
+    ///
+    /// Errors for a temperature that is not positive and finite, or one so
+    /// hot that the peak radiance exceeds f64.
+    pub fn new(t_k: f64, constants: PlanckConstants) -> Result<Self> {
+        let peak_nm = wien_peak_nm(t_k, &constants)?;
+        let peak = planck_law(peak_nm * 1e-9, t_k, &constants)? * 1e-9;
+        Ok(Blackbody {
+            t_k,
+            constants,
+            scale: 1.0,
+            peak,
+        })
+    }
+
+    /// The same blackbody scaled so that its peak (at Wien's wavelength) is 1.
+    pub fn normalised(self) -> Self {
+        Blackbody {
+            scale: 1.0 / self.peak,
+            ..self
+        }
+    }
+
+    /// The temperature, K.
+    pub fn temperature_k(&self) -> f64 {
+        self.t_k
+    }
+}
+
+impl SpectralFunction for Blackbody {
+    fn evaluate(&self, lambda_nm: f64) -> f64 {
+        if lambda_nm.is_nan() {
+            return f64::NAN;
+        }
+        match planck_law(lambda_nm * 1e-9, self.t_k, &self.constants) {
+            Ok(v) => v * 1e-9 * self.scale,
+            // Non-positive wavelengths carry no radiance.
+            Err(_) => 0.0,
+        }
+    }
+
+    fn max_value(&self) -> f64 {
+        self.peak * self.scale
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn dense_table_returns_its_samples_at_grid_points() {
+        let cmf = crate::spectrum::MultiSpectrum::named("cie1931-2")
+            .unwrap()
+            .column(1)
+            .unwrap();
+        let table = DenselySampled::new(&cmf, SpectralShape::CIE_FULL).unwrap();
+        for (w, v) in cmf.wavelengths().iter().zip(cmf.values()) {
+            assert_eq!(table.evaluate(*w), *v, "at {w} nm");
+        }
+        assert_eq!(table.max_value(), 1.0);
+    }
+
+    #[test]
+    fn normalised_blackbody_peaks_at_one_at_wien() {
+        let b = Blackbody::new(6500.0, PlanckConstants::CIE_015)
+            .unwrap()
+            .normalised();
+        let peak_nm = wien_peak_nm(6500.0, &PlanckConstants::CIE_015).unwrap();
+        assert!((b.evaluate(peak_nm) - 1.0).abs() < 1e-15);
+        // The peak is a maximum: 1 nm either side is lower.
+        assert!(b.evaluate(peak_nm - 1.0) < 1.0 && b.evaluate(peak_nm + 1.0) < 1.0);
+        assert_eq!(b.evaluate(-5.0), 0.0);
+        assert!(b.evaluate(f64::NAN).is_nan());
+    }
+}
