@@ -117,30 +117,15 @@ impl SpectralFunction for DenselySampled {
         if u.is_nan() {
             return f64::NAN;
         }
-        let below = u < 0.0;
-        match self.extrapolator {
-            Extrapolator::Constant => {
-                if below {
-                    self.values[0]
-                } else {
-                    self.values[n - 1]
-                }
-            }
-            Extrapolator::Fill { left, right } => {
-                if below {
-                    left
-                } else {
-                    right
-                }
-            }
-            Extrapolator::Linear => {
-                if below {
-                    self.values[0] + u * (self.values[1] - self.values[0])
-                } else {
-                    self.values[n - 1] + (u - last) * (self.values[n - 1] - self.values[n - 2])
-                }
-            }
-        }
+        // Beyond the table: the extrapolator on the table's two end points.
+        let (i, x0) = if u < 0.0 {
+            (0, self.start_nm)
+        } else {
+            (n - 2, self.start_nm + (n - 2) as f64 * self.step_nm)
+        };
+        let x = [x0, x0 + self.step_nm];
+        let y = [self.values[i], self.values[i + 1]];
+        self.extrapolator.eval(&x, &y, lambda_nm)
     }
 
     fn max_value(&self) -> f64 {
@@ -210,6 +195,7 @@ impl SpectralFunction for Blackbody {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::spectrum::Interpolator;
 
     #[test]
     fn dense_table_returns_its_samples_at_grid_points() {
@@ -222,6 +208,37 @@ mod tests {
             assert_eq!(table.evaluate(*w), *v, "at {w} nm");
         }
         assert_eq!(table.max_value(), 1.0);
+    }
+
+    #[test]
+    fn dense_table_extends_as_its_extrapolator_says() {
+        // A straight line 2λ − 700 sampled every 10 nm over 400–700 nm.
+        let line = Spectrum::from_fn(SpectralShape::new(400.0, 700.0, 10.0).unwrap(), |w| {
+            2.0 * w - 700.0
+        })
+        .unwrap()
+        .with_interpolator(Interpolator::Linear);
+        let shape = SpectralShape::new(450.0, 650.0, 1.0).unwrap();
+        let linear =
+            DenselySampled::new(&line.clone().with_extrapolator(Extrapolator::Linear), shape)
+                .unwrap();
+        for w in [300.0, 449.5, 651.0, 900.0] {
+            let want = 2.0 * w - 700.0;
+            assert!((linear.evaluate(w) - want).abs() < 1e-10, "linear at {w}");
+        }
+        let constant = DenselySampled::new(&line, shape).unwrap();
+        assert_eq!(constant.evaluate(300.0), 200.0);
+        assert_eq!(constant.evaluate(900.0), 600.0);
+        let fill = Extrapolator::Fill {
+            left: -1.0,
+            right: 7.0,
+        };
+        let filled = DenselySampled::new(&line.with_extrapolator(fill), shape).unwrap();
+        assert_eq!(
+            (filled.evaluate(300.0), filled.evaluate(900.0)),
+            (-1.0, 7.0)
+        );
+        assert_eq!(filled.max_value(), 600.0);
     }
 
     #[test]
