@@ -195,6 +195,7 @@ impl<'a> Interpolant<'a> {
     /// Evaluates at `xq` in `[x[0], x[n−1]]`, starting the search for its
     /// interval where `cursor` was left, so that ascending queries cost O(1)
     /// each and Sprague's coefficients are computed once per interval.
+    #[inline]
     pub(crate) fn eval_near(&self, xq: f64, cursor: &mut Cursor) -> f64 {
         let (x, y) = match self {
             Interpolant::Linear { x, y }
