@@ -305,12 +305,11 @@ fn not_a_knot_second_derivatives(x: &[f64], y: &[f64]) -> Vec<f64> {
     for r in (0..k - 1).rev() {
         inner[r] = (rhs[r] - sup[r] * inner[r + 1]) / diag[r];
     }
+    // n ≥ 4, so k = n − 2 ≥ 2 inner values: M[1], M[2] and M[n−3], M[n−2] exist.
     let mut m = Vec::with_capacity(n);
-    m.push(((h0 + h1) * inner[0] - h0 * inner.get(1).copied().unwrap_or(inner[0])) / h1);
+    m.push(((h0 + h1) * inner[0] - h0 * inner[1]) / h1);
     m.extend_from_slice(&inner);
-    let last = inner[k - 1];
-    let before = if k >= 2 { inner[k - 2] } else { m[0] };
-    m.push(((ha + hb) * last - hb * before) / ha);
+    m.push(((ha + hb) * inner[k - 1] - hb * inner[k - 2]) / ha);
     m
 }
 
