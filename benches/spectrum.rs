@@ -49,7 +49,9 @@ fn sources(c: &mut Criterion) {
         b.iter(|| Spectrum::blackbody(black_box(6500.0), cie).unwrap())
     });
     c.bench_function("D-series from xy (107 wavelengths)", |b| {
-        b.iter(|| daylight::d_series_from_xy(black_box(Xy::new(0.3127, 0.329)), true).unwrap())
+        b.iter(|| {
+            daylight::d_series_from_xy(black_box(Xy::new(0.3127, 0.329)), true, None).unwrap()
+        })
     });
 }
 

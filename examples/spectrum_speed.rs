@@ -84,7 +84,8 @@ fn main() -> tristimulus::Result<()> {
             "d_series_from_xy",
             time(|| {
                 black_box(
-                    daylight::d_series_from_xy(black_box(Xy::new(0.3127, 0.329)), true).unwrap(),
+                    daylight::d_series_from_xy(black_box(Xy::new(0.3127, 0.329)), true, None)
+                        .unwrap(),
                 );
             }),
         ),

@@ -336,6 +336,20 @@ def interpolation_rows():
                   "values": list(map(float, v)), "shape": [shape.start, shape.end, 1.0]},
                  sd_expected(sd), spectrum_answer)
     rows.append(row)
+    # No interpolator given: colour-science keeps a linear one and otherwise
+    # applies the CIE 167 choice, whatever Sprague/spline the spectrum carries.
+    row = Row("Spectrum::interpolate with the spectrum's own interpolator",
+              "SpectralDistribution(interpolator=X).interpolate()", SAME_ALGORITHM,
+              ["Spectrum::interpolate", "Spectrum::with_interpolator"])
+    for own, cls in INTERPOLATORS.items():
+        for _, w, v in regular_inputs()[:6] + irregular_inputs():
+            shape = SpectralShape(w[0], w[-1], 1)
+            sd = SpectralDistribution(np.asarray(v, float), np.asarray(w, float), interpolator=cls)
+            row.case({"fn": "interpolate", "wavelengths": list(map(float, w)),
+                      "values": list(map(float, v)), "own_interpolator": own,
+                      "shape": [shape.start, shape.end, 1.0]},
+                     sd_expected(sd.interpolate(shape)), spectrum_answer)
+    rows.append(row)
     # Direct evaluation anywhere, inside and outside the data (sd[x]).
     row = Row("Spectrum::sample (inside and beyond the data)",
               "SpectralDistribution[x] with the same interpolator", SAME_ALGORITHM,
@@ -565,6 +579,17 @@ def daylight_rows():
     for xy in [(0.3127, 0.3290), (0.34567, 0.35850), (0.3, 0.3)]:
         row.case({"fn": "d_series_from_xy", "xy": list(xy)},
                  sd_expected(sd_CIE_illuminant_D_series(np.array(xy))), spectrum_answer)
+    rows.append(row)
+    row = Row("daylight::d_series_from_xy on a shape (basis aligned first)",
+              "colour.sd_CIE_illuminant_D_series(xy, shape=...)", SAME_ALGORITHM,
+              ["daylight::d_series_from_xy"])
+    for xy in [(0.3127, 0.3290), (0.34567, 0.35850), (0.28, 0.29)]:
+        for shape in [SpectralShape(360, 830, 1), SpectralShape(380, 780, 5),
+                      SpectralShape(400, 700, 10), SpectralShape(250, 900, 2)]:
+            ref = sd_CIE_illuminant_D_series(np.array(xy), shape=shape)
+            row.case({"fn": "d_series_from_xy", "xy": list(xy),
+                      "shape": [shape.start, shape.end, shape.interval]},
+                     sd_expected(ref), spectrum_answer)
     rows.append(row)
     row = Row("daylight::d_series_from_nominal_cct (×1.4388/1.4380)",
               "sd_CIE_illuminant_D_series(CCT_to_xy_CIE_D(T·1.4388/1.4380))", SAME_ALGORITHM,

@@ -150,7 +150,7 @@ fn d_series_at_nominal_6500_k_rebuilds_the_d65_table() {
     // at the 10 nm points (500 and 530 nm) and 0.85 units overall (545 nm:
     // table 104.225, rebuilt 104.22585), i.e. 8.5e-4 absolute.
     let d65 = Spectrum::named("D65").unwrap();
-    let rebuilt = d_series_from_nominal_cct(6500.0, true).unwrap();
+    let rebuilt = d_series_from_nominal_cct(6500.0, true, None).unwrap();
     let values = rebuilt.sample(d65.wavelengths()).unwrap();
     for ((&w, &table), got) in d65.wavelengths().iter().zip(d65.values()).zip(values) {
         let places = if w % 10.0 == 0.0 { 0.5 } else { 1.0 };
@@ -455,11 +455,11 @@ fn daylight_locus_rejects_cct_outside_4000_to_25000_k_and_nan() {
     for t in [3999.0, 25001.0, 0.0, -6500.0, f64::NAN, f64::INFINITY] {
         let err = daylight_xy_from_cct(t).unwrap_err();
         assert!(matches!(err, Error::OutOfDomain { .. }), "{t} K: {err:?}");
-        assert!(d_series_from_cct(t, true).is_err(), "{t} K");
+        assert!(d_series_from_cct(t, true, None).is_err(), "{t} K");
     }
     assert!(daylight_xy_from_cct(4000.0).is_ok());
     assert!(daylight_xy_from_cct(25000.0).is_ok());
-    assert!(d_series_from_nominal_cct(f64::NAN, true).is_err());
+    assert!(d_series_from_nominal_cct(f64::NAN, true, None).is_err());
 }
 
 #[test]
@@ -473,8 +473,8 @@ fn d_series_rejects_nan_and_degenerate_chromaticities() {
         // M1 and M2 overflow.
         Xy::new(1e308, 1e308),
     ] {
-        assert!(d_series_from_xy(xy, true).is_err(), "{xy:?}");
-        assert!(d_series_from_xy(xy, false).is_err(), "{xy:?}");
+        assert!(d_series_from_xy(xy, true, None).is_err(), "{xy:?}");
+        assert!(d_series_from_xy(xy, false, None).is_err(), "{xy:?}");
         assert!(Spectrum::cie_daylight(xy).is_err(), "{xy:?}");
     }
 }

@@ -35,7 +35,7 @@
 //! - CIE 015:2018 *Colorimetry*, 4th ed., §4.1.2 and Table 6 (S0, S1, S2).
 //!   doi:10.25039/TR.015.2018
 
-use super::{Interpolator, Spectrum};
+use super::{Interpolator, MultiSpectrum, SpectralShape, Spectrum};
 use crate::error::{Error, Result};
 use crate::xyz::Xy;
 
@@ -77,14 +77,26 @@ pub fn daylight_locus_y(x: f64) -> f64 {
     -3.000 * x * x + 2.870 * x - 0.275
 }
 
-/// The daylight illuminant with chromaticity `xy`, on the basis functions'
-/// 300–830 nm at 5 nm, relative (S0 scale; near 100 at 560 nm) and
-/// interpolated linearly; colour-science's `sd_CIE_illuminant_D_series`.
+/// The daylight illuminant with chromaticity `xy`, relative (S0 scale; near
+/// 100 at 560 nm) and marked for linear interpolation afterwards;
+/// colour-science's `sd_CIE_illuminant_D_series(xy, M1_M2_rounding, shape)`.
+///
+/// Without `shape` it lies on the basis functions' own 300–830 nm at 5 nm.
+/// With `shape`, S0, S1 and S2 are first aligned to it (CIE 167
+/// interpolation, Sprague on their regular 5 nm data, then constant
+/// extension) and combined there, as colour-science does; this differs by
+/// up to a few percent from combining at 5 nm and interpolating the result
+/// linearly (3.5 % at 762 nm for D65 at 1 nm), because the basis functions
+/// are smooth where the combination is not.
 ///
 /// `round_m1_m2` rounds M1 and M2 to three decimals (ties to even, as
 /// `numpy.around`), as CIE 015 does. Errors for non-finite xy or where
 /// `M = 0.0241 + 0.2562 x − 0.7341 y` vanishes.
-pub fn d_series_from_xy(xy: Xy, round_m1_m2: bool) -> Result<Spectrum> {
+pub fn d_series_from_xy(
+    xy: Xy,
+    round_m1_m2: bool,
+    shape: Option<SpectralShape>,
+) -> Result<Spectrum> {
     let (x, y) = (xy.x, xy.y);
     if !x.is_finite() || !y.is_finite() {
         return Err(Error::invalid(
@@ -105,8 +117,17 @@ pub fn d_series_from_xy(xy: Xy, round_m1_m2: bool) -> Result<Spectrum> {
         m1 = (m1 * 1000.0).round_ties_even() / 1000.0;
         m2 = (m2 * 1000.0).round_ties_even() / 1000.0;
     }
-    let basis = crate::datasets::find("d-series-basis")?;
-    let (s0, s1, s2) = (basis.values(0), basis.values(1), basis.values(2));
+    let basis = MultiSpectrum::named("d-series-basis")?;
+    let basis = match shape {
+        Some(shape) => basis.align(shape, None, None)?,
+        None => basis,
+    };
+    let column = |j: usize| {
+        basis
+            .values(j)
+            .ok_or_else(|| Error::invalid("dataset", "d-series-basis lacks S0, S1 or S2"))
+    };
+    let (s0, s1, s2) = (column(0)?, column(1)?, column(2)?);
     let values = (0..s0.len())
         .map(|i| s0[i] + m1 * s1[i] + m2 * s2[i])
         .collect();
@@ -120,8 +141,12 @@ pub fn d_series_from_xy(xy: Xy, round_m1_m2: bool) -> Result<Spectrum> {
 /// scale, c2 = 1.4388e-2 m·K); D65 is very nearly `d_series_from_cct(6504.0)`.
 ///
 /// Errors where the daylight locus is undefined (see [`daylight_xy_from_cct`]).
-pub fn d_series_from_cct(cct_k: f64, round_m1_m2: bool) -> Result<Spectrum> {
-    d_series_from_xy(daylight_xy_from_cct(cct_k)?, round_m1_m2)
+pub fn d_series_from_cct(
+    cct_k: f64,
+    round_m1_m2: bool,
+    shape: Option<SpectralShape>,
+) -> Result<Spectrum> {
+    d_series_from_xy(daylight_xy_from_cct(cct_k)?, round_m1_m2, shape)
 }
 
 /// The daylight illuminant of nominal temperature `nominal_k` (the "6500" of
@@ -130,7 +155,7 @@ pub fn d_series_from_cct(cct_k: f64, round_m1_m2: bool) -> Result<Spectrum> {
 /// ```
 /// use tristimulus::spectrum::{daylight::d_series_from_nominal_cct, Spectrum};
 /// let d65 = Spectrum::named("D65")?;
-/// let rebuilt = d_series_from_nominal_cct(6500.0, true)?;
+/// let rebuilt = d_series_from_nominal_cct(6500.0, true, None)?;
 /// // The CIE table is published to six significant figures (at most four
 /// // decimals), its 5 nm values interpolated from the 10 nm ones, so the two
 /// // agree to the table's last digit rather than bit for bit: the largest
@@ -144,14 +169,18 @@ pub fn d_series_from_cct(cct_k: f64, round_m1_m2: bool) -> Result<Spectrum> {
 /// assert!(worst < 1e-3);
 /// # Ok::<(), tristimulus::Error>(())
 /// ```
-pub fn d_series_from_nominal_cct(nominal_k: f64, round_m1_m2: bool) -> Result<Spectrum> {
-    d_series_from_cct(nominal_k * C2_CORRECTION, round_m1_m2)
+pub fn d_series_from_nominal_cct(
+    nominal_k: f64,
+    round_m1_m2: bool,
+    shape: Option<SpectralShape>,
+) -> Result<Spectrum> {
+    d_series_from_cct(nominal_k * C2_CORRECTION, round_m1_m2, shape)
 }
 
 impl Spectrum {
     /// The CIE daylight illuminant of chromaticity `xy` (M1, M2 rounded to
     /// three decimals as CIE 015 does); see [`d_series_from_xy`].
     pub fn cie_daylight(xy: Xy) -> Result<Spectrum> {
-        d_series_from_xy(xy, true)
+        d_series_from_xy(xy, true, None)
     }
 }

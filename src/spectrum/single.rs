@@ -183,13 +183,19 @@ impl Spectrum {
         )
     }
 
-    /// Resamples onto `shape` clipped to the data's own range, with
-    /// `interpolator` or the spectrum's own; colour-science's
-    /// `SpectralDistribution.interpolate`.
+    /// Resamples onto `shape` clipped to the data's own range;
+    /// colour-science's `SpectralDistribution.interpolate`.
     ///
     /// The grid starts at `max(shape.start, first sample)` and ends at
     /// `min(shape.end, last sample)`; it is never extended (see
     /// [`Spectrum::align`]).
+    ///
+    /// With `interpolator` given, that one is used. Without it the choice is
+    /// colour-science's: a spectrum whose own interpolator is
+    /// [`Interpolator::Linear`] stays linear (the CIE illuminant tables), and
+    /// any other (CIE 167, Sprague, cubic spline) means the CIE 167 choice —
+    /// Sprague for regular data, the cubic spline otherwise — so a spectrum
+    /// marked Sprague that turns out irregular still interpolates.
     pub fn interpolate(
         &self,
         shape: SpectralShape,
@@ -197,7 +203,10 @@ impl Spectrum {
     ) -> Result<Spectrum> {
         let (first, last) = self.range();
         let grid = interpolation_grid(first, last, shape)?;
-        let kind = interpolator.unwrap_or(self.interpolator);
+        let kind = interpolator.unwrap_or(match self.interpolator {
+            Interpolator::Linear => Interpolator::Linear,
+            _ => Interpolator::Cie167,
+        });
         let values = resample(
             &self.wavelengths,
             &self.values,

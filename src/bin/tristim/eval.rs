@@ -423,9 +423,11 @@ fn dispatch(request: &Value) -> Answer {
                 .get("round")
                 .and_then(Value::as_bool)
                 .unwrap_or(true);
+            let shape = request.get("shape").map(|_| shape(request)).transpose()?;
             Ok(spectrum_json(&lib(daylight::d_series_from_xy(
                 Xy::new(x, y),
                 round,
+                shape,
             ))?))
         }
         "d_series_from_cct" => {
@@ -433,9 +435,12 @@ fn dispatch(request: &Value) -> Answer {
                 .get("round")
                 .and_then(Value::as_bool)
                 .unwrap_or(true);
+            let shape = request.get("shape").map(|_| shape(request)).transpose()?;
             let s = match request.get("nominal").and_then(Value::as_bool) {
-                Some(true) => daylight::d_series_from_nominal_cct(number(request, "cct")?, round),
-                _ => daylight::d_series_from_cct(number(request, "cct")?, round),
+                Some(true) => {
+                    daylight::d_series_from_nominal_cct(number(request, "cct")?, round, shape)
+                }
+                _ => daylight::d_series_from_cct(number(request, "cct")?, round, shape),
             };
             Ok(spectrum_json(&lib(s)?))
         }

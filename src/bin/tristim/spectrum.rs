@@ -78,7 +78,8 @@ pub enum SpectrumCommand {
         /// Keep M1 and M2 unrounded (CIE 015 rounds them to 3 decimals).
         #[arg(long)]
         no_rounding: bool,
-        /// Resample (linearly, as CIE tables) to START,END,STEP in nm.
+        /// Build on START,END,STEP in nm: the basis functions S0, S1, S2 are
+        /// aligned there first (Sprague, then constant), as colour-science does.
         #[arg(long, value_name = "START,END,STEP")]
         range: Option<String>,
     },
@@ -129,11 +130,12 @@ pub fn run(command: SpectrumCommand, out: &mut impl Write) -> Result<(), CliErro
             range,
         } => {
             let round = !no_rounding;
+            let shape = range.map(|r| input::shape(&r, "--range")).transpose()?;
             let sd = match (cct, nominal, xy) {
-                (Some(t), None, None) => d_series_from_cct(t, round)?,
-                (None, Some(t), None) => d_series_from_nominal_cct(t, round)?,
+                (Some(t), None, None) => d_series_from_cct(t, round, shape)?,
+                (None, Some(t), None) => d_series_from_nominal_cct(t, round, shape)?,
                 (None, None, Some(xy)) => match input::numbers(&xy, "--xy")?[..] {
-                    [x, y] => d_series_from_xy(Xy::new(x, y), round)?,
+                    [x, y] => d_series_from_xy(Xy::new(x, y), round, shape)?,
                     _ => return Err(CliError::Usage(format!("--xy {xy:?}: expected X,Y"))),
                 },
                 _ => {
@@ -141,10 +143,6 @@ pub fn run(command: SpectrumCommand, out: &mut impl Write) -> Result<(), CliErro
                         "give one of --cct, --nominal or --xy".into(),
                     ));
                 }
-            };
-            let sd = match range {
-                Some(r) => sd.align(input::shape(&r, "--range")?, None, None)?,
-                None => sd,
             };
             pairs(&sd, out)
         }
