@@ -87,9 +87,16 @@ EXACT = 0.0
 SAME_ALGORITHM = 1e-12
 #: The not-a-knot cubic spline solved as a tridiagonal system in second
 #: derivatives (tristimulus) rather than as a B-spline collocation system
-#: (scipy); both are backward stable, so they agree to the conditioning of the
-#: spline problem times machine epsilon.
+#: (scipy). With knots at least 1 nm apart, as in measured data, both solve a
+#: well-conditioned system and agree to a few ulps of the values; with knots
+#: much closer scipy loses digits (see the exact-spline row), so the
+#: comparison with colour-science is made on such data only.
 SAME_SPLINE_OTHER_SOLVER = 1e-12
+#: Against the exact spline (rational arithmetic): the second derivatives
+#: grow as 1/gap² near a gap, and rounding in the tridiagonal solve is
+#: amplified by about span/gap, here at most 100 nm / 1e-3 nm = 1e5, so
+#: 1e5 × 1e-16 ≈ 1e-11 relative to the values' scale.
+SPLINE_NEAR_COINCIDENT_KNOTS = 1e-11
 
 #: Reference values at least this fraction of their case's largest enter the
 #: elementwise relative error (see the module docs).
@@ -256,8 +263,9 @@ def smooth_values(wavelengths):
 
 
 def irregular_wavelengths(n, start=380.0, end=780.0, least_gap=1.0):
-    """n wavelengths at random, no two closer than ``least_gap`` nm (as in
-    measured data; knots closer than that make the spline problem ill-posed)."""
+    """n wavelengths at random, no two closer than ``least_gap`` nm, as in
+    measured data (with knots much closer, scipy's spline loses digits and
+    colour-science stops being a reference; see ``exact_spline``)."""
     gaps = RNG.uniform(0.0, 1.0, n - 1)
     gaps = least_gap + gaps / gaps.sum() * (end - start - least_gap * (n - 1))
     w = start + np.concatenate([[0.0], np.cumsum(gaps)])
@@ -301,6 +309,41 @@ def sd_of(w, v):
     return SpectralDistribution(np.asarray(v, dtype=float), np.asarray(w, dtype=float))
 
 
+def exact_spline(xs, ys, targets):
+    """The not-a-knot cubic spline through (xs, ys) at ``targets``, computed in
+    exact rational arithmetic and rounded once at the end."""
+    from fractions import Fraction as F
+
+    x = [F(v) for v in xs]
+    y = [F(v) for v in ys]
+    n = len(x)
+    h = [x[i + 1] - x[i] for i in range(n - 1)]
+    # Unknowns M[0..n-1]; rows: not-a-knot at x1, interior equations, not-a-knot at x[n-2].
+    rows = [[F(0)] * (n + 1) for _ in range(n)]
+    rows[0][0], rows[0][1], rows[0][2] = h[1], -(h[0] + h[1]), h[0]
+    for i in range(1, n - 1):
+        rows[i][i - 1], rows[i][i], rows[i][i + 1] = h[i - 1], 2 * (h[i - 1] + h[i]), h[i]
+        rows[i][n] = 6 * ((y[i + 1] - y[i]) / h[i] - (y[i] - y[i - 1]) / h[i - 1])
+    rows[n - 1][n - 3], rows[n - 1][n - 2], rows[n - 1][n - 1] = h[n - 2], -(h[n - 3] + h[n - 2]), h[n - 3]
+    for c in range(n):  # Gauss-Jordan; exact, so any non-zero pivot will do
+        p = next(r for r in range(c, n) if rows[r][c] != 0)
+        rows[c], rows[p] = rows[p], rows[c]
+        for r in range(n):
+            if r != c and rows[r][c] != 0:
+                f = rows[r][c] / rows[c][c]
+                rows[r] = [a - f * b for a, b in zip(rows[r], rows[c])]
+    m = [rows[i][n] / rows[i][i] for i in range(n)]
+    out = []
+    for t in targets:
+        t = F(t)
+        j = max(0, min(n - 2, max(i for i in range(n) if x[i] <= t)))
+        a, b, hj = x[j + 1] - t, t - x[j], h[j]
+        v = (m[j] * a ** 3 + m[j + 1] * b ** 3) / (6 * hj) + (y[j] / hj - m[j] * hj / 6) * a \
+            + (y[j + 1] / hj - m[j + 1] * hj / 6) * b
+        out.append(float(v))
+    return out
+
+
 def interpolation_rows():
     rows = []
     targets = [
@@ -335,6 +378,30 @@ def interpolation_rows():
         row.case({"fn": "interpolate", "wavelengths": list(map(float, w)),
                   "values": list(map(float, v)), "shape": [shape.start, shape.end, 1.0]},
                  sd_expected(sd), spectrum_answer)
+    rows.append(row)
+    # Knots that nearly coincide: against the exact spline, not colour-science.
+    row = Row("Spectrum::interpolate cubic, knots down to 1e-3 nm apart",
+              "exact not-a-knot spline (rational arithmetic)", SPLINE_NEAR_COINCIDENT_KNOTS,
+              ["Spectrum::interpolate"],
+              note="scipy (colour-science) is off the exact spline by up to "
+                   "{scipy:.2g} of scale on these inputs, tristimulus by {ours:.2g}")
+    scipy_worst = 0.0
+    for case in range(8):
+        n = 4 + case
+        w = np.sort(RNG.uniform(400, 500, n))
+        # Squeeze one or two pairs of neighbours to within 1e-3 .. 1 nm.
+        for k in RNG.choice(n - 1, size=1 + case % 2, replace=False):
+            w[k + 1] = w[k] + 10 ** RNG.uniform(-3, 0)
+        w = np.unique(w)
+        v = smooth_values(w)
+        grid = np.linspace(w[0], w[-1], 41)
+        exact = exact_spline(w, v, grid)
+        scale = max(abs(e) for e in exact)
+        theirs = CubicSplineInterpolator(w, v)(grid)
+        scipy_worst = max(scipy_worst, float(np.max(np.abs(theirs - exact))) / scale)
+        row.case({"fn": "sample", "wavelengths": w.tolist(), "values": v.tolist(),
+                  "at": grid.tolist(), "interpolator": "cubic"}, exact)
+    row.scipy_worst = scipy_worst
     rows.append(row)
     # No interpolator given: colour-science keeps a linear one and otherwise
     # applies the CIE 167 choice, whatever Sprague/spline the spectrum carries.
@@ -847,6 +914,8 @@ def main() -> int:
     for r in table:
         print(" | ".join(c.ljust(w) for c, w in zip(r, widths)))
     for row in rows:
+        if hasattr(row, "scipy_worst"):
+            row.note = row.note.format(scipy=row.scipy_worst, ours=row.max_scaled)
         for failure in row.failures[:5]:
             print(f"FAIL {row.name}: {failure}")
         if row.note:

@@ -478,3 +478,34 @@ fn d_series_rejects_nan_and_degenerate_chromaticities() {
         assert!(Spectrum::cie_daylight(xy).is_err(), "{xy:?}");
     }
 }
+
+// Deserialising goes through the same checks as the constructors.
+
+#[cfg(feature = "cli")]
+#[test]
+fn deserialising_an_invalid_spectrum_is_an_error_not_a_broken_value() {
+    let ragged = r#"{"wavelengths": [400, 410, 420, 430, 440, 450], "values": [1.0]}"#;
+    let err = serde_json::from_str::<Spectrum>(ragged).unwrap_err();
+    assert!(
+        err.to_string().contains("1 values for 6 wavelengths"),
+        "{err}"
+    );
+    let decreasing = r#"{"wavelengths": [410, 400], "values": [1.0, 2.0]}"#;
+    assert!(serde_json::from_str::<Spectrum>(decreasing).is_err());
+    let zero_interval = r#"{"start": 400, "end": 700, "interval": 0}"#;
+    assert!(serde_json::from_str::<SpectralShape>(zero_interval).is_err());
+    let labels = r#"{"wavelengths": [400, 410], "columns": [[1, 2]], "labels": []}"#;
+    assert!(serde_json::from_str::<MultiSpectrum>(labels).is_err());
+    // A valid one round-trips.
+    let d65 = Spectrum::named("D65").unwrap();
+    let back: Spectrum = serde_json::from_str(&serde_json::to_string(&d65).unwrap()).unwrap();
+    assert_eq!(back, d65);
+}
+
+#[test]
+fn dataset_values_of_a_missing_column_is_none() {
+    let d65 = datasets::find("D65").unwrap();
+    assert!(d65.values(0).is_some());
+    assert!(d65.values(1).is_none());
+    assert!(datasets::find("cie1931-2").unwrap().values(3).is_none());
+}

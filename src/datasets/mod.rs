@@ -157,17 +157,13 @@ impl Dataset {
         }
     }
 
-    /// The values of column `j` of [`Dataset::columns`].
-    ///
-    /// # Panics
-    /// When `j` is not below `columns().len()`.
-    pub fn values(&self, j: usize) -> &'static [f64] {
+    /// The values of column `j` of [`Dataset::columns`], or `None` when
+    /// there is no such column.
+    pub fn values(&self, j: usize) -> Option<&'static [f64]> {
         match self.column {
-            Some(c) => {
-                assert_eq!(j, 0, "dataset {} has one column", self.name);
-                self.table.values[c]
-            }
-            None => self.table.values[j],
+            Some(c) if j == 0 => Some(self.table.values[c]),
+            Some(_) => None,
+            None => self.table.values.get(j).copied(),
         }
     }
 }

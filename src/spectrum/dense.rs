@@ -7,9 +7,11 @@
 //! answers arbitrary questions (and can fail: Sprague on irregular data, a
 //! NaN wavelength); [`DenselySampled`] is built from it once, through the
 //! spectrum's own interpolator, and then answers in constant time.
-//! The design follows pbrt-v4's `DenselySampledSpectrum` and
-//! `BlackbodySpectrum` (Pharr, Jakob & Humphreys, *Physically Based
-//! Rendering*, 4th ed., 2023, §4.5).
+//! The interface is after pbrt-v4's spectra (`DenselySampledSpectrum`,
+//! `BlackbodySpectrum`; Pharr, Jakob & Humphreys, *Physically Based
+//! Rendering*, 4th ed., 2023, §4.5). Unlike pbrt's table, which rounds λ to
+//! the nearest nanometre and is zero outside its range, [`DenselySampled`]
+//! interpolates linearly between its points and extends by an extrapolator.
 
 use super::blackbody::{PlanckConstants, planck_law, wien_peak_nm};
 use super::{Extrapolator, SpectralShape, Spectrum};
@@ -22,7 +24,8 @@ pub trait SpectralFunction {
 
     /// An upper bound of the value over all wavelengths (the largest sample
     /// for tables, the Wien peak for a blackbody), for importance sampling
-    /// and normalisation.
+    /// and normalisation; `f64::INFINITY` where there is none (a table
+    /// extended by a line that rises outwards).
     fn max_value(&self) -> f64;
 }
 
@@ -30,10 +33,13 @@ pub trait SpectralFunction {
 /// linear interpolation between the table's points.
 ///
 /// Built from a [`Spectrum`] by sampling it (through its own interpolator and
-/// extrapolator) on the grid, typically every 1 nm over 360–830 nm; at the
-/// grid points it returns exactly those samples. Beyond the grid it extends
-/// as the spectrum's extrapolator says (constant, linear from the table's
-/// end points, or fixed values).
+/// extrapolator) on the grid, typically every 1 nm over 360–830 nm. At the
+/// grid points it returns those samples (bit for bit where `start + i·step`
+/// is computed exactly, as on whole-nanometre grids). Beyond the grid it no
+/// longer knows the spectrum: it extends the table's own end points with the
+/// spectrum's extrapolator (the end value, the line through the two end
+/// points, or the fill values), so build the table over every wavelength
+/// that will be asked for.
 ///
 /// ```
 /// use tristimulus::spectrum::{SpectralShape, Spectrum};
@@ -46,8 +52,10 @@ pub trait SpectralFunction {
 /// assert!((table.evaluate(560.5) - d65.value_at(560.5)?).abs() < 1e-12);
 /// # Ok::<(), tristimulus::Error>(())
 /// ```
+///
+/// Serialisable but not deserialisable: build it from a [`Spectrum`].
 #[derive(Debug, Clone, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct DenselySampled {
     start_nm: f64,
     step_nm: f64,
@@ -60,8 +68,17 @@ impl DenselySampled {
     /// Tabulates `spectrum` on `shape`'s grid.
     ///
     /// Errors when the spectrum cannot be evaluated there (see
-    /// [`Spectrum::sample`]) or the grid has a single point.
+    /// [`Spectrum::sample`]), the grid has a single point, or the spectrum's
+    /// fill values are not finite.
     pub fn new(spectrum: &Spectrum, shape: SpectralShape) -> Result<Self> {
+        if let Extrapolator::Fill { left, right } = spectrum.extrapolator() {
+            if !left.is_finite() || !right.is_finite() {
+                return Err(Error::invalid(
+                    "extrapolator",
+                    format!("fill values {left} and {right} must be finite"),
+                ));
+            }
+        }
         let wavelengths = shape.wavelengths();
         if wavelengths.len() < 2 {
             return Err(Error::invalid(
@@ -71,9 +88,15 @@ impl DenselySampled {
         }
         let values = spectrum.sample(&wavelengths)?;
         let max = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        let n = values.len();
         let max = match spectrum.extrapolator() {
+            Extrapolator::Constant => max,
             Extrapolator::Fill { left, right } => max.max(left).max(right),
-            _ => max,
+            // A line that rises outwards has no upper bound.
+            Extrapolator::Linear if values[0] > values[1] || values[n - 1] > values[n - 2] => {
+                f64::INFINITY
+            }
+            Extrapolator::Linear => max,
         };
         Ok(DenselySampled {
             start_nm: shape.start(),
@@ -112,6 +135,9 @@ impl SpectralFunction for DenselySampled {
             if t == 0.0 {
                 return self.values[i];
             }
+            if t == 1.0 {
+                return self.values[i + 1];
+            }
             return self.values[i] + t * (self.values[i + 1] - self.values[i]);
         }
         if u.is_nan() {
@@ -136,8 +162,10 @@ impl SpectralFunction for DenselySampled {
 /// A blackbody's spectral radiance as a function, W·sr⁻¹·m⁻²·nm⁻¹, optionally
 /// scaled so that its peak is 1 (as pbrt's `BlackbodySpectrum`, which keeps
 /// colour and brightness apart).
+///
+/// Serialisable but not deserialisable: build it with [`Blackbody::new`].
 #[derive(Debug, Clone, Copy, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Blackbody {
     t_k: f64,
     constants: PlanckConstants,
@@ -226,6 +254,7 @@ mod tests {
             let want = 2.0 * w - 700.0;
             assert!((linear.evaluate(w) - want).abs() < 1e-10, "linear at {w}");
         }
+        assert_eq!(linear.max_value(), f64::INFINITY);
         let constant = DenselySampled::new(&line, shape).unwrap();
         assert_eq!(constant.evaluate(300.0), 200.0);
         assert_eq!(constant.evaluate(900.0), 600.0);
@@ -239,6 +268,32 @@ mod tests {
             (-1.0, 7.0)
         );
         assert_eq!(filled.max_value(), 600.0);
+    }
+
+    #[test]
+    fn dense_table_on_an_uneven_grid_returns_its_end_samples_exactly() {
+        // 360–830 nm asked every 20 nm lays out 24 points 470/23 nm apart.
+        let ybar = crate::spectrum::MultiSpectrum::named("cie1931-2")
+            .unwrap()
+            .column(1)
+            .unwrap();
+        let shape = SpectralShape::new(360.0, 830.0, 20.0).unwrap();
+        let table = DenselySampled::new(&ybar, shape).unwrap();
+        let grid = shape.wavelengths();
+        let n = grid.len();
+        assert_eq!(table.evaluate(grid[0]), table.values()[0]);
+        assert_eq!(table.evaluate(grid[n - 1]), table.values()[n - 1]);
+        // Inside, u = (λ − start)/step may miss i by a few ulps of i (< n), so
+        // the value may miss the sample by that fraction of a neighbouring
+        // difference, itself at most the table's largest value.
+        let largest = table.values().iter().fold(0.0_f64, |a, &b| a.max(b));
+        let slack = 4.0 * f64::EPSILON * n as f64 * largest;
+        for (i, &w) in grid.iter().enumerate() {
+            assert!(
+                (table.evaluate(w) - table.values()[i]).abs() <= slack,
+                "at {w} nm"
+            );
+        }
     }
 
     #[test]

@@ -266,11 +266,28 @@ pub(crate) struct Cursor {
 
 /// Second derivatives of the not-a-knot cubic spline through `(x, y)`, n ≥ 4.
 ///
-/// The not-a-knot conditions (third derivative continuous at `x[1]` and
-/// `x[n−2]`) eliminate `M[0]` and `M[n−1]`, leaving a tridiagonal system in
-/// `M[1..n−1]` solved by the Thomas algorithm.
+/// For n > 4 the not-a-knot conditions (third derivative continuous at
+/// `x[1]` and `x[n−2]`) eliminate `M[0]` and `M[n−1]`, leaving a tridiagonal
+/// system in `M[1..n−1]` solved by the Thomas algorithm; n = 4 is the
+/// interpolating cubic, from divided differences.
 fn not_a_knot_second_derivatives(x: &[f64], y: &[f64]) -> Vec<f64> {
     let n = x.len();
+    if n == 4 {
+        // Through four points the not-a-knot spline is the one cubic p, with
+        // p″(x) = 2 f[x0,x1,x2] + 2 f[x0,x1,x2,x3]·((x − x0) + (x − x1) + (x − x2))
+        // from Newton's divided differences; eliminating M[0] and M[3] would
+        // divide by a small h twice where two knots nearly coincide.
+        let f01 = (y[1] - y[0]) / (x[1] - x[0]);
+        let f12 = (y[2] - y[1]) / (x[2] - x[1]);
+        let f23 = (y[3] - y[2]) / (x[3] - x[2]);
+        let f012 = (f12 - f01) / (x[2] - x[0]);
+        let f123 = (f23 - f12) / (x[3] - x[1]);
+        let f0123 = (f123 - f012) / (x[3] - x[0]);
+        return x
+            .iter()
+            .map(|&xi| 2.0 * f012 + 2.0 * f0123 * ((xi - x[0]) + (xi - x[1]) + (xi - x[2])))
+            .collect();
+    }
     let h: Vec<f64> = x.windows(2).map(|w| w[1] - w[0]).collect();
     let d: Vec<f64> = (0..n - 1).map(|i| (y[i + 1] - y[i]) / h[i]).collect();
     // Rows i = 1..=n−2: sub[i]·M[i−1] + diag[i]·M[i] + sup[i]·M[i+1] = rhs[i].

@@ -23,6 +23,7 @@ use crate::error::{Error, Result};
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(try_from = "MultiSpectrumData"))]
 pub struct MultiSpectrum {
     wavelengths: Vec<f64>,
     columns: Vec<Vec<f64>>,
@@ -90,7 +91,7 @@ impl MultiSpectrum {
     pub fn named(name: &str) -> Result<Self> {
         let dataset = crate::datasets::find(name)?;
         let columns: Vec<Vec<f64>> = (0..dataset.columns().len())
-            .map(|j| dataset.values(j).to_vec())
+            .filter_map(|j| dataset.values(j).map(<[f64]>::to_vec))
             .collect();
         Ok(MultiSpectrum {
             wavelengths: dataset.wavelengths().to_vec(),
@@ -222,5 +223,32 @@ impl MultiSpectrum {
     /// colour-science's `MultiSpectralDistributions.normalise`.
     pub fn normalise(&self, factor: f64) -> Result<MultiSpectrum> {
         self.per_column(|s| s.normalise(factor))
+    }
+}
+
+/// What a serialised [`MultiSpectrum`] holds; deserialising goes through
+/// [`MultiSpectrum::new`]'s checks.
+#[cfg(feature = "serde")]
+#[derive(serde::Deserialize)]
+struct MultiSpectrumData {
+    wavelengths: Vec<f64>,
+    columns: Vec<Vec<f64>>,
+    labels: Vec<String>,
+    #[serde(default)]
+    interpolator: Interpolator,
+    #[serde(default)]
+    extrapolator: Extrapolator,
+}
+
+#[cfg(feature = "serde")]
+impl TryFrom<MultiSpectrumData> for MultiSpectrum {
+    type Error = Error;
+
+    fn try_from(data: MultiSpectrumData) -> Result<Self> {
+        Ok(
+            MultiSpectrum::new(data.wavelengths, data.columns, data.labels)?
+                .with_interpolator(data.interpolator)
+                .with_extrapolator(data.extrapolator),
+        )
     }
 }

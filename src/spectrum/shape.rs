@@ -12,6 +12,7 @@ use crate::error::{Error, Result};
 /// for; [`SpectralShape::effective_interval`] tells it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(try_from = "ShapeData"))]
 pub struct SpectralShape {
     start: f64,
     end: f64,
@@ -138,6 +139,25 @@ impl std::fmt::Display for SpectralShape {
             "{}–{} nm every {} nm",
             self.start, self.end, self.interval
         )
+    }
+}
+
+/// What a serialised [`SpectralShape`] holds; deserialising goes through
+/// [`SpectralShape::new`]'s checks.
+#[cfg(feature = "serde")]
+#[derive(serde::Deserialize)]
+struct ShapeData {
+    start: f64,
+    end: f64,
+    interval: f64,
+}
+
+#[cfg(feature = "serde")]
+impl TryFrom<ShapeData> for SpectralShape {
+    type Error = Error;
+
+    fn try_from(data: ShapeData) -> Result<Self> {
+        SpectralShape::new(data.start, data.end, data.interval)
     }
 }
 

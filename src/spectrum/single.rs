@@ -24,6 +24,7 @@ use crate::error::{Error, Result};
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(try_from = "SpectrumData"))]
 pub struct Spectrum {
     wavelengths: Vec<f64>,
     values: Vec<f64>,
@@ -79,7 +80,7 @@ impl Spectrum {
         }
         Ok(Spectrum {
             wavelengths: dataset.wavelengths().to_vec(),
-            values: dataset.values(0).to_vec(),
+            values: dataset.values(0).unwrap_or_default().to_vec(),
             interpolator: dataset.interpolator(),
             extrapolator: dataset.extrapolator(),
         })
@@ -362,5 +363,29 @@ impl Spectrum {
     /// `self ÷ other` on the overlap of their ranges; errors where `other` is 0.
     pub fn try_div(&self, other: &Spectrum) -> Result<Spectrum> {
         self.zip_with(other, |a, b| a / b)
+    }
+}
+
+/// What a serialised [`Spectrum`] holds; deserialising goes through
+/// [`Spectrum::new`]'s checks.
+#[cfg(feature = "serde")]
+#[derive(serde::Deserialize)]
+struct SpectrumData {
+    wavelengths: Vec<f64>,
+    values: Vec<f64>,
+    #[serde(default)]
+    interpolator: Interpolator,
+    #[serde(default)]
+    extrapolator: Extrapolator,
+}
+
+#[cfg(feature = "serde")]
+impl TryFrom<SpectrumData> for Spectrum {
+    type Error = Error;
+
+    fn try_from(data: SpectrumData) -> Result<Self> {
+        Ok(Spectrum::new(data.wavelengths, data.values)?
+            .with_interpolator(data.interpolator)
+            .with_extrapolator(data.extrapolator))
     }
 }

@@ -260,7 +260,7 @@ fn dispatch(request: &Value) -> Answer {
         )),
         "dataset" => {
             let d = lib(datasets::find(text(request, "name")?))?;
-            let columns: Vec<&[f64]> = (0..d.columns().len()).map(|j| d.values(j)).collect();
+            let columns: Vec<&[f64]> = (0..d.columns().len()).filter_map(|j| d.values(j)).collect();
             Ok(json!({
                 "name": d.name(),
                 "kind": d.kind().name(),
