@@ -8,6 +8,11 @@ colour-science is timed with ``timeit`` (best of 7 repeats, caching off);
 tristimulus by ``examples/spectrum_speed.rs`` (best of 7 batches of about 20
 ms each), built in release mode. Machines here are noisy; the ratio of the
 two, measured minutes apart on the same machine, is the number to read.
+
+colour-science's ``interpolate`` and ``align`` work in place, so its side
+times ``sd.copy().interpolate(...)``: tristimulus returns a new spectrum, and
+the copy (about 7 % of colour-science's time for a 401-point spectrum, by a
+reviewer's measurement) is part of the comparable operation.
 """
 
 from __future__ import annotations

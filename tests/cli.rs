@@ -26,6 +26,11 @@ fn run(args: &[&str]) -> Output {
 
 /// Runs `tristim args...` feeding `stdin`.
 fn run_with_stdin(args: &[&str], stdin: &str) -> Output {
+    run_with_bytes(args, stdin.as_bytes())
+}
+
+/// Runs `tristim args...` feeding raw bytes (which need not be UTF-8).
+fn run_with_bytes(args: &[&str], stdin: &[u8]) -> Output {
     let mut child = tristim()
         .args(args)
         .stdin(Stdio::piped())
@@ -33,12 +38,7 @@ fn run_with_stdin(args: &[&str], stdin: &str) -> Output {
         .stderr(Stdio::piped())
         .spawn()
         .expect("spawn tristim");
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(stdin.as_bytes())
-        .unwrap();
+    child.stdin.take().unwrap().write_all(stdin).unwrap();
     child.wait_with_output().expect("wait for tristim")
 }
 
@@ -311,7 +311,7 @@ fn eval_answers_a_bad_json_line_with_an_error_and_goes_on() {
         a[0]["error"]
             .as_str()
             .unwrap()
-            .starts_with("invalid JSON request"),
+            .contains("invalid JSON request"),
         "{}",
         a[0]
     );
@@ -347,4 +347,23 @@ fn eval_extrapolate_with_a_tiny_data_interval_does_not_panic() {
     let a = answers(&assert_success(&out));
     assert_eq!(a.len(), 1);
     assert!(a[0].get("error").is_some(), "{}", a[0]);
+}
+
+#[test]
+fn eval_answers_a_line_that_is_not_utf8_and_goes_on() {
+    let input = b"{\"id\": 1, \"fn\": \"wien_peak_nm\", \"temperature\": 6500}\n\xff\xfe\n{\"id\": 2, \"fn\": \"wien_peak_nm\", \"temperature\": 5000}\n";
+    let out = run_with_bytes(&["eval"], input);
+    let text = assert_success(&out);
+    let a = answers(&text);
+    assert_eq!(a.len(), 3, "{text}");
+    assert!(
+        a[1]["error"]
+            .as_str()
+            .unwrap()
+            .contains("line 2: not UTF-8"),
+        "{}",
+        a[1]
+    );
+    assert_eq!(a[2]["id"], 2);
+    assert!(a[2]["ok"].as_f64().is_some(), "{}", a[2]);
 }

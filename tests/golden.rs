@@ -278,8 +278,7 @@ fn value_at_nan_is_an_error() {
 
 #[test]
 fn value_at_infinite_wavelength_is_an_error_or_finite() {
-    // The doc promises finite values; ±inf nm is accepted (only NaN is
-    // rejected), so every extrapolator must give a finite answer there.
+    // Infinite wavelengths are refused like NaN, whatever the extrapolator.
     for extrapolator in [
         Extrapolator::Constant,
         Extrapolator::Linear,
@@ -290,11 +289,19 @@ fn value_at_infinite_wavelength_is_an_error_or_finite() {
     ] {
         let s = flat().with_extrapolator(extrapolator);
         for w in [f64::INFINITY, f64::NEG_INFINITY] {
-            if let Ok(v) = s.value_at(w) {
-                assert!(v.is_finite(), "{extrapolator:?} at {w} nm gave {v}");
-            }
+            let err = s.value_at(w).unwrap_err();
+            assert!(
+                err.to_string().contains("must be finite"),
+                "{extrapolator:?} at {w}: {err}"
+            );
         }
     }
+    // A finite wavelength so far out that a linear extension overflows is
+    // an error too, not ±inf.
+    let steep = Spectrum::new(vec![400.0, 401.0], vec![0.0, 1e300])
+        .unwrap()
+        .with_extrapolator(Extrapolator::Linear);
+    assert!(steep.value_at(1e300).is_err());
 }
 
 #[test]
@@ -361,10 +368,8 @@ fn extrapolate_with_nan_fill_is_an_error_not_nan_values() {
 #[test]
 fn extrapolate_with_a_tiny_data_interval_is_an_error_not_a_panic() {
     // The new wavelengths step by the data's least interval (here one ulp of
-    // 1 nm), so reaching 100 000 nm would take ~4.5e20 of them: the Vec's
-    // capacity overflows and `extrapolate` panics ("capacity overflow").
-    // Between ~1e9 and ~1e18 steps it aborts the process on allocation
-    // instead, so only this overflowing case is tested.
+    // 1 nm), so reaching 100 000 nm would take ~4.5e20 of them; extrapolate
+    // refuses more than ten million rather than trying to allocate them.
     let s = Spectrum::new(vec![1.0, 1.0 + f64::EPSILON], vec![1.0, 2.0]).unwrap();
     let shape = SpectralShape::new(1.0, 1e5, 1.0).unwrap();
     let result = std::panic::catch_unwind(|| s.extrapolate(shape, None).is_err());
@@ -438,16 +443,23 @@ fn planck_law_rejects_zero_nan_negative_and_infinite_wavelength() {
 
 #[test]
 fn planck_law_is_finite_for_extreme_but_valid_inputs() {
-    // Positive finite inputs must give a finite radiance (it tends to 0 at
-    // both ends of the spectrum). At λ = 1e-300 m, λ⁻⁵ overflows to inf
-    // while 1/(exp(c2/λT) − 1) underflows to 0; at λ = 1e300 m and
-    // T = 1e10 K, λ⁻⁵ underflows to 0 while 1/expm1(c2/λT) overflows:
-    // both give inf·0 = NaN.
-    for (l, t) in [(1e-300, 6500.0), (1e300, 1e10)] {
-        if let Ok(v) = planck_law(l, t, &PlanckConstants::CIE_015) {
-            assert!(v.is_finite() && v >= 0.0, "L({l:e} m, {t:e} K) = {v}");
-        }
-    }
+    // Positive finite inputs give a finite radiance, never NaN. At λ = 1e-300
+    // m, λ⁻⁵ overflows while 1/(exp(c2/λT) − 1) underflows: the Wien tail,
+    // exactly 0. At λ = 1e300 m and T = 1e10 K, c2/(λT) underflows to 0: the
+    // Rayleigh–Jeans limit c1·T/(π c2 λ⁴), which underflows to 0 as well.
+    let c = PlanckConstants::CIE_015;
+    assert_eq!(planck_law(1e-300, 6500.0, &c).unwrap(), 0.0);
+    assert_eq!(planck_law(1e300, 1e10, &c).unwrap(), 0.0);
+    // Deep in the Rayleigh–Jeans regime but representable: λ = 1 m, T = 1e6 K
+    // (c2/λT = 1.4e-8), where Planck equals c1·T/(π c2 λ⁴) to ~c2/(2λT).
+    let rj = c.c1 * 1e6 / (std::f64::consts::PI * c.c2);
+    let got = planck_law(1.0, 1e6, &c).unwrap();
+    assert!(
+        (got / rj - 1.0).abs() < 1e-7,
+        "{got} vs Rayleigh–Jeans {rj}"
+    );
+    // Where the radiance itself exceeds f64 it is an error, not inf.
+    assert!(planck_law(1e-70, 1e70, &c).is_err());
 }
 
 #[test]

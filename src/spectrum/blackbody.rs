@@ -133,8 +133,7 @@ fn planck_unchecked(lambda_m: f64, t_k: f64, constants: &PlanckConstants) -> f64
     if d.is_infinite() {
         return c1 * t_k / (std::f64::consts::PI * n * c2) / (l2 * l2);
     }
-    // λ⁻⁵ by multiplication rather than `powf`: within an ulp or two, and
-    // several times faster.
+    // λ⁻⁵ by multiplication rather than `powf`: within an ulp or two of it.
     let inv_l5 = 1.0 / (l2 * l2 * lambda_m);
     let p = ((c1 / (n * n) * inv_l5) / std::f64::consts::PI) * d;
     // ∞ · 0: λ⁻⁵ overflowed and exp(−c2/nλT) underflowed; the latter wins.
@@ -163,7 +162,14 @@ pub fn spectral_radiance(lambda_nm: f64, t_k: f64) -> Result<f64> {
 pub fn wien_peak_nm(t_k: f64, constants: &PlanckConstants) -> Result<f64> {
     check_temperature(t_k)?;
     check_constants(constants)?;
-    Ok(constants.c2 / (WIEN_X * constants.n * t_k) * 1e9)
+    let peak_nm = constants.c2 / (WIEN_X * constants.n * t_k) * 1e9;
+    if !peak_nm.is_finite() {
+        return Err(Error::invalid(
+            "temperature",
+            format!("{t_k} K is so cold that its Wien peak exceeds f64"),
+        ));
+    }
+    Ok(peak_nm)
 }
 
 /// A blackbody's spectral radiance, W·sr⁻¹·m⁻²·nm⁻¹, on `shape`;

@@ -177,10 +177,16 @@ impl Blackbody {
     /// The blackbody at `t_k` kelvin in absolute units (W·sr⁻¹·m⁻²·nm⁻¹).
     ///
     /// Errors for a temperature that is not positive and finite, or one so
-    /// hot that the peak radiance exceeds f64.
+    /// hot or cold that the peak radiance is not a positive finite f64.
     pub fn new(t_k: f64, constants: PlanckConstants) -> Result<Self> {
         let peak_nm = wien_peak_nm(t_k, &constants)?;
         let peak = planck_law(peak_nm * 1e-9, t_k, &constants)? * 1e-9;
+        if !(peak.is_finite() && peak > 0.0) {
+            return Err(Error::invalid(
+                "temperature",
+                format!("at {t_k} K the peak radiance {peak} is not a positive finite f64"),
+            ));
+        }
         Ok(Blackbody {
             t_k,
             constants,

@@ -24,8 +24,9 @@ use crate::error::{Error, Result};
 pub enum Interpolator {
     /// The CIE 167:2005 recommendation, colour-science's default: Sprague for
     /// regularly spaced data with at least 6 samples, else the cubic spline
-    /// (at least 4 samples), else linear (2 or 3 samples, where
-    /// colour-science raises an error instead).
+    /// (at least 4 samples), else linear (2 or 3 samples). colour-science
+    /// raises instead for regular data of fewer than 6 samples (its Sprague
+    /// needs 6) and irregular data of fewer than 4 (scipy's spline needs 4).
     #[default]
     Cie167,
     /// Piecewise linear, as `numpy.interp`.

@@ -125,13 +125,20 @@ pub(crate) fn resample(
             }
         })
         .collect();
-    // Linear extrapolation far out, or a non-finite fill value, can leave f64.
+    // Values near f64::MAX can overflow in the interpolant; linear
+    // extrapolation far out, or a non-finite fill value, beyond the data.
     if let Some(i) = values.iter().position(|v| !v.is_finite()) {
+        let t = targets[i];
+        let stage = if t < first || t > last {
+            format!("{extrapolator:?} extrapolation")
+        } else {
+            format!("{} interpolation", interpolator.resolve(x).name())
+        };
         return Err(Error::invalid(
-            "extrapolation",
+            "spectrum values",
             format!(
-                "{:?} gives {} at {} nm; spectrum values must be finite",
-                extrapolator, values[i], targets[i]
+                "{stage} gives {} at {t} nm; spectrum values must be finite",
+                values[i]
             ),
         ));
     }

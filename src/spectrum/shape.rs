@@ -39,7 +39,7 @@ impl SpectralShape {
     ///
     /// Errors when a bound is not finite or not positive, when `end_nm <
     /// start_nm`, when the interval is not finite and positive, or when the
-    /// grid would hold more than 100 million samples.
+    /// grid would hold more than ten million samples.
     pub fn new(start_nm: f64, end_nm: f64, interval_nm: f64) -> Result<Self> {
         for (what, v) in [("start", start_nm), ("end", end_nm)] {
             if !v.is_finite() || v <= 0.0 {
@@ -70,8 +70,8 @@ impl SpectralShape {
             return Err(Error::invalid(
                 "spectral shape",
                 format!(
-                    "{start_nm}–{end_nm} nm every {interval_nm} nm has {} samples; at most {MAX_SAMPLES}",
-                    shape.len()
+                    "{start_nm}–{end_nm} nm every {interval_nm} nm has about {:e} samples; at most {MAX_SAMPLES}",
+                    (end_nm - start_nm) / interval_nm
                 ),
             ));
         }
@@ -162,7 +162,9 @@ impl TryFrom<ShapeData> for SpectralShape {
 }
 
 /// The most wavelengths a grid or an extension may hold.
-pub(crate) const MAX_SAMPLES: usize = 100_000_000;
+///
+/// Ten million: a 1e-4 nm grid over 1000 nm, 80 MB per column of values.
+pub(crate) const MAX_SAMPLES: usize = 10_000_000;
 
 /// `numpy.arange(start, stop, step)` for floats: `ceil((stop − start)/step)`
 /// values `start + i·δ`, with `δ = (start + step) − start` as numpy computes it.
@@ -178,7 +180,7 @@ pub(crate) fn arange(start: f64, stop: f64, step: f64) -> Result<Vec<f64>> {
         return Err(Error::invalid(
             "spectral shape",
             format!(
-                "stepping from {start} to {stop} nm every {step} nm takes {count} samples; at most {MAX_SAMPLES}"
+                "stepping from {start} to {stop} nm every {step} nm takes {count:e} samples; at most {MAX_SAMPLES}"
             ),
         ));
     }

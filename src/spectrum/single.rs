@@ -230,7 +230,7 @@ impl Spectrum {
     /// while under the first sample; above the last they are `last + k·Δ`,
     /// `k = 1, 2, ...`, up to the first one at or past `shape.end`.
     ///
-    /// Errors when that would add more than 100 million samples (a tiny
+    /// Errors when that would add more than ten million samples (a tiny
     /// data interval over a wide shape) or when an extrapolated value is not
     /// finite (a NaN fill value, a linear extension that overflows).
     pub fn extrapolate(
@@ -284,8 +284,9 @@ impl Spectrum {
     /// Scales the values so that the largest is `factor`;
     /// colour-science's `SpectralDistribution.normalise`.
     ///
-    /// Errors when the largest value is not positive (colour-science returns
-    /// zeros there).
+    /// Errors when the largest value is not positive. colour-science returns
+    /// zeros when it is 0 and divides by it when it is negative, flipping the
+    /// sign (`[-1, -2]` becomes `[1, 2]`).
     pub fn normalise(&self, factor: f64) -> Result<Spectrum> {
         let scale = normalisation_scale(&self.values, factor)?;
         self.map(|v| v * scale)

@@ -130,25 +130,34 @@ pub const FUNCTIONS: &[(&str, &[&str])] = &[
     ),
 ];
 
-pub fn run(input: impl BufRead, out: &mut impl Write) -> Result<(), CliError> {
-    for line in input.lines() {
-        let line = line?;
-        if line.trim().is_empty() {
-            continue;
+pub fn run(mut input: impl BufRead, out: &mut impl Write) -> Result<(), CliError> {
+    let mut buffer = Vec::new();
+    let mut line_no = 0u64;
+    loop {
+        buffer.clear();
+        if input.read_until(b'\n', &mut buffer)? == 0 {
+            return Ok(());
         }
-        let answer = match serde_json::from_str::<Value>(&line) {
-            Ok(request) => {
-                let id = request.get("id").cloned().unwrap_or(Value::Null);
-                match dispatch(&request) {
-                    Ok(result) => json!({"id": id, "ok": result}),
-                    Err(message) => json!({"id": id, "error": message}),
+        line_no += 1;
+        // A line that is not UTF-8 is answered, like any malformed line.
+        let answer = match std::str::from_utf8(&buffer) {
+            Err(e) => json!({"id": null, "error": format!("line {line_no}: not UTF-8: {e}")}),
+            Ok(line) if line.trim().is_empty() => continue,
+            Ok(line) => match serde_json::from_str::<Value>(line) {
+                Ok(request) => {
+                    let id = request.get("id").cloned().unwrap_or(Value::Null);
+                    match dispatch(&request) {
+                        Ok(result) => json!({"id": id, "ok": result}),
+                        Err(message) => json!({"id": id, "error": message}),
+                    }
                 }
-            }
-            Err(e) => json!({"id": null, "error": format!("invalid JSON request: {e}")}),
+                Err(e) => {
+                    json!({"id": null, "error": format!("line {line_no}: invalid JSON request: {e}")})
+                }
+            },
         };
         writeln!(out, "{answer}")?;
     }
-    Ok(())
 }
 
 type Answer = Result<Value, String>;
