@@ -238,10 +238,15 @@ def dataset_rows():
     for name, obj in tables:
         values = obj.values
         columns = values.T.tolist() if values.ndim == 2 else [values.tolist()]
+        want = {"wavelengths": obj.wavelengths.tolist(), "columns": columns,
+                "multi": {"wavelengths": obj.wavelengths.tolist(), "columns": columns}}
+        if len(columns) == 1:
+            want["single"] = {"wavelengths": obj.wavelengths.tolist(), "values": columns[0]}
         row.case(
             {"fn": "dataset", "name": name},
-            {"wavelengths": obj.wavelengths.tolist(), "columns": columns},
-            lambda a: {"wavelengths": a["wavelengths"], "columns": a["columns"]},
+            want,
+            lambda a: {k: v for k, v in a.items()
+                       if k in ("wavelengths", "columns", "multi") or (k == "single" and v)},
         )
     # colour-science's own keys reach the same tables.
     row.case({"fn": "dataset", "name": "CIE 1931 2 Degree Standard Observer"},
@@ -428,6 +433,10 @@ def interpolation_rows():
             row.case({"fn": "sample", "wavelengths": list(map(float, w)),
                       "values": list(map(float, v)), "at": at.tolist(), "interpolator": name},
                      sd[at].tolist())
+            # One wavelength at a time through value_at.
+            row.case({"fn": "sample", "wavelengths": list(map(float, w)),
+                      "values": list(map(float, v)), "at": at[::10].tolist(),
+                      "interpolator": name, "pointwise": True}, sd[at[::10]].tolist())
     rows.append(row)
     # Failing gracefully: too few samples, Sprague on irregular data.
     row = Row("interpolation where it breaks down (errors expected)",
@@ -531,9 +540,10 @@ def reshape_rows():
                  sd_expected(r.copy() * factor), spectrum_answer)
     rows.append(row)
 
-    row = Row("Spectrum peak, regularity, interval, CIE 167 choice",
-              "numpy argmax, colour.utilities.is_uniform, SpectralShape.interval", EXACT,
+    row = Row("Spectrum peak, regularity, shape, CIE 167 choice",
+              "numpy argmax, colour.utilities.is_uniform, SpectralDistribution.shape", EXACT,
               ["Spectrum::peak", "Spectrum::is_regular", "Spectrum::shape", "Spectrum::interval",
+               "Spectrum::bounding_shape",
                "interpolation::is_uniform", "Interpolator::resolve"])
     for _, w, v in inputs:
         sd = sd_of(w, v)
@@ -542,9 +552,9 @@ def reshape_rows():
         row.case({"fn": "describe", "wavelengths": list(map(float, w)),
                   "values": list(map(float, v))},
                  [sd.wavelengths[k], sd.values[k], float(uniform), sd.shape.interval,
-                  float(uniform and len(w) >= 6)],
+                  float(uniform and len(w) >= 6), sd.shape.start, sd.shape.end, sd.shape.interval],
                  lambda a: [a["peak"][0], a["peak"][1], float(a["regular"]), a["interval"],
-                            float(a["cie167_resolves_to"] == "sprague")])
+                            float(a["cie167_resolves_to"] == "sprague"), *a["bounding_shape"]])
     rows.append(row)
     row = Row("dense::DenselySampled (1 nm table, linear lookup)",
               "numpy.interp over colour-science's sd[grid], constant beyond", SAME_ALGORITHM,
@@ -588,6 +598,11 @@ def planck_rows():
         row.case({"fn": "blackbody", "temperature": t,
                   "shape": [shape.start, shape.end, shape.interval]},
                  sd_expected(sd_blackbody(t, shape)), spectrum_answer)
+    shape = SpectralShape(360, 830, 1)
+    row.case({"fn": "blackbody", "temperature": 3000.0, "shape": [360.0, 830.0, 1.0],
+              "c1": 3.741771852e-16, "c2": 1.438776877e-2, "n": 1.00028},
+             sd_expected(sd_blackbody(3000.0, shape, 3.741771852e-16, 1.438776877e-2, 1.00028)),
+             spectrum_answer)
     rows.append(row)
     row = Row("blackbody::spectral_radiance (per nm)", "planck_law(λ·1e-9, T)·1e-9", SAME_ALGORITHM,
               ["blackbody::spectral_radiance"])

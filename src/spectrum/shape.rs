@@ -118,6 +118,14 @@ impl SpectralShape {
         }
     }
 
+    /// True when the two shapes lay out the same wavelengths, as
+    /// colour-science's `SpectralShape.__eq__` decides (360–830 nm "every 20
+    /// nm" and "every 470/23 nm" are the same 24 wavelengths). `==` compares
+    /// the three numbers as given.
+    pub fn same_wavelengths(&self, other: &SpectralShape) -> bool {
+        self.wavelengths() == other.wavelengths()
+    }
+
     /// The wavelengths, nm: `start + i·step` for `i < len − 1`, and `end`
     /// exactly last, as `numpy.linspace` computes them.
     pub fn wavelengths(&self) -> Vec<f64> {
@@ -211,6 +219,15 @@ mod tests {
         assert_eq!(s.len(), 24);
         assert_eq!(s.effective_interval(), 470.0 / 23.0);
         assert_eq!(*s.wavelengths().last().unwrap(), 830.0);
+    }
+
+    #[test]
+    fn same_wavelengths_compares_the_laid_out_grid() {
+        let asked = SpectralShape::new(360.0, 830.0, 20.0).unwrap();
+        let effective = SpectralShape::new(360.0, 830.0, asked.effective_interval()).unwrap();
+        assert_ne!(asked, effective);
+        assert!(asked.same_wavelengths(&effective));
+        assert!(!asked.same_wavelengths(&SpectralShape::new(360.0, 830.0, 10.0).unwrap()));
     }
 
     #[test]

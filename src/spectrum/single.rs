@@ -150,6 +150,16 @@ impl Spectrum {
         SpectralShape::new(start, end, interval).ok()
     }
 
+    /// colour-science's `sd.shape`: the first and last wavelengths with the
+    /// least interval, for irregular data too (where its wavelengths are not
+    /// the samples'); `None` for a single sample, which has no interval.
+    /// colour-science's `sd_to_XYZ` compares this with the observer's shape
+    /// to decide whether to reshape.
+    pub fn bounding_shape(&self) -> Option<SpectralShape> {
+        let (start, end) = self.range();
+        SpectralShape::new(start, end, self.interval()).ok()
+    }
+
     /// The wavelength (nm) and value of the largest sample (the first of equals).
     pub fn peak(&self) -> (f64, f64) {
         let mut best = 0;

@@ -70,6 +70,7 @@ pub const FUNCTIONS: &[(&str, &[&str])] = &[
             "Spectrum::peak",
             "Spectrum::is_regular",
             "Spectrum::shape",
+            "Spectrum::bounding_shape",
             "Spectrum::interval",
             "interpolation::is_uniform",
             "Interpolator::resolve",
@@ -268,8 +269,20 @@ fn dispatch(request: &Value) -> Answer {
                 .collect::<Vec<_>>()
         )),
         "dataset" => {
-            let d = lib(datasets::find(text(request, "name")?))?;
+            let name = text(request, "name")?;
+            let d = lib(datasets::find(name))?;
             let columns: Vec<&[f64]> = (0..d.columns().len()).filter_map(|j| d.values(j)).collect();
+            // The same data as the spectrum types load them.
+            let multi = lib(MultiSpectrum::named(name))?;
+            let multi_columns: Vec<&[f64]> = (0..multi.n_columns())
+                .filter_map(|j| multi.values(j))
+                .collect();
+            let single = if d.columns().len() == 1 {
+                let s = lib(Spectrum::named(name))?;
+                json!({"wavelengths": s.wavelengths(), "values": s.values()})
+            } else {
+                Value::Null
+            };
             Ok(json!({
                 "name": d.name(),
                 "kind": d.kind().name(),
@@ -277,6 +290,8 @@ fn dispatch(request: &Value) -> Answer {
                 "wavelengths": d.wavelengths(),
                 "columns": columns,
                 "interpolator": d.interpolator().name(),
+                "multi": {"wavelengths": multi.wavelengths(), "columns": multi_columns},
+                "single": single,
             }))
         }
         "datasets" => Ok(json!(
@@ -292,7 +307,15 @@ fn dispatch(request: &Value) -> Answer {
                 Some(i) => s.with_interpolator(i),
                 None => s,
             };
-            Ok(json!(lib(s.sample(&numbers(request, "at")?))?))
+            let at = numbers(request, "at")?;
+            if request.get("pointwise").and_then(Value::as_bool) == Some(true) {
+                let values = at
+                    .iter()
+                    .map(|&w| lib(s.value_at(w)))
+                    .collect::<Result<Vec<f64>, String>>()?;
+                return Ok(json!(values));
+            }
+            Ok(json!(lib(s.sample(&at))?))
         }
         "interpolate" => {
             let s = lib(spectrum(request)?.interpolate(shape(request)?, interpolator(request)?))?;
@@ -349,11 +372,15 @@ fn dispatch(request: &Value) -> Answer {
             let shape = s
                 .shape()
                 .map(|sh| json!([sh.start(), sh.end(), sh.interval()]));
+            let bounding = s
+                .bounding_shape()
+                .map(|sh| json!([sh.start(), sh.end(), sh.interval()]));
             Ok(json!({
                 "peak": [peak_nm, peak],
                 "regular": s.is_regular(),
                 "interval": s.interval(),
                 "shape": shape,
+                "bounding_shape": bounding,
                 "cie167_resolves_to": Interpolator::Cie167.resolve(s.wavelengths()).name(),
             }))
         }
@@ -412,11 +439,17 @@ fn dispatch(request: &Value) -> Answer {
             Ok(json!(values))
         }
         "blackbody" => {
-            let s = lib(blackbody::blackbody(
-                number(request, "temperature")?,
-                shape(request)?,
-                &constants(request)?,
-            ))?;
+            let t = number(request, "temperature")?;
+            let own_constants = ["c1", "c2", "n"].iter().any(|k| request.get(*k).is_some());
+            let s = if own_constants {
+                lib(blackbody::blackbody(
+                    t,
+                    shape(request)?,
+                    &constants(request)?,
+                ))?
+            } else {
+                lib(Spectrum::blackbody(t, shape(request)?))?
+            };
             Ok(spectrum_json(&s))
         }
         "daylight_xy_from_cct" => {
@@ -433,11 +466,12 @@ fn dispatch(request: &Value) -> Answer {
                 .and_then(Value::as_bool)
                 .unwrap_or(true);
             let shape = request.get("shape").map(|_| shape(request)).transpose()?;
-            Ok(spectrum_json(&lib(daylight::d_series_from_xy(
-                Xy::new(x, y),
-                round,
-                shape,
-            ))?))
+            let s = if request.get("round").is_none() && shape.is_none() {
+                Spectrum::cie_daylight(Xy::new(x, y))
+            } else {
+                daylight::d_series_from_xy(Xy::new(x, y), round, shape)
+            };
+            Ok(spectrum_json(&lib(s)?))
         }
         "d_series_from_cct" => {
             let round = request
