@@ -425,7 +425,8 @@ def interpolation_rows():
     # Direct evaluation anywhere, inside and outside the data (sd[x]).
     row = Row("Spectrum::sample (inside and beyond the data)",
               "SpectralDistribution[x] with the same interpolator", SAME_ALGORITHM,
-              ["Spectrum::sample", "Spectrum::value_at"])
+              ["Spectrum::sample", "Spectrum::value_at", "Spectrum::evaluator", "Evaluator::value",
+               "Evaluator::values"])
     for name, cls in INTERPOLATORS.items():
         for _, w, v in regular_inputs()[:6] + (irregular_inputs() if name != "sprague" else []):
             at = np.sort(RNG.uniform(w[0] - 30, w[-1] + 30, 50))
@@ -437,6 +438,11 @@ def interpolation_rows():
             row.case({"fn": "sample", "wavelengths": list(map(float, w)),
                       "values": list(map(float, v)), "at": at[::10].tolist(),
                       "interpolator": name, "pointwise": True}, sd[at[::10]].tolist())
+            # Through the reusable evaluator, unsorted.
+            shuffled = RNG.permutation(at)
+            row.case({"fn": "sample", "wavelengths": list(map(float, w)),
+                      "values": list(map(float, v)), "at": shuffled.tolist(),
+                      "interpolator": name, "evaluator": True}, sd[shuffled].tolist())
     rows.append(row)
     # Failing gracefully: too few samples, Sprague on irregular data.
     row = Row("interpolation where it breaks down (errors expected)",

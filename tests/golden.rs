@@ -521,3 +521,39 @@ fn dataset_values_of_a_missing_column_is_none() {
     assert!(d65.values(1).is_none());
     assert!(datasets::find("cie1931-2").unwrap().values(3).is_none());
 }
+
+// Edge shapes. colour-science cannot express these (its SpectralShape needs
+// end > start, and its interpolators need 4 or 6 samples); tristimulus
+// defines them as below.
+
+#[test]
+fn a_single_sample_spectrum_is_constant_everywhere() {
+    let s = Spectrum::new(vec![500.0], vec![2.0]).unwrap();
+    for w in [300.0, 500.0, 900.0] {
+        assert_eq!(s.value_at(w).unwrap(), 2.0, "at {w} nm");
+    }
+    let shape = SpectralShape::new(400.0, 600.0, 1.0).unwrap();
+    // interpolate keeps the data's range: the one sample.
+    let i = s.interpolate(shape, None).unwrap();
+    assert_eq!(i.wavelengths(), [500.0]);
+    // align then steps outwards by the shape's interval, there being no
+    // interval of the data's own: 400..=600 every 1 nm.
+    let a = s.align(shape, None, None).unwrap();
+    assert_eq!(a.len(), 201);
+    assert_eq!((a.range().0, a.range().1), (400.0, 600.0));
+    assert!(a.values().iter().all(|&v| v == 2.0));
+    assert!(s.bounding_shape().is_none());
+}
+
+#[test]
+fn a_shape_meeting_the_data_at_one_wavelength_extends_that_sample() {
+    // D65 ends at 780 nm; 780–790 nm shares only 780 nm with it.
+    let d65 = Spectrum::named("D65").unwrap();
+    let shape = SpectralShape::new(780.0, 790.0, 1.0).unwrap();
+    let a = d65.align(shape, None, None).unwrap();
+    assert_eq!(a.wavelengths().len(), 11);
+    assert!(a.values().iter().all(|&v| v == d65.values()[96]));
+    // No overlap at all is an error.
+    let beyond = SpectralShape::new(781.0, 790.0, 1.0).unwrap();
+    assert!(d65.interpolate(beyond, None).is_err());
+}

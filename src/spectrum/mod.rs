@@ -97,8 +97,85 @@ pub(crate) fn validate_values(what: &str, wavelengths: &[f64], values: &[f64]) -
     Ok(())
 }
 
+/// A spectrum's interpolant built once, for evaluating it many times:
+/// [`Spectrum::evaluator`].
+///
+/// Evaluation cannot fail: inside the data it interpolates, beyond it it
+/// extrapolates. NaN gives NaN; the result is not finite only where the
+/// spectrum's own numbers overflow (values near `f64::MAX`, a linear
+/// extension far out).
+///
+/// ```
+/// use tristimulus::spectrum::MultiSpectrum;
+/// let ybar = MultiSpectrum::named("cie1931-2")?.column(1)?;
+/// let v = ybar.evaluator()?;
+/// assert_eq!(v.value(555.0), 1.0);
+/// let mut out = [0.0; 3];
+/// v.values(&[500.0, 555.0, 600.0], &mut out);
+/// assert_eq!(out[1], 1.0);
+/// # Ok::<(), tristimulus::Error>(())
+/// ```
+#[derive(Debug, Clone)]
+pub struct Evaluator<'a> {
+    x: &'a [f64],
+    y: &'a [f64],
+    interpolant: Interpolant<'a>,
+    interpolator: Interpolator,
+    extrapolator: Extrapolator,
+}
+
+impl<'a> Evaluator<'a> {
+    pub(crate) fn new(
+        x: &'a [f64],
+        y: &'a [f64],
+        interpolator: Interpolator,
+        extrapolator: Extrapolator,
+    ) -> Result<Self> {
+        Ok(Evaluator {
+            x,
+            y,
+            interpolant: Interpolant::new(interpolator, x, y)?,
+            interpolator,
+            extrapolator,
+        })
+    }
+
+    /// The value at `lambda_nm`.
+    pub fn value(&self, lambda_nm: f64) -> f64 {
+        self.value_near(lambda_nm, &mut interpolation::Cursor::default())
+    }
+
+    /// The values at `wavelengths_nm` into `out` (as many), fastest when the
+    /// wavelengths ascend.
+    ///
+    /// # Panics
+    /// When `out` is shorter than `wavelengths_nm`.
+    pub fn values(&self, wavelengths_nm: &[f64], out: &mut [f64]) {
+        assert!(
+            out.len() >= wavelengths_nm.len(),
+            "out is shorter than the wavelengths"
+        );
+        let mut cursor = interpolation::Cursor::default();
+        for (o, &w) in out.iter_mut().zip(wavelengths_nm) {
+            *o = self.value_near(w, &mut cursor);
+        }
+    }
+
+    #[inline]
+    fn value_near(&self, t: f64, cursor: &mut interpolation::Cursor) -> f64 {
+        let (first, last) = (self.x[0], self.x[self.x.len() - 1]);
+        if t.is_nan() {
+            f64::NAN
+        } else if t < first || t > last {
+            self.extrapolator.eval(self.x, self.y, t)
+        } else {
+            self.interpolant.eval_near(t, cursor)
+        }
+    }
+}
+
 /// The values of samples `(x, y)` at `targets`, interpolating inside the data
-/// and extrapolating outside it.
+/// and extrapolating outside it; errors for non-finite wavelengths or values.
 pub(crate) fn resample(
     x: &[f64],
     y: &[f64],
@@ -112,27 +189,18 @@ pub(crate) fn resample(
             format!("{t} nm cannot be evaluated; wavelengths must be finite"),
         ));
     }
-    let interpolant = Interpolant::new(interpolator, x, y)?;
-    let (first, last) = (x[0], x[x.len() - 1]);
-    let mut cursor = interpolation::Cursor::default();
-    let values: Vec<f64> = targets
-        .iter()
-        .map(|&t| {
-            if t < first || t > last {
-                extrapolator.eval(x, y, t)
-            } else {
-                interpolant.eval_near(t, &mut cursor)
-            }
-        })
-        .collect();
+    let evaluator = Evaluator::new(x, y, interpolator, extrapolator)?;
+    let mut values = vec![0.0; targets.len()];
+    evaluator.values(targets, &mut values);
     // Values near f64::MAX can overflow in the interpolant; linear
     // extrapolation far out, or a non-finite fill value, beyond the data.
+    let (first, last) = (x[0], x[x.len() - 1]);
     if let Some(i) = values.iter().position(|v| !v.is_finite()) {
         let t = targets[i];
         let stage = if t < first || t > last {
             format!("{extrapolator:?} extrapolation")
         } else {
-            format!("{} interpolation", interpolator.resolve(x).name())
+            format!("{} interpolation", evaluator.interpolator.resolve(x).name())
         };
         return Err(Error::invalid(
             "spectrum values",

@@ -194,6 +194,19 @@ impl Spectrum {
         )
     }
 
+    /// The interpolant built once, for evaluating the spectrum many times
+    /// without failing or allocating (see [`super::Evaluator`]); errors only
+    /// when the interpolator cannot serve the data (Sprague on irregular
+    /// wavelengths, too few samples).
+    pub fn evaluator(&self) -> Result<super::Evaluator<'_>> {
+        super::Evaluator::new(
+            &self.wavelengths,
+            &self.values,
+            self.interpolator,
+            self.extrapolator,
+        )
+    }
+
     /// Resamples onto `shape` clipped to the data's own range;
     /// colour-science's `SpectralDistribution.interpolate`.
     ///

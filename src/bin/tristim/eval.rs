@@ -308,6 +308,10 @@ fn dispatch(request: &Value) -> Answer {
                 None => s,
             };
             let at = numbers(request, "at")?;
+            if request.get("evaluator").and_then(Value::as_bool) == Some(true) {
+                let e = lib(s.evaluator())?;
+                return Ok(json!(at.iter().map(|&w| e.value(w)).collect::<Vec<f64>>()));
+            }
             if request.get("pointwise").and_then(Value::as_bool) == Some(true) {
                 let values = at
                     .iter()
