@@ -46,6 +46,7 @@
 
 #![warn(missing_docs)]
 
+pub mod colorimetry;
 pub mod datasets;
 pub mod error;
 pub mod spectrum;

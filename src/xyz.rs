@@ -3,8 +3,7 @@
 //!
 //! Scale convention: XYZ is relative, with Y = 1 for the reference white (the
 //! perfect reflecting diffuser under the illuminant); CIE's 0–100 form is
-//! this times 100. Conversions between these types arrive with the
-//! colorimetry and colour-model modules.
+//! this times 100.
 
 /// CIE XYZ tristimulus values (Y = 1 for the reference white).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -22,6 +21,34 @@ impl Xyz {
     /// XYZ from its three components.
     pub const fn new(x: f64, y: f64, z: f64) -> Self {
         Xyz { x, y, z }
+    }
+
+    /// The chromaticity x = X/(X+Y+Z), y = Y/(X+Y+Z), or `None` where
+    /// X + Y + Z is 0 (black) or not finite.
+    pub fn try_xy(self) -> Option<Xy> {
+        let sum = self.x + self.y + self.z;
+        if sum == 0.0 || !sum.is_finite() {
+            return None;
+        }
+        Some(Xy::new(self.x / sum, self.y / sum))
+    }
+
+    /// The chromaticity, or `fallback` for black; colour-science's
+    /// `XYZ_to_xy` returns the illuminant's chromaticity (D65 by default) there.
+    pub fn xy_or(self, fallback: Xy) -> Xy {
+        self.try_xy().unwrap_or(fallback)
+    }
+
+    /// xyY, with `black_xy` as the chromaticity of black (colour-science's
+    /// `XYZ_to_xyY(XYZ, illuminant)`).
+    pub fn to_xyy(self, black_xy: Xy) -> XyY {
+        let xy = self.xy_or(black_xy);
+        XyY::new(xy.x, xy.y, self.y)
+    }
+
+    /// Every component times `k`.
+    pub fn scaled(self, k: f64) -> Xyz {
+        Xyz::new(self.x * k, self.y * k, self.z * k)
     }
 }
 
@@ -58,5 +85,15 @@ impl XyY {
     /// xyY from its three components.
     pub const fn new(x: f64, y: f64, big_y: f64) -> Self {
         XyY { x, y, big_y }
+    }
+
+    /// XYZ: X = xY/y, Z = (1 − x − y)Y/y; black where y = 0 (colour-science's
+    /// `xyY_to_XYZ`, whose division by zero gives 0).
+    pub fn to_xyz(self) -> Xyz {
+        if self.y == 0.0 {
+            return Xyz::new(0.0, 0.0, 0.0);
+        }
+        let ratio = self.big_y / self.y;
+        Xyz::new(self.x * ratio, self.big_y, (1.0 - self.x - self.y) * ratio)
     }
 }

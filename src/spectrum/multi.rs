@@ -124,6 +124,13 @@ impl MultiSpectrum {
         &self.labels
     }
 
+    /// colour-science's `shape`: first and last wavelengths with the least
+    /// interval (see [`Spectrum::bounding_shape`]); `None` for one sample.
+    pub fn bounding_shape(&self) -> Option<SpectralShape> {
+        let w = &self.wavelengths;
+        SpectralShape::new(w[0], w[w.len() - 1], super::least_interval(w)).ok()
+    }
+
     /// The number of spectra (columns).
     pub fn n_columns(&self) -> usize {
         self.columns.len()
