@@ -98,6 +98,11 @@ SAME_SPLINE_OTHER_SOLVER = 1e-12
 #: 1e5 × 1e-16 ≈ 1e-11 relative to the values' scale.
 SPLINE_NEAR_COINCIDENT_KNOTS = 1e-11
 
+#: Spectrum → XYZ by the same method (issue 3): sums of a few hundred
+#: products in another order (BLAS dot products in colour-science) and the
+#: normalising constant applied at another step; well inside 1e-10.
+SAME_INTEGRAL = 1e-10
+
 #: Reference values at least this fraction of their case's largest enter the
 #: elementwise relative error (see the module docs).
 SIGNIFICANT = 1e-3
@@ -843,6 +848,128 @@ def cli_rows(binary):
     return rows
 
 
+def colorimetry_rows():
+    """Spectrum → XYZ, batches, photometry, the spectral locus, xyY (issue 3)."""
+    rows = []
+    observers = {"cie1931-2": MSDS_CMFS["CIE 1931 2 Degree Standard Observer"],
+                 "cie1964-10": MSDS_CMFS["CIE 1964 10 Degree Standard Observer"]}
+    illuminants = {k: SDS_ILLUMINANTS[k] for k in ["A", "D65", "FL2", "LED-B3"]}
+    checker = SDS_COLOURCHECKERS["ColorChecker N Ohta"]
+    patches = [checker[k] for k in ["dark skin", "blue sky", "foliage", "yellow", "magenta",
+                                    "white 9.5 (.05 D)"]]
+
+    def resampled(sd, shape):
+        return sd.copy().align(shape)
+
+    samples = []  # (label, sd)
+    for p in patches[:3]:
+        samples.append(("5 nm 380-780", p))
+        samples.append(("1 nm 360-830", resampled(p, SpectralShape(360, 830, 1))))
+        samples.append(("10 nm 380-780", resampled(p, SpectralShape(380, 780, 10))))
+        samples.append(("20 nm 380-780", resampled(p, SpectralShape(380, 780, 20))))
+        samples.append(("10 nm 340-800 (partly outside 360-780)",
+                        resampled(p, SpectralShape(340, 800, 10))))
+        samples.append(("5 nm 300-900 (beyond 360-830)", resampled(p, SpectralShape(300, 900, 5))))
+    w = irregular_wavelengths(40, 385.0, 775.0)
+    samples.append(("irregular", SpectralDistribution(smooth_values(w), w)))
+
+    def request(sd, observer, illuminant, method):
+        return {"fn": "sd_to_xyz", "wavelengths": sd.wavelengths.tolist(),
+                "values": sd.values.tolist(), "observer": observer,
+                "illuminant": {"wavelengths": illuminant.wavelengths.tolist(),
+                               "values": illuminant.values.tolist(), "interpolator": "linear"},
+                "method": method}
+
+    for method, cs_method in [("integration", "Integration"), ("astm-e308", "ASTM E308")]:
+        row = Row(f"colorimetry::sd_to_xyz {method}",
+                  f"colour.sd_to_XYZ(method={cs_method!r}) / 100", SAME_INTEGRAL,
+                  ["colorimetry::sd_to_xyz", "integration::sd_to_xyz_integration",
+                   "astm_e308::sd_to_xyz_astm_e308", "Observer::named", "Weights::new",
+                   "Weights::apply"])
+        for obs_name, cmfs in observers.items():
+            for il_name, illuminant in illuminants.items():
+                for label, sd in samples:
+                    if method == "astm-e308" and label == "irregular":
+                        continue
+                    ref = colour.sd_to_XYZ(sd, cmfs, illuminant, method=cs_method) / 100
+                    row.case(request(sd, obs_name, illuminant, method), ref.tolist())
+        rows.append(row)
+    row = Row("colorimetry::sd_to_xyz absolute (k = 683, emissive)",
+              "colour.sd_to_XYZ(illuminant=E, k=683)", SAME_INTEGRAL,
+              ["colorimetry::sd_to_xyz"])
+    for t in [2856.0, 6500.0]:
+        for shape in [SpectralShape(360, 830, 1), SpectralShape(380, 780, 5),
+                      SpectralShape(380, 780, 10)]:
+            sd = sd_blackbody(t, shape)
+            for method, cs_method in [("integration", "Integration"), ("astm-e308", "ASTM E308")]:
+                cmfs = observers["cie1931-2"]
+                ref = colour.sd_to_XYZ(sd, cmfs, SDS_ILLUMINANTS["E"].copy().align(cmfs.shape),
+                                       k=683, method=cs_method)
+                req = {"fn": "sd_to_xyz", "wavelengths": sd.wavelengths.tolist(),
+                       "values": sd.values.tolist(), "observer": "cie1931-2", "k": 683.0,
+                       "method": method}
+                row.case(req, ref.tolist())
+    rows.append(row)
+    row = Row("integration::msds_to_xyz (batch, weights once)",
+              "colour.msds_to_XYZ(method='Integration') / 100", SAME_INTEGRAL,
+              ["integration::msds_to_xyz_integration", "integration::rows_to_xyz"])
+    for obs_name, cmfs in observers.items():
+        for il_name in ["D65", "FL2"]:
+            il = illuminants[il_name]
+            batch = np.stack([p.copy().align(cmfs.shape).values for p in patches] +
+                             [RNG.uniform(0, 1, len(cmfs.wavelengths)) for _ in range(20)])
+            ref = colour.msds_to_XYZ(batch, cmfs, il, method="Integration", shape=cmfs.shape) / 100
+            row.case({"fn": "msds_to_xyz", "wavelengths": cmfs.wavelengths.tolist(),
+                      "columns": batch.tolist(), "observer": obs_name,
+                      "illuminant": {"wavelengths": il.wavelengths.tolist(),
+                                     "values": il.values.tolist(), "interpolator": "linear"}},
+                     ref.tolist())
+            msds = colour.MultiSpectralDistributions(
+                np.stack([p.values for p in patches], axis=1), patches[0].wavelengths)
+            ref = colour.msds_to_XYZ(msds, cmfs, il, method="Integration") / 100
+            row.case({"fn": "msds_to_xyz", "wavelengths": msds.wavelengths.tolist(),
+                      "columns": msds.values.T.tolist(), "observer": obs_name,
+                      "illuminant": {"wavelengths": il.wavelengths.tolist(),
+                                     "values": il.values.tolist(), "interpolator": "linear"}},
+                     ref.tolist())
+    rows.append(row)
+    row = Row("photometry (flux, efficiency, efficacy; photopic, scotopic)",
+              "colour.luminous_flux / luminous_efficiency / luminous_efficacy", SAME_ALGORITHM,
+              ["photometry::luminous_flux", "photometry::luminous_efficiency",
+               "photometry::luminous_efficacy"])
+    from colour.colorimetry import SDS_LEFS_SCOTOPIC as SCOT, SDS_LEFS_PHOTOPIC as PHOT
+    for sd in [SDS_ILLUMINANTS[k] for k in ["A", "D65", "FL11", "LED-B1"]] + [
+            sd_blackbody(3000, SpectralShape(360, 830, 1)), sd_blackbody(6500, SpectralShape(300, 900, 5))]:
+        for vision, lef, km in [("photopic", PHOT["CIE 1924 Photopic Standard Observer"], 683),
+                                ("scotopic", SCOT["CIE 1951 Scotopic Standard Observer"], 1700)]:
+            want = {"flux": [colour.luminous_flux(sd, lef, km)],
+                    "efficiency": [colour.luminous_efficiency(sd, lef)],
+                    "efficacy": [colour.luminous_efficacy(sd, lef)]}
+            row.case({"fn": "photometry", "wavelengths": sd.wavelengths.tolist(),
+                      "values": sd.values.tolist(), "vision": vision,
+                      "own_interpolator": "linear" if sd.interpolator is LinearInterpolator else "cie167"},
+                     want, lambda a: {k: [v] for k, v in a.items()})
+    rows.append(row)
+    row = Row("Observer::spectral_locus and wavelength_to_xyz",
+              "MSDS_CMFS values; colour.wavelength_to_XYZ", SAME_ALGORITHM,
+              ["Observer::spectral_locus", "Observer::wavelength_to_xyz"])
+    for obs_name, cmfs in observers.items():
+        row.case({"fn": "spectral_locus", "observer": obs_name},
+                 np.concatenate([cmfs.wavelengths[:, None], cmfs.values], axis=1).tolist())
+        at = RNG.uniform(360, 830, 40)
+        row.case({"fn": "spectral_locus", "observer": obs_name, "at": at.tolist()},
+                 colour.wavelength_to_XYZ(at, cmfs).tolist())
+    rows.append(row)
+    row = Row("Xyz::to_xyy and XyY::to_xyz", "colour.XYZ_to_xyY / xyY_to_XYZ", SAME_ALGORITHM,
+              ["Xyz::to_xyy", "Xyz::to_xyy_or", "Xyz::try_xy", "Xyz::xy_or", "XyY::to_xyz"])
+    for xyz in [RNG.uniform(0, 1, 3) for _ in range(20)] + [np.zeros(3), np.array([0.5, 0.0, 0.2])]:
+        xyy = colour.XYZ_to_xyY(xyz)
+        row.case({"fn": "xyy", "xyz": xyz.tolist()},
+                 {"xyY": xyy.tolist(), "back": colour.xyY_to_XYZ(xyy).tolist()})
+    rows.append(row)
+    return rows
+
+
 def regeneration_row():
     """The committed data/*.csv are exactly what the generator writes today."""
     row = Row("data/ (CSV and README) regenerates identically", "python-check/generate_data.py",
@@ -913,6 +1040,7 @@ def main() -> int:
     rows += daylight_rows()
     rows += multi_rows()
     rows += csv_rows()
+    rows += colorimetry_rows()
     run_rows(rows, binary)
     rows += cli_rows(binary)
     rows.append(regeneration_row())

@@ -33,15 +33,19 @@ impl Xyz {
         Some(Xy::new(self.x / sum, self.y / sum))
     }
 
-    /// The chromaticity, or `fallback` for black; colour-science's
-    /// `XYZ_to_xy` returns the illuminant's chromaticity (D65 by default) there.
+    /// The chromaticity, or `fallback` for black (a white point, say).
     pub fn xy_or(self, fallback: Xy) -> Xy {
         self.try_xy().unwrap_or(fallback)
     }
 
-    /// xyY, with `black_xy` as the chromaticity of black (colour-science's
-    /// `XYZ_to_xyY(XYZ, illuminant)`).
-    pub fn to_xyy(self, black_xy: Xy) -> XyY {
+    /// xyY; black gives x = y = 0, as colour-science 0.4.7's `XYZ_to_xyY`
+    /// (its division by zero gives 0).
+    pub fn to_xyy(self) -> XyY {
+        self.to_xyy_or(Xy::new(0.0, 0.0))
+    }
+
+    /// xyY, with `black_xy` as the chromaticity of black.
+    pub fn to_xyy_or(self, black_xy: Xy) -> XyY {
         let xy = self.xy_or(black_xy);
         XyY::new(xy.x, xy.y, self.y)
     }

@@ -109,7 +109,9 @@ fn weighting_factors(
     if rows < 4 {
         return Err(Error::unsuitable(
             "ASTM E2022 weighting factors",
-            format!("{w_c} nm of observer gives {rows} points at {interval} nm; at least 4 are needed"),
+            format!(
+                "{w_c} nm of observer gives {rows} points at {interval} nm; at least 4 are needed"
+            ),
         ));
     }
     let c_c = lagrange_coefficients_astm_e2022(interval, false);
@@ -120,7 +122,9 @@ fn weighting_factors(
     let mut out = vec![[0.0; 3]; rows];
     for i in 0..3 {
         let y = cmfs[i];
-        let mut w: Vec<f64> = (0..rows).map(|g| s[g * interval] * y[g * interval]).collect();
+        let mut w: Vec<f64> = (0..rows)
+            .map(|g| s[g * interval] * y[g * interval])
+            .collect();
         for (h, c) in c_c.iter().enumerate() {
             for g in 0..3 {
                 w[g] += c[g] * s[h + 1] * y[h + 1];
@@ -204,7 +208,9 @@ pub fn sd_to_xyz_astm_e308(
     if ![1.0, 5.0, 10.0, 20.0].contains(&interval) {
         return Err(Error::unsuitable(
             "ASTM E308",
-            format!("data every {interval} nm; ASTM E308 computes from 1, 5, 10 or 20 nm data (use the integration method)"),
+            format!(
+                "data every {interval} nm; ASTM E308 computes from 1, 5, 10 or 20 nm data (use the integration method)"
+            ),
         ));
     }
     let (first, last) = sd.range();

@@ -42,20 +42,31 @@ impl Weights {
                 if sum == 0.0 || !sum.is_finite() {
                     return Err(Error::invalid(
                         "illuminant",
-                        format!("Σ ȳ·S·Δλ = {sum}; the illuminant has no luminance to normalise by"),
+                        format!(
+                            "Σ ȳ·S·Δλ = {sum}; the illuminant has no luminance to normalise by"
+                        ),
                     ));
                 }
                 1.0 / sum
             }
             Normalisation::Absolute(k) => {
                 if !k.is_finite() {
-                    return Err(Error::invalid("normalisation", format!("k = {k} is not finite")));
+                    return Err(Error::invalid(
+                        "normalisation",
+                        format!("k = {k} is not finite"),
+                    ));
                 }
                 k
             }
         };
         let w = (0..s.len())
-            .map(|i| [k * s[i] * x[i] * d_w, k * s[i] * y[i] * d_w, k * s[i] * z[i] * d_w])
+            .map(|i| {
+                [
+                    k * s[i] * x[i] * d_w,
+                    k * s[i] * y[i] * d_w,
+                    k * s[i] * z[i] * d_w,
+                ]
+            })
             .collect();
         Ok(Weights {
             wavelengths: observer.wavelengths().to_vec(),
@@ -115,7 +126,10 @@ pub fn msds_to_xyz_integration(
             .iter()
             .map(|s| on_grid(s, observer.shape(), observer.wavelengths()))
             .collect::<Result<Vec<_>>>()?;
-        std::borrow::Cow::Owned(MultiSpectrum::from_spectra(&spectra, samples.labels().to_vec())?)
+        std::borrow::Cow::Owned(MultiSpectrum::from_spectra(
+            &spectra,
+            samples.labels().to_vec(),
+        )?)
     };
     let columns: Vec<&[f64]> = (0..on_observer.n_columns())
         .filter_map(|j| on_observer.values(j))
@@ -138,7 +152,11 @@ pub fn rows_to_xyz(weights: &Weights, rows: &[&[f64]]) -> Result<Vec<Xyz>> {
         if let Some(j) = row.iter().position(|v| !v.is_finite()) {
             return Err(Error::invalid(
                 "spectra",
-                format!("row {i}: value {} at {} nm is not finite", row[j], weights.wavelengths()[j]),
+                format!(
+                    "row {i}: value {} at {} nm is not finite",
+                    row[j],
+                    weights.wavelengths()[j]
+                ),
             ));
         }
     }

@@ -160,11 +160,7 @@ impl Observer {
             });
         }
         let v: Vec<f64> = (0..3)
-            .map(|j| {
-                self.cmfs
-                    .column(j)
-                    .and_then(|c| c.value_at(lambda_nm))
-            })
+            .map(|j| self.cmfs.column(j).and_then(|c| c.value_at(lambda_nm)))
             .collect::<Result<_>>()?;
         Ok(Xyz::new(v[0], v[1], v[2]))
     }
@@ -187,7 +183,8 @@ pub enum Normalisation {
     PerfectDiffuser,
     /// XYZ = k Σ R S x̄ Δλ with the given k; k = [`K_M`] = 683 lm/W for
     /// absolute photometric values of a light source (R the source's
-    /// spectral concentration, S = 1).
+    /// spectral concentration, S = 1). The same numbers as colour-science's
+    /// `sd_to_XYZ(..., k=k)` (no factor of 100 either way).
     Absolute(f64),
 }
 
@@ -273,7 +270,10 @@ pub(crate) fn equal_energy(shape: SpectralShape) -> Result<Spectrum> {
 /// The illuminant on the observer's grid: aligned (its own interpolator,
 /// constant extension) when its wavelengths differ, as colour-science's
 /// `handle_spectral_arguments` does.
-pub(crate) fn illuminant_on(observer: &Observer, illuminant: Option<&Spectrum>) -> Result<Spectrum> {
+pub(crate) fn illuminant_on(
+    observer: &Observer,
+    illuminant: Option<&Spectrum>,
+) -> Result<Spectrum> {
     let shape = observer.shape();
     match illuminant {
         None => equal_energy(shape),

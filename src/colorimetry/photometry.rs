@@ -62,8 +62,14 @@ pub(crate) fn trapezoid(y: &[f64], x: &[f64]) -> f64 {
 
 /// V(λ)·Φ(λ) integrated over the spectrum's wavelengths.
 fn weighted(spectrum: &Spectrum, vision: Vision) -> Result<f64> {
-    let v = vision.efficiency_function().sample(spectrum.wavelengths())?;
-    let product: Vec<f64> = v.iter().zip(spectrum.values()).map(|(v, s)| v * s).collect();
+    let v = vision
+        .efficiency_function()
+        .sample(spectrum.wavelengths())?;
+    let product: Vec<f64> = v
+        .iter()
+        .zip(spectrum.values())
+        .map(|(v, s)| v * s)
+        .collect();
     Ok(trapezoid(&product, spectrum.wavelengths()))
 }
 

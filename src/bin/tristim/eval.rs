@@ -13,13 +13,16 @@
 use std::io::{BufRead, Write};
 
 use serde_json::{Value, json};
+use tristimulus::colorimetry::integration::{self, Weights};
+use tristimulus::colorimetry::photometry::{self, Vision};
+use tristimulus::colorimetry::{self, Method, Normalisation, Observer};
 use tristimulus::datasets;
 use tristimulus::spectrum::blackbody::{self, PlanckConstants};
 use tristimulus::spectrum::daylight;
 use tristimulus::spectrum::dense::{Blackbody, DenselySampled, SpectralFunction};
 use tristimulus::spectrum::io::parse_csv;
 use tristimulus::spectrum::{Extrapolator, Interpolator, MultiSpectrum, SpectralShape, Spectrum};
-use tristimulus::xyz::Xy;
+use tristimulus::xyz::{Xy, Xyz};
 
 use crate::CliError;
 
@@ -79,6 +82,46 @@ pub const FUNCTIONS: &[(&str, &[&str])] = &[
     ("spectral_radiance", &["blackbody::spectral_radiance"]),
     ("wien_peak_nm", &["blackbody::wien_peak_nm"]),
     ("read_csv", &["io::read_csv", "Spectrum::from_csv"]),
+    (
+        "sd_to_xyz",
+        &[
+            "colorimetry::sd_to_xyz",
+            "integration::sd_to_xyz_integration",
+            "astm_e308::sd_to_xyz_astm_e308",
+            "Observer::named",
+            "Weights::new",
+            "Weights::apply",
+        ],
+    ),
+    (
+        "msds_to_xyz",
+        &[
+            "integration::msds_to_xyz_integration",
+            "integration::rows_to_xyz",
+        ],
+    ),
+    (
+        "photometry",
+        &[
+            "photometry::luminous_flux",
+            "photometry::luminous_efficiency",
+            "photometry::luminous_efficacy",
+        ],
+    ),
+    (
+        "spectral_locus",
+        &["Observer::spectral_locus", "Observer::wavelength_to_xyz"],
+    ),
+    (
+        "xyy",
+        &[
+            "Xyz::to_xyy",
+            "Xyz::to_xyy_or",
+            "Xyz::try_xy",
+            "Xyz::xy_or",
+            "XyY::to_xyz",
+        ],
+    ),
     (
         "dense",
         &["DenselySampled::new", "DenselySampled::evaluate"],
@@ -240,6 +283,42 @@ fn spectrum(request: &Value) -> Result<Spectrum, String> {
         Some(e) => s.with_extrapolator(e),
         None => s,
     })
+}
+
+/// The request's `illuminant`: a dataset name, a spectrum object, or absent (E).
+fn illuminant(request: &Value) -> Result<Option<Spectrum>, String> {
+    match request.get("illuminant") {
+        None | Some(Value::Null) => Ok(None),
+        Some(Value::String(name)) => Ok(Some(lib(Spectrum::named(name))?)),
+        Some(object) => {
+            let s = Spectrum::new(numbers(object, "wavelengths")?, numbers(object, "values")?)
+                .map_err(|e| e.to_string())?;
+            Ok(Some(
+                match object.get("interpolator").and_then(Value::as_str) {
+                    Some(name) => s.with_interpolator(
+                        Interpolator::from_name(name).map_err(|e| e.to_string())?,
+                    ),
+                    None => s,
+                },
+            ))
+        }
+    }
+}
+
+/// The request's `columns`: an array of arrays of numbers.
+fn columns(request: &Value) -> Result<Vec<Vec<f64>>, String> {
+    field(request, "columns")?
+        .as_array()
+        .ok_or("argument \"columns\" must be an array of arrays")?
+        .iter()
+        .map(|c| {
+            c.as_array()
+                .ok_or("a column must be an array of numbers".to_string())?
+                .iter()
+                .map(|v| v.as_f64().ok_or("a column holds a non-number".to_string()))
+                .collect::<Result<Vec<f64>, String>>()
+        })
+        .collect()
 }
 
 fn spectrum_json(s: &Spectrum) -> Value {
@@ -423,6 +502,92 @@ fn dispatch(request: &Value) -> Answer {
             let at = numbers(request, "at")?;
             let values: Vec<f64> = at.iter().map(|&w| b.evaluate(w)).collect();
             Ok(json!({"values": values, "max": b.max_value()}))
+        }
+        "sd_to_xyz" => {
+            let sample = spectrum(request)?;
+            let observer = lib(Observer::named(text(request, "observer")?))?;
+            let illuminant = illuminant(request)?;
+            let method = match request.get("method").and_then(Value::as_str) {
+                Some(m) => lib(Method::from_name(m))?,
+                None => Method::default(),
+            };
+            let normalisation = match request.get("k").and_then(Value::as_f64) {
+                Some(k) => Normalisation::Absolute(k),
+                None => Normalisation::PerfectDiffuser,
+            };
+            let xyz = lib(colorimetry::sd_to_xyz(
+                &sample,
+                &observer,
+                illuminant.as_ref(),
+                method,
+                normalisation,
+            ))?;
+            Ok(json!([xyz.x, xyz.y, xyz.z]))
+        }
+        "msds_to_xyz" => {
+            let observer = lib(Observer::named(text(request, "observer")?))?;
+            let illuminant = illuminant(request)?;
+            let wavelengths = numbers(request, "wavelengths")?;
+            let columns = columns(request)?;
+            let normalisation = match request.get("k").and_then(Value::as_f64) {
+                Some(k) => Normalisation::Absolute(k),
+                None => Normalisation::PerfectDiffuser,
+            };
+            let xyz = if wavelengths == observer.wavelengths() {
+                // Rows straight onto the weights.
+                let weights = lib(Weights::new(&observer, illuminant.as_ref(), normalisation))?;
+                let rows: Vec<&[f64]> = columns.iter().map(Vec::as_slice).collect();
+                lib(integration::rows_to_xyz(&weights, &rows))?
+            } else {
+                let labels = (1..=columns.len()).map(|j| format!("s{j}")).collect();
+                let m = lib(MultiSpectrum::new(wavelengths, columns, labels))?;
+                lib(integration::msds_to_xyz_integration(
+                    &m,
+                    &observer,
+                    illuminant.as_ref(),
+                    normalisation,
+                ))?
+            };
+            Ok(json!(
+                xyz.iter().map(|c| [c.x, c.y, c.z]).collect::<Vec<_>>()
+            ))
+        }
+        "photometry" => {
+            let s = spectrum(request)?;
+            let vision = match request.get("vision").and_then(Value::as_str) {
+                Some("scotopic") => Vision::Scotopic,
+                _ => Vision::Photopic,
+            };
+            Ok(json!({
+                "flux": lib(photometry::luminous_flux(&s, vision, vision.k_m()))?,
+                "efficiency": lib(photometry::luminous_efficiency(&s, vision))?,
+                "efficacy": lib(photometry::luminous_efficacy(&s, vision))?,
+            }))
+        }
+        "spectral_locus" => {
+            let observer = lib(Observer::named(text(request, "observer")?))?;
+            if request.get("at").is_some() {
+                let values = numbers(request, "at")?
+                    .iter()
+                    .map(|&w| lib(observer.wavelength_to_xyz(w)).map(|c| [c.x, c.y, c.z]))
+                    .collect::<Result<Vec<_>, String>>()?;
+                return Ok(json!(values));
+            }
+            let locus: Vec<[f64; 4]> = observer
+                .spectral_locus()
+                .iter()
+                .map(|(w, c)| [*w, c.x, c.y, c.z])
+                .collect();
+            Ok(json!(locus))
+        }
+        "xyy" => {
+            let v = numbers(request, "xyz")?;
+            let [x, y, z] = v[..] else {
+                return Err("argument \"xyz\" must be [X, Y, Z]".into());
+            };
+            let xyy = Xyz::new(x, y, z).to_xyy();
+            let back = xyy.to_xyz();
+            Ok(json!({"xyY": [xyy.x, xyy.y, xyy.big_y], "back": [back.x, back.y, back.z]}))
         }
         "read_csv" => {
             let path = text(request, "path")?;
