@@ -10,8 +10,8 @@ use crate::error::{Error, Result};
 use crate::spectrum::{MultiSpectrum, Spectrum};
 use crate::xyz::Xyz;
 
-/// Tristimulus weights for integration on one grid: `w[i] = k·S(λᵢ)·x̄(λᵢ)·Δλ`
-/// (and ȳ, z̄), so that XYZ = Σ R(λᵢ)·w[i].
+/// Tristimulus weights for integration on one grid: `wᵢ = k·S(λᵢ)·x̄(λᵢ)·Δλ`
+/// (and ȳ, z̄), so that XYZ = Σ R(λᵢ)·wᵢ.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Weights {
     wavelengths: Vec<f64>,
