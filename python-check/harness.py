@@ -800,6 +800,9 @@ def cli_rows(binary):
     def pairs(text):
         return np.array([[float(c) for c in line.split(",")] for line in text.splitlines()])
 
+    def csv_lines(text):
+        return np.array([[float(c) for c in line.split(",")] for line in text.splitlines()])
+
     def csv_table(text):
         lines = text.splitlines()[1:]  # header
         return np.array([[float(c) for c in line.split(",")] for line in lines])
@@ -844,6 +847,57 @@ def cli_rows(binary):
         ref = obj.copy().align(shape, interpolator=interpolator)
         values = ref.values if ref.values.ndim == 2 else ref.values[:, None]
         compare(row, got, np.concatenate([ref.wavelengths[:, None], values], axis=1))
+    rows.append(row)
+    row = Row("tristim spectrum xyz (CLI: --scale 100, xyY, Lab, --emissive)",
+              "colour.sd_to_XYZ; XYZ_to_xyY; XYZ_to_Lab(white's xy)", SAME_INTEGRAL,
+              ["colorimetry::sd_to_xyz", "lab::xyz_to_lab"])
+    checker = SDS_COLOURCHECKERS["ColorChecker N Ohta"]
+    tmp = tempfile.mkdtemp(prefix="tristim-xyz-")
+    path = os.path.join(tmp, "checker.csv")
+    keys = list(checker.keys())
+    with open(path, "w") as f:
+        f.write("nm," + ",".join(k.replace(",", " ") for k in keys) + "\n")
+        for i, wl in enumerate(checker[keys[0]].wavelengths):
+            f.write(",".join([repr(float(wl))] + [repr(float(checker[k].values[i])) for k in keys]) + "\n")
+    cmfs_by = {"cie1931-2": MSDS_CMFS["CIE 1931 2 Degree Standard Observer"],
+               "cie1964-10": MSDS_CMFS["CIE 1964 10 Degree Standard Observer"]}
+    for obs, il_name, method, cs_method in [("cie1931-2", "D65", "astm-e308", "ASTM E308"),
+                                            ("cie1964-10", "A", "integration", "Integration"),
+                                            ("cie1931-2", "FL11", "integration", "Integration")]:
+        cmfs, il = cmfs_by[obs], SDS_ILLUMINANTS[il_name]
+        ref = np.array([colour.sd_to_XYZ(checker[k], cmfs, il, method=cs_method) for k in keys])
+        white = colour.sd_to_XYZ(SpectralDistribution(np.ones(len(cmfs.wavelengths)),
+                                                      cmfs.wavelengths), cmfs, il,
+                                 method=cs_method) / 100
+        base = ["spectrum", "xyz", "--observer", obs, "--illuminant", il_name, "--method", method]
+        compare(row, csv_lines(run(*base, "--scale", "100", path)), ref)
+        compare(row, csv_lines(run(*base, "--output", "xyy", path)),
+                np.array([colour.XYZ_to_xyY(x / 100) for x in ref]))
+        compare(row, csv_lines(run(*base, "--output", "lab", path)),
+                np.array([colour.XYZ_to_Lab(x / 100, colour.XYZ_to_xy(white)) for x in ref]))
+    bb = os.path.join(tmp, "blackbody.csv")
+    sd = sd_blackbody(5000, SpectralShape(360, 830, 1))
+    with open(bb, "w") as f:
+        for wl, v in zip(sd.wavelengths, sd.values):
+            f.write(f"{wl!r},{v!r}\n")
+    ref = colour.sd_to_XYZ(sd, cmfs_by["cie1931-2"], SDS_ILLUMINANTS["E"].copy().align(SpectralShape(360, 830, 1)),
+                           k=683, method="Integration")
+    compare(row, csv_lines(run("spectrum", "xyz", "--emissive", "--method", "integration", bb)),
+            np.array([ref]))
+    rows.append(row)
+
+    row = Row("tristim spectrum photometry (CLI)", "colour.luminous_flux / efficiency / efficacy",
+              SAME_ALGORITHM, ["photometry::luminous_flux"])
+    from colour.colorimetry import SDS_LEFS_PHOTOPIC as PHOT, SDS_LEFS_SCOTOPIC as SCOT
+    for name in ["A", "FL11"]:
+        sd = SDS_ILLUMINANTS[name]
+        for vision, lef, km in [("photopic", PHOT["CIE 1924 Photopic Standard Observer"], 683),
+                                ("scotopic", SCOT["CIE 1951 Scotopic Standard Observer"], 1700)]:
+            got = [line.split(",")[1:] for line in run("spectrum", "photometry", "--vision", vision,
+                                                      name).splitlines()[1:]]
+            compare(row, np.array(got, dtype=float),
+                    np.array([[colour.luminous_flux(sd, lef, km), colour.luminous_efficiency(sd, lef),
+                               colour.luminous_efficacy(sd, lef)]]))
     rows.append(row)
     return rows
 

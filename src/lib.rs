@@ -49,6 +49,7 @@
 pub mod colorimetry;
 pub mod datasets;
 pub mod error;
+pub mod models;
 pub mod spectrum;
 pub mod xyz;
 

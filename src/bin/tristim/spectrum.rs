@@ -3,7 +3,12 @@
 use std::io::Write;
 
 use clap::Subcommand;
+use tristimulus::colorimetry::photometry::{
+    Vision, luminous_efficacy, luminous_efficiency, luminous_flux,
+};
+use tristimulus::colorimetry::{K_M, Method, Normalisation, Observer, sd_to_xyz};
 use tristimulus::datasets;
+use tristimulus::models::lab::xyz_to_lab;
 use tristimulus::spectrum::blackbody::{PlanckConstants, blackbody};
 use tristimulus::spectrum::daylight::{
     d_series_from_cct, d_series_from_nominal_cct, d_series_from_xy,
@@ -61,6 +66,42 @@ pub enum SpectrumCommand {
         /// Refractive index of the medium (1 = vacuum; air is about 1.00028).
         #[arg(long, default_value_t = 1.0)]
         n: f64,
+    },
+    /// Tristimulus values of each spectrum in a CSV file: one `X,Y,Z` line
+    /// per spectrum column (or `x,y,Y`, or `L,a,b` with --output).
+    Xyz {
+        /// Illuminant the samples are seen under (a dataset name); E is
+        /// colour-science's default when none is given, D65 is this tool's.
+        #[arg(long, default_value = "D65")]
+        illuminant: String,
+        /// Observer: cie1931-2 or cie1964-10 (also cie2015-2, cie2015-10).
+        #[arg(long, default_value = "cie1931-2")]
+        observer: String,
+        /// integration, or astm-e308 (1, 5, 10 or 20 nm data only).
+        #[arg(long, default_value = "astm-e308")]
+        method: String,
+        /// 1 (Y = 1 for the perfect diffuser) or 100 (CIE's 0–100).
+        #[arg(long, default_value_t = 1.0)]
+        scale: f64,
+        /// The spectra are light sources: no illuminant, absolute values
+        /// with K_m = 683 lm/W (Y in cd/m² for radiance in W·sr⁻¹·m⁻²·nm⁻¹).
+        #[arg(long)]
+        emissive: bool,
+        /// xyz, xyy, or lab (L*a*b* relative to the perfect diffuser under
+        /// the illuminant; not with --emissive).
+        #[arg(long, default_value = "xyz")]
+        output: String,
+        /// A CSV file: wavelength in nm, then one column per spectrum.
+        file: String,
+    },
+    /// Luminous flux, efficiency and efficacy of each spectrum in a CSV file
+    /// (a dataset name works too); a header line, then one line per spectrum.
+    Photometry {
+        /// photopic (CIE 1924 V, K_m = 683 lm/W) or scotopic (CIE 1951 V′, 1700 lm/W).
+        #[arg(long, default_value = "photopic")]
+        vision: String,
+        /// A CSV file or a dataset name.
+        source: String,
     },
     /// The CIE D-series daylight illuminant (300–830 nm at 5 nm unless
     /// --range); lines `wavelength,value`.
@@ -122,6 +163,25 @@ pub fn run(command: SpectrumCommand, out: &mut impl Write) -> Result<(), CliErro
             constants.n = n;
             pairs(&blackbody(temperature, shape, &constants)?, out)
         }
+        SpectrumCommand::Xyz {
+            illuminant,
+            observer,
+            method,
+            scale,
+            emissive,
+            output,
+            file,
+        } => xyz(
+            &illuminant,
+            &observer,
+            &method,
+            scale,
+            emissive,
+            &output,
+            &file,
+            out,
+        ),
+        SpectrumCommand::Photometry { vision, source } => photometry(&vision, &source, out),
         SpectrumCommand::Daylight {
             cct,
             nominal,
@@ -291,6 +351,121 @@ fn resample(
         );
     }
     write_csv(out, &resampled)?;
+    Ok(())
+}
+
+#[allow(clippy::too_many_arguments)]
+fn xyz(
+    illuminant: &str,
+    observer: &str,
+    method: &str,
+    scale: f64,
+    emissive: bool,
+    output: &str,
+    file: &str,
+    out: &mut impl Write,
+) -> Result<(), CliError> {
+    let observer = Observer::named(observer)?;
+    let method = Method::from_name(method)?;
+    if scale != 1.0 && scale != 100.0 {
+        return Err(CliError::Usage(format!(
+            "--scale {scale}: expected 1 or 100"
+        )));
+    }
+    if !["xyz", "xyy", "lab"].contains(&output) {
+        return Err(CliError::Usage(format!(
+            "--output {output:?}: expected xyz, xyy or lab"
+        )));
+    }
+    if emissive && (scale != 1.0 || output == "lab") {
+        return Err(CliError::Usage(
+            "--emissive gives absolute values: --scale and --output lab do not apply".into(),
+        ));
+    }
+    let (_, spectra) = input::spectra(file)?;
+    let (illuminant, normalisation) = if emissive {
+        (None, Normalisation::Absolute(K_M))
+    } else {
+        (
+            Some(Spectrum::named(illuminant)?),
+            Normalisation::PerfectDiffuser,
+        )
+    };
+    // The perfect diffuser's XYZ under the illuminant: Lab's white.
+    let white = match output {
+        "lab" => Some(sd_to_xyz(
+            &Spectrum::new(
+                observer.wavelengths().to_vec(),
+                vec![1.0; observer.wavelengths().len()],
+            )?,
+            &observer,
+            illuminant.as_ref(),
+            method,
+            normalisation,
+        )?),
+        _ => None,
+    };
+    for (j, sample) in spectra.to_spectra().iter().enumerate() {
+        let xyz = sd_to_xyz(
+            sample,
+            &observer,
+            illuminant.as_ref(),
+            method,
+            normalisation,
+        )
+        .map_err(|e| {
+            CliError::Usage(format!(
+                "{file}, spectrum {} ({}): {e}",
+                j + 1,
+                spectra.labels()[j]
+            ))
+        })?;
+        let line = match (output, white) {
+            ("lab", Some(white)) => {
+                let lab = xyz_to_lab(xyz, white);
+                [lab.l, lab.a, lab.b]
+            }
+            ("xyy", _) => {
+                let xyy = xyz.to_xyy();
+                [xyy.x, xyy.y, xyy.big_y * scale]
+            }
+            _ => [xyz.x * scale, xyz.y * scale, xyz.z * scale],
+        };
+        writeln!(
+            out,
+            "{},{},{}",
+            format_f64(line[0]),
+            format_f64(line[1]),
+            format_f64(line[2])
+        )?;
+    }
+    Ok(())
+}
+
+fn photometry(vision: &str, source: &str, out: &mut impl Write) -> Result<(), CliError> {
+    let vision = match vision {
+        "photopic" => Vision::Photopic,
+        "scotopic" => Vision::Scotopic,
+        other => {
+            return Err(CliError::Usage(format!(
+                "--vision {other:?}: expected photopic or scotopic"
+            )));
+        }
+    };
+    let (_, spectra) = input::spectra(source)?;
+    writeln!(
+        out,
+        "spectrum,luminous_flux,luminous_efficiency,luminous_efficacy_lm_per_w"
+    )?;
+    for (s, label) in spectra.to_spectra().iter().zip(spectra.labels()) {
+        writeln!(
+            out,
+            "{label},{},{},{}",
+            format_f64(luminous_flux(s, vision, vision.k_m())?),
+            format_f64(luminous_efficiency(s, vision)?),
+            format_f64(luminous_efficacy(s, vision)?)
+        )?;
+    }
     Ok(())
 }
 
