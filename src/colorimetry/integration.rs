@@ -15,8 +15,10 @@ use crate::xyz::Xyz;
 #[derive(Debug, Clone, PartialEq)]
 pub struct Weights {
     wavelengths: Vec<f64>,
-    /// Interleaved per wavelength: `[wx, wy, wz]`.
-    w: Vec<[f64; 3]>,
+    /// The weights of x̄, ȳ and z̄, one array each.
+    wx: Vec<f64>,
+    wy: Vec<f64>,
+    wz: Vec<f64>,
 }
 
 impl Weights {
@@ -59,18 +61,12 @@ impl Weights {
                 k
             }
         };
-        let w = (0..s.len())
-            .map(|i| {
-                [
-                    k * s[i] * x[i] * d_w,
-                    k * s[i] * y[i] * d_w,
-                    k * s[i] * z[i] * d_w,
-                ]
-            })
-            .collect();
+        let weigh = |c: &[f64]| (0..s.len()).map(|i| k * s[i] * c[i] * d_w).collect();
         Ok(Weights {
             wavelengths: observer.wavelengths().to_vec(),
-            w,
+            wx: weigh(x),
+            wy: weigh(y),
+            wz: weigh(z),
         })
     }
 
@@ -81,18 +77,125 @@ impl Weights {
 
     /// XYZ of values `r` given on [`Weights::wavelengths`] (as many).
     ///
+    /// Three dot products of length n, with eight partial sums each so that
+    /// they vectorise; with AVX2 and FMA (detected at run time) in fused
+    /// multiply-adds, else in SSE2 multiplies and adds. The two paths round
+    /// differently, by a few ulps of the sum.
+    ///
     /// # Panics
     /// When `r` has another length.
     #[inline]
     pub fn apply(&self, r: &[f64]) -> Xyz {
-        assert_eq!(r.len(), self.w.len(), "values and weights differ in length");
-        let (mut x, mut y, mut z) = (0.0, 0.0, 0.0);
-        for (r, w) in r.iter().zip(&self.w) {
-            x += r * w[0];
-            y += r * w[1];
-            z += r * w[2];
+        assert_eq!(
+            r.len(),
+            self.wx.len(),
+            "values and weights differ in length"
+        );
+        #[cfg(target_arch = "x86_64")]
+        {
+            if std::arch::is_x86_feature_detected!("avx2")
+                && std::arch::is_x86_feature_detected!("fma")
+            {
+                // SAFETY: the CPU has just been found to support AVX2 and FMA.
+                let [x, y, z] = unsafe { dot3_avx2_fma(r, &self.wx, &self.wy, &self.wz) };
+                return Xyz::new(x, y, z);
+            }
         }
+        let [x, y, z] = dot3_portable(r, &self.wx, &self.wy, &self.wz);
         Xyz::new(x, y, z)
+    }
+}
+
+/// Lanes of partial sums per dot product: enough independent chains to hide
+/// the add latency and fill two 256-bit registers.
+const LANES: usize = 8;
+
+macro_rules! dot3_body {
+    ($r:expr, $wx:expr, $wy:expr, $wz:expr, $madd:ident) => {{
+        let (r, wx, wy, wz): (&[f64], &[f64], &[f64], &[f64]) = ($r, $wx, $wy, $wz);
+        let mut ax = [0.0f64; LANES];
+        let mut ay = [0.0f64; LANES];
+        let mut az = [0.0f64; LANES];
+        let chunks = r
+            .chunks_exact(LANES)
+            .zip(wx.chunks_exact(LANES))
+            .zip(wy.chunks_exact(LANES))
+            .zip(wz.chunks_exact(LANES));
+        for (((r, x), y), z) in chunks {
+            for l in 0..LANES {
+                ax[l] = $madd!(r[l], x[l], ax[l]);
+                ay[l] = $madd!(r[l], y[l], ay[l]);
+                az[l] = $madd!(r[l], z[l], az[l]);
+            }
+        }
+        let (mut x, mut y, mut z) = (0.0, 0.0, 0.0);
+        for l in 0..LANES {
+            x += ax[l];
+            y += ay[l];
+            z += az[l];
+        }
+        let tail = r.len() / LANES * LANES;
+        for j in tail..r.len() {
+            x += r[j] * wx[j];
+            y += r[j] * wy[j];
+            z += r[j] * wz[j];
+        }
+        [x, y, z]
+    }};
+}
+
+/// `a·b + c` rounded twice (multiply, then add).
+macro_rules! mul_then_add {
+    ($a:expr, $b:expr, $c:expr) => {
+        $a * $b + $c
+    };
+}
+
+fn dot3_portable(r: &[f64], wx: &[f64], wy: &[f64], wz: &[f64]) -> [f64; 3] {
+    dot3_body!(r, wx, wy, wz, mul_then_add)
+}
+
+/// The same sums in 256-bit registers: two per dot product (eight partial
+/// sums), loads unaligned.
+///
+/// # Safety
+/// The CPU must support AVX2 and FMA, and `wx`, `wy`, `wz` must be at least
+/// as long as `r`.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn dot3_avx2_fma(r: &[f64], wx: &[f64], wy: &[f64], wz: &[f64]) -> [f64; 3] {
+    use std::arch::x86_64::*;
+    debug_assert!(wx.len() >= r.len() && wy.len() >= r.len() && wz.len() >= r.len());
+    let n = r.len() / LANES * LANES;
+    let (pr, px, py, pz) = (r.as_ptr(), wx.as_ptr(), wy.as_ptr(), wz.as_ptr());
+    // SAFETY: every index below is under n ≤ r.len() ≤ the weights' lengths.
+    unsafe {
+        let mut ax = [_mm256_setzero_pd(); 2];
+        let mut ay = [_mm256_setzero_pd(); 2];
+        let mut az = [_mm256_setzero_pd(); 2];
+        let mut i = 0;
+        while i < n {
+            for h in 0..2 {
+                let k = i + 4 * h;
+                let v = _mm256_loadu_pd(pr.add(k));
+                ax[h] = _mm256_fmadd_pd(v, _mm256_loadu_pd(px.add(k)), ax[h]);
+                ay[h] = _mm256_fmadd_pd(v, _mm256_loadu_pd(py.add(k)), ay[h]);
+                az[h] = _mm256_fmadd_pd(v, _mm256_loadu_pd(pz.add(k)), az[h]);
+            }
+            i += LANES;
+        }
+        let sum = |a: [__m256d; 2]| {
+            let mut lanes = [0.0f64; 4];
+            _mm256_storeu_pd(lanes.as_mut_ptr(), _mm256_add_pd(a[0], a[1]));
+            (lanes[0] + lanes[1]) + (lanes[2] + lanes[3])
+        };
+        let (mut x, mut y, mut z) = (sum(ax), sum(ay), sum(az));
+        for j in n..r.len() {
+            x = r[j].mul_add(wx[j], x);
+            y = r[j].mul_add(wy[j], y);
+            z = r[j].mul_add(wz[j], z);
+        }
+        [x, y, z]
     }
 }
 
@@ -142,25 +245,34 @@ pub fn msds_to_xyz_integration(
 /// Errors when a row has another length or holds a non-finite value.
 pub fn rows_to_xyz(weights: &Weights, rows: &[&[f64]]) -> Result<Vec<Xyz>> {
     let n = weights.wavelengths().len();
-    for (i, row) in rows.iter().enumerate() {
-        if row.len() != n {
-            return Err(Error::invalid(
-                "spectra",
-                format!("row {i} has {} values for {n} wavelengths", row.len()),
-            ));
-        }
-        if let Some(j) = row.iter().position(|v| !v.is_finite()) {
-            return Err(Error::invalid(
+    if let Some(i) = rows.iter().position(|row| row.len() != n) {
+        return Err(Error::invalid(
+            "spectra",
+            format!("row {i} has {} values for {n} wavelengths", rows[i].len()),
+        ));
+    }
+    let xyz = batch(weights, rows);
+    // A NaN or infinite value anywhere in a row makes its sum non-finite
+    // (∞·0 is NaN too), so checking the results finds every bad row without
+    // a second pass over the data; only a bad row is searched for its culprit.
+    if let Some(i) = xyz
+        .iter()
+        .position(|c| !(c.x.is_finite() && c.y.is_finite() && c.z.is_finite()))
+    {
+        let row = rows[i];
+        return Err(match row.iter().position(|v| !v.is_finite()) {
+            Some(j) => Error::invalid(
                 "spectra",
                 format!(
                     "row {i}: value {} at {} nm is not finite",
                     row[j],
                     weights.wavelengths()[j]
                 ),
-            ));
-        }
+            ),
+            None => Error::invalid("spectra", format!("row {i}: its XYZ overflows f64")),
+        });
     }
-    Ok(batch(weights, rows))
+    Ok(xyz)
 }
 
 /// Below this many spectra one thread does the work.
