@@ -110,49 +110,36 @@ impl Weights {
 /// the add latency and fill two 256-bit registers.
 const LANES: usize = 8;
 
-macro_rules! dot3_body {
-    ($r:expr, $wx:expr, $wy:expr, $wz:expr, $madd:ident) => {{
-        let (r, wx, wy, wz): (&[f64], &[f64], &[f64], &[f64]) = ($r, $wx, $wy, $wz);
-        let mut ax = [0.0f64; LANES];
-        let mut ay = [0.0f64; LANES];
-        let mut az = [0.0f64; LANES];
-        let chunks = r
-            .chunks_exact(LANES)
-            .zip(wx.chunks_exact(LANES))
-            .zip(wy.chunks_exact(LANES))
-            .zip(wz.chunks_exact(LANES));
-        for (((r, x), y), z) in chunks {
-            for l in 0..LANES {
-                ax[l] = $madd!(r[l], x[l], ax[l]);
-                ay[l] = $madd!(r[l], y[l], ay[l]);
-                az[l] = $madd!(r[l], z[l], az[l]);
-            }
-        }
-        let (mut x, mut y, mut z) = (0.0, 0.0, 0.0);
-        for l in 0..LANES {
-            x += ax[l];
-            y += ay[l];
-            z += az[l];
-        }
-        let tail = r.len() / LANES * LANES;
-        for j in tail..r.len() {
-            x += r[j] * wx[j];
-            y += r[j] * wy[j];
-            z += r[j] * wz[j];
-        }
-        [x, y, z]
-    }};
-}
-
-/// `a·b + c` rounded twice (multiply, then add).
-macro_rules! mul_then_add {
-    ($a:expr, $b:expr, $c:expr) => {
-        $a * $b + $c
-    };
-}
-
+/// Eight partial sums per dot product, multiplies and adds (SSE2, which
+/// every x86-64 has, or whatever the target offers).
 fn dot3_portable(r: &[f64], wx: &[f64], wy: &[f64], wz: &[f64]) -> [f64; 3] {
-    dot3_body!(r, wx, wy, wz, mul_then_add)
+    let mut ax = [0.0f64; LANES];
+    let mut ay = [0.0f64; LANES];
+    let mut az = [0.0f64; LANES];
+    let chunks = r
+        .chunks_exact(LANES)
+        .zip(wx.chunks_exact(LANES))
+        .zip(wy.chunks_exact(LANES))
+        .zip(wz.chunks_exact(LANES));
+    for (((r, x), y), z) in chunks {
+        for l in 0..LANES {
+            ax[l] += r[l] * x[l];
+            ay[l] += r[l] * y[l];
+            az[l] += r[l] * z[l];
+        }
+    }
+    let (mut x, mut y, mut z) = (0.0, 0.0, 0.0);
+    for l in 0..LANES {
+        x += ax[l];
+        y += ay[l];
+        z += az[l];
+    }
+    for j in r.len() / LANES * LANES..r.len() {
+        x += r[j] * wx[j];
+        y += r[j] * wy[j];
+        z += r[j] * wz[j];
+    }
+    [x, y, z]
 }
 
 /// The same sums in 256-bit registers: two per dot product (eight partial
@@ -284,4 +271,61 @@ fn batch(weights: &Weights, rows: &[&[f64]]) -> Vec<Xyz> {
     }
     use rayon::prelude::*;
     rows.par_iter().map(|r| weights.apply(r)).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Both paths sum the same products in other orders and roundings: they
+    /// agree with an exactly rounded sum to a few ulps of Σ|r·w|.
+    #[test]
+    fn portable_and_fma_paths_agree_with_an_exact_sum() {
+        let n = 471;
+        let mut state = 12345u64;
+        let mut next = || {
+            state = state.wrapping_mul(6364136223846793005).wrapping_add(1);
+            (state >> 11) as f64 / (1u64 << 53) as f64 - 0.25
+        };
+        let r: Vec<f64> = (0..n).map(|_| next()).collect();
+        let w: [Vec<f64>; 3] = std::array::from_fn(|_| (0..n).map(|_| next()).collect());
+        // Reference: Neumaier's compensated sum of the rounded products, within
+        // an ulp or so of the exact sum.
+        let reference: Vec<f64> = (0..3)
+            .map(|c| {
+                let (mut sum, mut comp) = (0.0f64, 0.0f64);
+                for i in 0..n {
+                    let p = r[i] * w[c][i];
+                    let t = sum + p;
+                    comp += if sum.abs() >= p.abs() {
+                        (sum - t) + p
+                    } else {
+                        (p - t) + sum
+                    };
+                    sum = t;
+                }
+                sum + comp
+            })
+            .collect();
+        let scale: Vec<f64> = (0..3)
+            .map(|c| (0..n).map(|i| (r[i] * w[c][i]).abs()).sum())
+            .collect();
+        let tolerance = |c: usize| 8.0 * f64::EPSILON * scale[c];
+        let portable = dot3_portable(&r, &w[0], &w[1], &w[2]);
+        for c in 0..3 {
+            assert!(
+                (portable[c] - reference[c]).abs() <= tolerance(c),
+                "portable {c}"
+            );
+        }
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+        {
+            // SAFETY: features detected just above; the weights are as long as r.
+            let fused = unsafe { dot3_avx2_fma(&r, &w[0], &w[1], &w[2]) };
+            for c in 0..3 {
+                assert!((fused[c] - reference[c]).abs() <= tolerance(c), "fma {c}");
+            }
+        }
+    }
 }
