@@ -8,6 +8,8 @@
 use std::hint::black_box;
 use std::time::Instant;
 
+use tristimulus::colorimetry::integration::{Weights, rows_to_xyz};
+use tristimulus::colorimetry::{Method, Normalisation, Observer, sd_to_xyz};
 use tristimulus::spectrum::{Interpolator, SpectralShape, Spectrum, blackbody, daylight};
 use tristimulus::xyz::Xy;
 
@@ -51,7 +53,45 @@ fn main() -> tristimulus::Result<()> {
         .collect();
     let irregular = Spectrum::new(irregular_w, irregular_v)?;
 
+    // Spectrum → XYZ: one reflectance on the observer's 471 wavelengths under
+    // the D65 table (aligned to the observer inside every call, as
+    // colour-science with caching off does), and 10,000 of them at once.
+    let observer = Observer::cie1931_2();
+    let on_grid = patch.align(full, None, None)?;
+    let mut state = 0x2545_f491_4f6c_dd1du64;
+    let batch: Vec<Vec<f64>> = (0..10_000)
+        .map(|_| {
+            (0..471)
+                .map(|_| {
+                    state = state
+                        .wrapping_mul(6364136223846793005)
+                        .wrapping_add(1442695040888963407);
+                    (state >> 11) as f64 / (1u64 << 53) as f64
+                })
+                .collect()
+        })
+        .collect();
+    let rows: Vec<&[f64]> = batch.iter().map(Vec::as_slice).collect();
+    let sd_to_xyz_ns = time(|| {
+        black_box(
+            sd_to_xyz(
+                black_box(&on_grid),
+                &observer,
+                Some(&d65),
+                Method::Integration,
+                Normalisation::PerfectDiffuser,
+            )
+            .unwrap(),
+        );
+    });
+    let batch_ns = time(|| {
+        let weights = Weights::new(&observer, Some(&d65), Normalisation::PerfectDiffuser).unwrap();
+        black_box(rows_to_xyz(&weights, black_box(&rows)).unwrap());
+    }) / 10_000.0;
+
     let results = [
+        ("sd_to_xyz_integration_471", sd_to_xyz_ns),
+        ("msds_to_xyz_10000x471_per_spectrum", batch_ns),
         (
             "sprague_5nm_to_1nm",
             time(|| {

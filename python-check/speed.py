@@ -56,6 +56,11 @@ def main() -> int:
     full = SpectralShape(360, 830, 1)
     w = 380.0 + 400.0 * (np.arange(60) / 59.0) ** 1.3
     irregular = SpectralDistribution(0.5 + 0.4 * np.sin((w - 380.0) / 50.0), w)
+    cmfs = colour.MSDS_CMFS["CIE 1931 2 Degree Standard Observer"]
+    patch_471 = patch.copy().align(cmfs.shape)
+    # Any 10,000 reflectances on the 471 wavelengths will do (the work does
+    # not depend on the values); the Rust side uses its own.
+    batch = np.random.default_rng(1).uniform(0, 1, (10_000, 471))
 
     ours = json.loads(subprocess.run(
         ["cargo", "run", "--release", "--quiet", "--example", "spectrum_speed"],
@@ -68,10 +73,15 @@ def main() -> int:
         "blackbody_6500k_360_830": best(lambda: sd_blackbody(6500, full)),
         "d_series_from_xy": best(lambda: sd_CIE_illuminant_D_series(np.array([0.3127, 0.329]))),
         "planck_law_one_value": best(lambda: planck_law(555e-9, 6500)),
+        "sd_to_xyz_integration_471": best(
+            lambda: colour.sd_to_XYZ(patch_471, cmfs, d65, method="Integration")),
+        "msds_to_xyz_10000x471_per_spectrum": best(
+            lambda: colour.msds_to_XYZ(batch, cmfs, d65, method="Integration", shape=cmfs.shape),
+            number=1) / 10_000,
     }
-    print(f"{'operation':<28} {'colour-science':>16} {'tristimulus':>14} {'ratio':>10}")
+    print(f"{'operation':<36} {'colour-science':>16} {'tristimulus':>14} {'ratio':>10}")
     for key, t in theirs.items():
-        print(f"{key:<28} {t / 1e3:>13.1f} µs {ours[key]:>11.1f} ns {t / ours[key]:>9.0f}×")
+        print(f"{key:<36} {t / 1e3:>13.2f} µs {ours[key]:>11.1f} ns {t / ours[key]:>9.0f}×")
     return 0
 
 

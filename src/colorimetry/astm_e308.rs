@@ -203,6 +203,18 @@ pub fn sd_to_xyz_astm_e308(
 ) -> Result<Xyz> {
     // The illuminant on the observer's full grid, as handle_spectral_arguments.
     let s_full = illuminant_on(observer, illuminant)?;
+    let (first, last) = sample.range();
+    let w = observer.wavelengths();
+    if last < w[0] || first > w[w.len() - 1] {
+        return Err(Error::invalid(
+            "spectrum",
+            format!(
+                "{first}–{last} nm does not overlap the observer's {}–{} nm",
+                w[0],
+                w[w.len() - 1]
+            ),
+        ));
+    }
     let mut sd = sample.clone();
     let mut interval = sd.interval();
     if ![1.0, 5.0, 10.0, 20.0].contains(&interval) {

@@ -1,0 +1,173 @@
+//! Spectrum → XYZ: golden white points, the perfect diffuser, and the bad
+//! input the colorimetry functions must refuse.
+
+use tristimulus::colorimetry::photometry::{Vision, luminous_efficacy, luminous_flux};
+use tristimulus::colorimetry::{K_M, Method, Normalisation, Observer, sd_to_xyz};
+use tristimulus::spectrum::{SpectralShape, Spectrum};
+
+/// CIE 015:2018 Table 3 publishes the illuminants' chromaticities to 5
+/// decimals (±5e-6) without saying over which range and interval they were
+/// summed; the usual choices (1 nm over 360–830 nm, 5 nm over 380–780 or
+/// 360–830 nm) spread by up to 1.9e-5 here (A's y), so the test allows
+/// rounding plus that spread.
+const PUBLISHED_5DP_ANY_METHOD: f64 = 2.5e-5;
+
+/// The perfect diffuser, 1 at every 5 nm from 360 to 830 nm.
+fn white(illuminant: &str, observer: &Observer, method: Method) -> tristimulus::xyz::Xyz {
+    let one = Spectrum::from_fn(SpectralShape::new(360.0, 830.0, 5.0).unwrap(), |_| 1.0).unwrap();
+    let s = Spectrum::named(illuminant).unwrap();
+    sd_to_xyz(
+        &one,
+        observer,
+        Some(&s),
+        method,
+        Normalisation::PerfectDiffuser,
+    )
+    .unwrap()
+}
+
+#[test]
+fn perfect_diffuser_has_y_one_by_both_methods() {
+    let observer = Observer::cie1931_2();
+    for method in [Method::Integration, Method::AstmE308] {
+        let y = white("D65", &observer, method).y;
+        assert!((y - 1.0).abs() < 4.0 * f64::EPSILON, "{method:?}: Y = {y}");
+    }
+}
+
+#[test]
+fn white_points_match_cie_015_table_3() {
+    // CIE 015:2018 Table 3, CIE 1931 2°: D65 (0.31272, 0.32903), A (0.44757,
+    // 0.40745); CIE 1964 10°: D65 (0.31382, 0.33100). Computed here by 1 nm
+    // integration over 360–830 nm.
+    let cases = [
+        ("D65", Observer::cie1931_2(), (0.31272, 0.32903)),
+        ("A", Observer::cie1931_2(), (0.44757, 0.40745)),
+        ("D65", Observer::cie1964_10(), (0.31382, 0.33100)),
+    ];
+    for (name, observer, (x, y)) in cases {
+        let xy = white(name, &observer, Method::Integration)
+            .try_xy()
+            .unwrap();
+        assert!(
+            (xy.x - x).abs() <= PUBLISHED_5DP_ANY_METHOD,
+            "{name} x = {}",
+            xy.x
+        );
+        assert!(
+            (xy.y - y).abs() <= PUBLISHED_5DP_ANY_METHOD,
+            "{name} y = {}",
+            xy.y
+        );
+    }
+}
+
+#[test]
+fn emissive_absolute_y_equals_luminous_flux_of_the_same_spectrum() {
+    // Y with k = K_m and luminous flux are the same integral of ȳ = V(λ)
+    // (CIE 1931 ȳ is V(λ)), one as a sum at 1 nm, the other by trapezoids:
+    // on a smooth spectrum at 1 nm they agree to the trapezoid's end
+    // corrections, far below 1e-6 relative.
+    let sd = Spectrum::blackbody(5000.0, SpectralShape::CIE_FULL).unwrap();
+    let y = sd_to_xyz(
+        &sd,
+        &Observer::cie1931_2(),
+        None,
+        Method::Integration,
+        Normalisation::Absolute(K_M),
+    )
+    .unwrap()
+    .y;
+    let flux = luminous_flux(&sd, Vision::Photopic, K_M).unwrap();
+    assert!((y / flux - 1.0).abs() < 1e-6, "Y {y} vs flux {flux}");
+    // Luminous efficacy of radiation of a 5000 K blackbody over 360–830 nm
+    // is K_m × the fraction of V-weighted power: between 0 and 683 lm/W.
+    let k = luminous_efficacy(&sd, Vision::Photopic).unwrap();
+    assert!(k > 0.0 && k < K_M, "{k}");
+}
+
+#[test]
+fn a_spectrum_outside_the_observer_is_an_error() {
+    let far = Spectrum::from_fn(SpectralShape::new(900.0, 1000.0, 10.0).unwrap(), |_| 1.0).unwrap();
+    for method in [Method::Integration, Method::AstmE308] {
+        let err = sd_to_xyz(
+            &far,
+            &Observer::cie1931_2(),
+            None,
+            method,
+            Normalisation::PerfectDiffuser,
+        )
+        .unwrap_err();
+        assert!(
+            err.to_string().contains("does not overlap"),
+            "{method:?}: {err}"
+        );
+    }
+}
+
+#[test]
+fn an_illuminant_without_luminance_is_an_error() {
+    // No power anywhere the observer sees: Σ ȳ S = 0, no white to scale to.
+    let dark = Spectrum::new(vec![360.0, 830.0], vec![0.0, 0.0]).unwrap();
+    let sample = Spectrum::new(vec![360.0, 830.0], vec![0.5, 0.5]).unwrap();
+    let err = sd_to_xyz(
+        &sample,
+        &Observer::cie1931_2(),
+        Some(&dark),
+        Method::Integration,
+        Normalisation::PerfectDiffuser,
+    )
+    .unwrap_err();
+    assert!(err.to_string().contains("no luminance"), "{err}");
+}
+
+#[test]
+fn astm_e308_refuses_data_not_at_1_5_10_or_20_nm() {
+    let two_nm =
+        Spectrum::from_fn(SpectralShape::new(380.0, 780.0, 2.0).unwrap(), |_| 0.5).unwrap();
+    let err = sd_to_xyz(
+        &two_nm,
+        &Observer::cie1931_2(),
+        None,
+        Method::AstmE308,
+        Normalisation::PerfectDiffuser,
+    )
+    .unwrap_err();
+    assert!(err.to_string().contains("1, 5, 10 or 20 nm"), "{err}");
+    // Integration takes any interval.
+    assert!(
+        sd_to_xyz(
+            &two_nm,
+            &Observer::cie1931_2(),
+            None,
+            Method::Integration,
+            Normalisation::PerfectDiffuser
+        )
+        .is_ok()
+    );
+}
+
+#[test]
+fn nan_values_never_reach_the_integrals() {
+    // A spectrum cannot hold NaN at all; the error comes at construction.
+    assert!(Spectrum::new(vec![400.0, 500.0], vec![0.5, f64::NAN]).is_err());
+    // An absolute normalisation with a NaN k is refused.
+    let s = Spectrum::new(vec![400.0, 500.0], vec![0.5, 0.5]).unwrap();
+    assert!(
+        sd_to_xyz(
+            &s,
+            &Observer::cie1931_2(),
+            None,
+            Method::Integration,
+            Normalisation::Absolute(f64::NAN)
+        )
+        .is_err()
+    );
+}
+
+#[test]
+fn observers_other_than_xyz_cmfs_are_refused() {
+    assert!(Observer::named("D65").is_err());
+    assert!(Observer::named("stiles-burch1959-10").is_err());
+    assert!(Observer::named("cie2015-10").is_ok());
+}
