@@ -103,6 +103,14 @@ SPLINE_NEAR_COINCIDENT_KNOTS = 1e-11
 #: normalising constant applied at another step; well inside 1e-10.
 SAME_INTEGRAL = 1e-10
 
+#: The Wright & Guild RGB CMFs (Broadbent's 2009 recomputation from the
+#: original data) turned into XYZ against the CIE 1931 XYZ table: the CIE
+#: smoothed and adjusted its tables by hand in 1931 (Fairman, Brill &
+#: Hemmendinger 1997, doi:10.1002/(SICI)1520-6378(199702)22:1<11::AID-COL4>3.0.CO;2-7),
+#: so the two agree only to a few tenths of a percent of the peak values;
+#: compared relative to scale only (near-zero values differ by more, relatively).
+CIE_1931_TABLE_VS_WRIGHT_GUILD = 5e-3
+
 #: Reference values at least this fraction of their case's largest enter the
 #: elementwise relative error (see the module docs).
 SIGNIFICANT = 1e-3
@@ -1014,6 +1022,52 @@ def colorimetry_rows():
         row.case({"fn": "spectral_locus", "observer": obs_name, "at": at.tolist()},
                  colour.wavelength_to_XYZ(at, cmfs).tolist())
     rows.append(row)
+    from colour.colorimetry import RGB_2_degree_cmfs_to_XYZ_2_degree_cmfs as rgb_to_xyz_cmfs
+    row = Row("cie_rgb::rgb_cmfs_to_xyz_cmfs (Wright & Guild → XYZ)",
+              "colour.colorimetry.RGB_2_degree_cmfs_to_XYZ_2_degree_cmfs", SAME_ALGORITHM,
+              ["cie_rgb::rgb_cmfs_to_xyz_cmfs", "cie_rgb::xyz_from_cie_rgb_1931"])
+    at = np.concatenate([np.arange(380, 781, 5.0), RNG.uniform(380, 780, 40)])
+    row.case({"fn": "cie_rgb", "op": "xyz_cmfs", "at": at.tolist()}, rgb_to_xyz_cmfs(at).tolist())
+    rows.append(row)
+    row = Row("cie_rgb::rgb_cmfs_to_xyz_cmfs against the CIE 1931 XYZ table",
+              "MSDS_CMFS['CIE 1931 2 Degree Standard Observer'] (scale-relative)",
+              CIE_1931_TABLE_VS_WRIGHT_GUILD, ["cie_rgb::rgb_cmfs_to_xyz_cmfs"],
+              note="verdict on max err/scale only: the CIE adjusted its 1931 table by hand, "
+                   "so small values differ by more, relatively")
+    row.scaled_only = True
+    grid = np.arange(380, 781, 5.0)
+    row.case({"fn": "cie_rgb", "op": "xyz_cmfs", "at": grid.tolist()},
+             observers["cie1931-2"][grid].tolist())
+    rows.append(row)
+    row = Row("cie_rgb::xyz_from_rgb_primaries (700, 546.1, 435.8 nm; E)",
+              "numpy: primaries' xy from colour's CIE 1931 table, normalised primary matrix",
+              SAME_ALGORITHM, ["cie_rgb::xyz_from_rgb_primaries", "cie_rgb::cie_rgb_primaries",
+                               "cie_rgb::cie_rgb_from_xyz_1931"])
+    for obs_name, cmfs in observers.items():
+        P = np.array([cmfs[w] for w in [700, 546.1, 435.8]])
+        xy = P[:, :2] / P.sum(1)[:, None]
+        Pm = np.array([[x / y, 1, (1 - x - y) / y] for x, y in xy]).T
+        row.case({"fn": "cie_rgb", "op": "derived_matrix", "observer": obs_name},
+                 (Pm * np.linalg.solve(Pm, np.ones(3))).tolist())
+    row.case({"fn": "cie_rgb", "op": "inverse_1931"}, np.eye(3).tolist())
+    rows.append(row)
+    row = Row("cie_rgb::sd_to_cie_rgb (RGB CMFs)",
+              "colour.sd_to_XYZ(cmfs=MSDS_CMFS_RGB[...], method='Integration') / 100",
+              SAME_INTEGRAL, ["cie_rgb::sd_to_cie_rgb"])
+    for name, key in [("wright-guild1931-2", "Wright & Guild 1931 2 Degree RGB CMFs"),
+                      ("stiles-burch1955-2", "Stiles & Burch 1955 2 Degree RGB CMFs"),
+                      ("stiles-burch1959-10", "Stiles & Burch 1959 10 Degree RGB CMFs")]:
+        rgb_cmfs = MSDS_CMFS[key]
+        for il_name in ["D65", "A"]:
+            il = SDS_ILLUMINANTS[il_name]
+            for p in patches[:4]:
+                ref = colour.sd_to_XYZ(p, rgb_cmfs, il, method="Integration") / 100
+                row.case({"fn": "cie_rgb", "op": "sd_to_rgb", "cmfs": name,
+                          "wavelengths": p.wavelengths.tolist(), "values": p.values.tolist(),
+                          "illuminant": {"wavelengths": il.wavelengths.tolist(),
+                                         "values": il.values.tolist(), "interpolator": "linear"}},
+                         ref.tolist())
+    rows.append(row)
     row = Row("Xyz::to_xyy and XyY::to_xyz", "colour.XYZ_to_xyY / xyY_to_XYZ", SAME_ALGORITHM,
               ["Xyz::to_xyy", "Xyz::to_xyy_or", "Xyz::try_xy", "Xyz::xy_or", "XyY::to_xyz"])
     for xyz in [RNG.uniform(0, 1, 3) for _ in range(20)] + [np.zeros(3), np.array([0.5, 0.0, 0.2])]:
@@ -1104,7 +1158,8 @@ def main() -> int:
     table = []
     failed = 0
     for row in rows:
-        ok = not row.failures and max(row.max_rel, row.max_scaled) <= row.tolerance
+        measure = row.max_scaled if getattr(row, "scaled_only", False) else max(row.max_rel, row.max_scaled)
+        ok = not row.failures and measure <= row.tolerance
         failed += not ok
         cases = len(row.cases) or getattr(row, "static_cases", 0) or getattr(row, "cli_cases", 0)
         table.append([row.name, row.reference, str(cases), f"{row.max_abs:.3g}",

@@ -171,3 +171,32 @@ fn observers_other_than_xyz_cmfs_are_refused() {
     assert!(Observer::named("stiles-burch1959-10").is_err());
     assert!(Observer::named("cie2015-10").is_ok());
 }
+
+#[test]
+fn cie_1931_matrix_follows_from_its_primaries_and_equal_energy_white() {
+    use tristimulus::colorimetry::cie_rgb::{
+        XYZ_FROM_CIE_RGB_1931, cie_rgb_primaries, xyz_from_rgb_primaries,
+    };
+    use tristimulus::xyz::Xy;
+    // The published matrix has 5 decimals, and the XYZ table the primaries
+    // are read from (at 700, 546.1 and 435.8 nm) was computed with it and
+    // rounded; the construction returns the matrix to 2.0e-4 (measured,
+    // entry [0][0]: 0.490196 against 0.49000).
+    const ROUNDED_TWICE: f64 = 3e-4;
+    let primaries = cie_rgb_primaries(&Observer::cie1931_2()).unwrap();
+    let m = xyz_from_rgb_primaries(primaries, Xy::new(1.0 / 3.0, 1.0 / 3.0)).unwrap();
+    for i in 0..3 {
+        for j in 0..3 {
+            let d = (m[(i, j)] - XYZ_FROM_CIE_RGB_1931[i][j]).abs();
+            assert!(
+                d <= ROUNDED_TWICE,
+                "[{i}][{j}]: {} vs {}",
+                m[(i, j)],
+                XYZ_FROM_CIE_RGB_1931[i][j]
+            );
+        }
+    }
+    // Collinear primaries have no matrix.
+    let line = [Xy::new(0.2, 0.2), Xy::new(0.3, 0.3), Xy::new(0.4, 0.4)];
+    assert!(xyz_from_rgb_primaries(line, Xy::new(1.0 / 3.0, 1.0 / 3.0)).is_err());
+}

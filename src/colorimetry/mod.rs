@@ -22,6 +22,7 @@
 //!   Integration*.
 
 pub mod astm_e308;
+pub mod cie_rgb;
 pub mod integration;
 pub mod photometry;
 

@@ -13,6 +13,7 @@
 use std::io::{BufRead, Write};
 
 use serde_json::{Value, json};
+use tristimulus::colorimetry::cie_rgb;
 use tristimulus::colorimetry::integration::{self, Weights};
 use tristimulus::colorimetry::photometry::{self, Vision};
 use tristimulus::colorimetry::{self, Method, Normalisation, Observer};
@@ -580,6 +581,42 @@ fn dispatch(request: &Value) -> Answer {
                 .collect();
             Ok(json!(locus))
         }
+        "cie_rgb" => match text(request, "op")? {
+            "derived_matrix" => {
+                let observer = lib(Observer::named(text(request, "observer")?))?;
+                let primaries = lib(cie_rgb::cie_rgb_primaries(&observer))?;
+                let m = lib(cie_rgb::xyz_from_rgb_primaries(
+                    primaries,
+                    Xy::new(1.0 / 3.0, 1.0 / 3.0),
+                ))?;
+                let rows: Vec<[f64; 3]> =
+                    (0..3).map(|i| [m[(i, 0)], m[(i, 1)], m[(i, 2)]]).collect();
+                Ok(json!(rows))
+            }
+            "inverse_1931" => {
+                let m = cie_rgb::cie_rgb_from_xyz_1931() * cie_rgb::xyz_from_cie_rgb_1931();
+                let rows: Vec<[f64; 3]> =
+                    (0..3).map(|i| [m[(i, 0)], m[(i, 1)], m[(i, 2)]]).collect();
+                Ok(json!(rows))
+            }
+            "xyz_cmfs" => {
+                let values = numbers(request, "at")?
+                    .iter()
+                    .map(|&w| lib(cie_rgb::rgb_cmfs_to_xyz_cmfs(w)).map(|c| [c.x, c.y, c.z]))
+                    .collect::<Result<Vec<_>, String>>()?;
+                Ok(json!(values))
+            }
+            "sd_to_rgb" => {
+                let sample = spectrum(request)?;
+                let illuminant = illuminant(request)?;
+                Ok(json!(lib(cie_rgb::sd_to_cie_rgb(
+                    &sample,
+                    text(request, "cmfs")?,
+                    illuminant.as_ref()
+                ))?))
+            }
+            other => Err(format!("unknown cie_rgb op {other:?}")),
+        },
         "xyy" => {
             let v = numbers(request, "xyz")?;
             let [x, y, z] = v[..] else {
