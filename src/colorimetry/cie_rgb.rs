@@ -75,9 +75,14 @@ pub fn xyz_from_rgb_primaries(primaries: [Xy; 3], white: Xy) -> Result<Matrix3<f
         column(primaries[2])?,
     ]);
     let w = column(white)?;
-    let inverse = p
-        .try_inverse()
-        .ok_or_else(|| Error::invalid("primaries", "collinear primaries span no gamut"))?;
+    // Collinear primaries make P singular; in floating point its determinant
+    // is then rounding noise, far below the product of the columns' lengths.
+    let volume = p.column(0).norm() * p.column(1).norm() * p.column(2).norm();
+    let collinear = || Error::invalid("primaries", "collinear primaries span no gamut");
+    if p.determinant().abs() <= 1e-12 * volume {
+        return Err(collinear());
+    }
+    let inverse = p.try_inverse().ok_or_else(collinear)?;
     let s = inverse * w;
     Ok(p * Matrix3::from_diagonal(&s))
 }
