@@ -111,6 +111,12 @@ SAME_INTEGRAL = 1e-10
 #: compared relative to scale only (near-zero values differ by more, relatively).
 CIE_1931_TABLE_VS_WRIGHT_GUILD = 5e-3
 
+#: Gauss–Legendre nodes found by Newton's method on the Legendre recurrence
+#: against numpy's eigenvalue method with one Newton polish: both land within
+#: ~1e-14 of the true nodes on [−1, 1]; compared relative to scale (1), since
+#: a node near 0 has no meaningful relative error.
+NODES_ON_UNIT_INTERVAL = 1e-13
+
 #: Reference values at least this fraction of their case's largest enter the
 #: elementwise relative error (see the module docs).
 SIGNIFICANT = 1e-3
@@ -1067,6 +1073,46 @@ def colorimetry_rows():
                           "illuminant": {"wavelengths": il.wavelengths.tolist(),
                                          "values": il.values.tolist(), "interpolator": "linear"}},
                          ref.tolist())
+    rows.append(row)
+    row = Row("ciede2000::delta_e_2000 (random pairs, k = 1 and 2,1,1)",
+              "colour.difference.delta_E_CIE2000", SAME_ALGORITHM,
+              ["ciede2000::delta_e_2000", "ciede2000::delta_e_2000_weighted"])
+    lab1 = np.column_stack([RNG.uniform(0, 100, 500), RNG.uniform(-100, 100, 500),
+                            RNG.uniform(-100, 100, 500)])
+    lab2 = lab1 + RNG.normal(0, 5, (500, 3))
+    pairs = np.concatenate([lab1, lab2], axis=1)
+    for k in [(1.0, 1.0, 1.0), (2.0, 1.0, 1.0)]:
+        row.case({"fn": "delta_e_2000", "pairs": pairs.tolist(), "k": list(k)},
+                 colour.difference.delta_E_CIE2000(lab1, lab2, textiles=k[0] == 2.0).tolist())
+    rows.append(row)
+    row = Row("lab::xyz_to_lab", "colour.XYZ_to_Lab", SAME_ALGORITHM, ["lab::xyz_to_lab"])
+    white = colour.xy_to_XYZ([0.3127, 0.3290])
+    for xyz in [RNG.uniform(0, 1, 3) for _ in range(20)] + [np.full(3, 0.001), np.zeros(3)]:
+        row.case({"fn": "xyz_to_lab", "xyz": xyz.tolist(), "white": white.tolist()},
+                 colour.XYZ_to_Lab(xyz, [0.3127, 0.3290]).tolist())
+    rows.append(row)
+    row = Row("wyman2013::cmfs_1931 (multi-lobe fit)",
+              "Wyman, Sloan & Shirley 2013 Eq. 2 evaluated in numpy", SAME_ALGORITHM,
+              ["wyman2013::cmfs_1931", "wyman2013::observer"])
+
+    def g(l, mu, t1, t2):
+        t = (l - mu) * np.where(l < mu, t1, t2)
+        return np.exp(-0.5 * t * t)
+    lam = np.linspace(360, 830, 300)
+    fit = np.stack([1.056 * g(lam, 599.8, 0.0264, 0.0323) + 0.362 * g(lam, 442.0, 0.0624, 0.0374)
+                    - 0.065 * g(lam, 501.1, 0.0490, 0.0382),
+                    0.821 * g(lam, 568.8, 0.0213, 0.0247) + 0.286 * g(lam, 530.9, 0.0613, 0.0322),
+                    1.217 * g(lam, 437.0, 0.0845, 0.0278) + 0.681 * g(lam, 459.0, 0.0385, 0.0725)],
+                   axis=1)
+    row.case({"fn": "wyman2013", "at": lam.tolist()}, fit.tolist())
+    rows.append(row)
+    row = Row("gauss_legendre::nodes_and_weights", "numpy.polynomial.legendre.leggauss",
+              NODES_ON_UNIT_INTERVAL, ["gauss_legendre::nodes_and_weights"],
+              note="verdict on max err/scale: nodes near 0 have no meaningful relative error")
+    row.scaled_only = True
+    for n in [1, 2, 3, 8, 16, 32, 64, 128]:
+        x, w = np.polynomial.legendre.leggauss(n)
+        row.case({"fn": "gauss_legendre", "n": n}, {"nodes": x.tolist(), "weights": w.tolist()})
     rows.append(row)
     row = Row("Xyz::to_xyy and XyY::to_xyz", "colour.XYZ_to_xyY / xyY_to_XYZ", SAME_ALGORITHM,
               ["Xyz::to_xyy", "Xyz::to_xyy_or", "Xyz::try_xy", "Xyz::xy_or", "XyY::to_xyz"])

@@ -48,6 +48,7 @@
 
 pub mod colorimetry;
 pub mod datasets;
+pub mod difference;
 pub mod error;
 pub mod models;
 pub mod spectrum;

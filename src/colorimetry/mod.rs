@@ -23,8 +23,10 @@
 
 pub mod astm_e308;
 pub mod cie_rgb;
+pub mod gauss_legendre;
 pub mod integration;
 pub mod photometry;
+pub mod wyman2013;
 
 use crate::error::{Error, Result};
 use crate::spectrum::{MultiSpectrum, SpectralShape, Spectrum};

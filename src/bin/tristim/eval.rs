@@ -13,11 +13,12 @@
 use std::io::{BufRead, Write};
 
 use serde_json::{Value, json};
-use tristimulus::colorimetry::cie_rgb;
 use tristimulus::colorimetry::integration::{self, Weights};
 use tristimulus::colorimetry::photometry::{self, Vision};
 use tristimulus::colorimetry::{self, Method, Normalisation, Observer};
+use tristimulus::colorimetry::{cie_rgb, gauss_legendre, wyman2013};
 use tristimulus::datasets;
+use tristimulus::models::lab::{Lab, xyz_to_lab};
 use tristimulus::spectrum::blackbody::{self, PlanckConstants};
 use tristimulus::spectrum::daylight;
 use tristimulus::spectrum::dense::{Blackbody, DenselySampled, SpectralFunction};
@@ -617,6 +618,85 @@ fn dispatch(request: &Value) -> Answer {
             }
             other => Err(format!("unknown cie_rgb op {other:?}")),
         },
+        "delta_e_2000" => {
+            let pairs = field(request, "pairs")?
+                .as_array()
+                .ok_or("argument \"pairs\" must be an array of [L1,a1,b1,L2,a2,b2]")?;
+            let k = numbers(request, "k").unwrap_or_else(|_| vec![1.0, 1.0, 1.0]);
+            let weights = tristimulus::difference::ciede2000::Weights {
+                k_l: k[0],
+                k_c: k[1],
+                k_h: k[2],
+            };
+            let mut out = Vec::with_capacity(pairs.len());
+            for p in pairs {
+                let v: Vec<f64> = p
+                    .as_array()
+                    .ok_or("a pair must be six numbers")?
+                    .iter()
+                    .filter_map(Value::as_f64)
+                    .collect();
+                let [l1, a1, b1, l2, a2, b2] = v[..] else {
+                    return Err("a pair must be six numbers".into());
+                };
+                out.push(tristimulus::difference::ciede2000::delta_e_2000_weighted(
+                    Lab {
+                        l: l1,
+                        a: a1,
+                        b: b1,
+                    },
+                    Lab {
+                        l: l2,
+                        a: a2,
+                        b: b2,
+                    },
+                    weights,
+                ));
+            }
+            Ok(json!(out))
+        }
+        "xyz_to_lab" => {
+            let v = numbers(request, "xyz")?;
+            let w = numbers(request, "white")?;
+            let (Ok([x, y, z]), Ok([wx, wy, wz])) =
+                (<[f64; 3]>::try_from(v), <[f64; 3]>::try_from(w))
+            else {
+                return Err("\"xyz\" and \"white\" must be [X, Y, Z]".into());
+            };
+            let lab = xyz_to_lab(Xyz::new(x, y, z), Xyz::new(wx, wy, wz));
+            Ok(json!([lab.l, lab.a, lab.b]))
+        }
+        "wyman2013" => {
+            let values: Vec<[f64; 3]> = numbers(request, "at")?
+                .iter()
+                .map(|&w| {
+                    let c = wyman2013::cmfs_1931(w);
+                    [c.x, c.y, c.z]
+                })
+                .collect();
+            Ok(json!(values))
+        }
+        "gauss_legendre" => {
+            let n = number(request, "n")? as usize;
+            if request.get("wavelengths").is_some() {
+                let sample = spectrum(request)?;
+                let observer = lib(Observer::named(text(request, "observer")?))?;
+                let illuminant = illuminant(request)?;
+                let xyz = lib(gauss_legendre::sd_to_xyz_gauss_legendre(
+                    &sample,
+                    &observer,
+                    illuminant.as_ref(),
+                    n,
+                    Normalisation::PerfectDiffuser,
+                ))?;
+                return Ok(json!([xyz.x, xyz.y, xyz.z]));
+            }
+            let rule = gauss_legendre::nodes_and_weights(n);
+            Ok(json!({
+                "nodes": rule.iter().map(|r| r.0).collect::<Vec<f64>>(),
+                "weights": rule.iter().map(|r| r.1).collect::<Vec<f64>>(),
+            }))
+        }
         "xyy" => {
             let v = numbers(request, "xyz")?;
             let [x, y, z] = v[..] else {

@@ -1,0 +1,106 @@
+//! CIEDE2000 colour difference.
+//!
+//! Implemented as Sharma, Wu & Dalal (2005) spell it out, with parametric
+//! factors k_L, k_C, k_H (1 for reference conditions). Mean hue: where the
+//! two hues are exactly 180° apart the rule "|h₁ − h₂| ≤ 180°" takes the
+//! plain mean, as in the paper's equations.
+//!
+//! # References
+//! - CIE 142-2001 *Improvement to industrial colour-difference evaluation*.
+//! - Sharma, G., Wu, W. & Dalal, E. N. (2005). The CIEDE2000 color-difference
+//!   formula: implementation notes, supplementary test data, and
+//!   mathematical observations. *Color Research & Application* 30(1), 21–30.
+//!   doi:10.1002/col.20070
+
+use crate::models::lab::Lab;
+
+/// The parametric factors k_L, k_C, k_H.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Weights {
+    /// Lightness factor (2 for textiles, 1 otherwise).
+    pub k_l: f64,
+    /// Chroma factor.
+    pub k_c: f64,
+    /// Hue factor.
+    pub k_h: f64,
+}
+
+impl Default for Weights {
+    fn default() -> Self {
+        Weights {
+            k_l: 1.0,
+            k_c: 1.0,
+            k_h: 1.0,
+        }
+    }
+}
+
+/// ΔE₀₀ between two CIELAB colours with reference factors (k = 1).
+pub fn delta_e_2000(lab1: Lab, lab2: Lab) -> f64 {
+    delta_e_2000_weighted(lab1, lab2, Weights::default())
+}
+
+/// ΔE₀₀ with the parametric factors `k`.
+pub fn delta_e_2000_weighted(lab1: Lab, lab2: Lab, k: Weights) -> f64 {
+    let pow25_7 = 25f64.powi(7);
+    let c1 = lab1.a.hypot(lab1.b);
+    let c2 = lab2.a.hypot(lab2.b);
+    let c_bar7 = ((c1 + c2) / 2.0).powi(7);
+    let g = 0.5 * (1.0 - (c_bar7 / (c_bar7 + pow25_7)).sqrt());
+    let a1 = (1.0 + g) * lab1.a;
+    let a2 = (1.0 + g) * lab2.a;
+    let c1p = a1.hypot(lab1.b);
+    let c2p = a2.hypot(lab2.b);
+    let hue = |b: f64, a: f64| {
+        if a == 0.0 && b == 0.0 {
+            0.0
+        } else {
+            let h = b.atan2(a).to_degrees();
+            if h < 0.0 { h + 360.0 } else { h }
+        }
+    };
+    let h1p = hue(lab1.b, a1);
+    let h2p = hue(lab2.b, a2);
+
+    let dl = lab2.l - lab1.l;
+    let dc = c2p - c1p;
+    let dh_angle = if c1p * c2p == 0.0 {
+        0.0
+    } else {
+        let d = h2p - h1p;
+        if d.abs() <= 180.0 {
+            d
+        } else if d > 180.0 {
+            d - 360.0
+        } else {
+            d + 360.0
+        }
+    };
+    let dh = 2.0 * (c1p * c2p).sqrt() * (dh_angle.to_radians() / 2.0).sin();
+
+    let l_bar = (lab1.l + lab2.l) / 2.0;
+    let c_bar_p = (c1p + c2p) / 2.0;
+    let h_bar = if c1p * c2p == 0.0 {
+        h1p + h2p
+    } else if (h1p - h2p).abs() <= 180.0 {
+        (h1p + h2p) / 2.0
+    } else if h1p + h2p < 360.0 {
+        (h1p + h2p + 360.0) / 2.0
+    } else {
+        (h1p + h2p - 360.0) / 2.0
+    };
+    let t = 1.0 - 0.17 * (h_bar - 30.0).to_radians().cos()
+        + 0.24 * (2.0 * h_bar).to_radians().cos()
+        + 0.32 * (3.0 * h_bar + 6.0).to_radians().cos()
+        - 0.20 * (4.0 * h_bar - 63.0).to_radians().cos();
+    let d_theta = 30.0 * (-((h_bar - 275.0) / 25.0).powi(2)).exp();
+    let c_bar_p7 = c_bar_p.powi(7);
+    let r_c = 2.0 * (c_bar_p7 / (c_bar_p7 + pow25_7)).sqrt();
+    let l50 = (l_bar - 50.0).powi(2);
+    let s_l = 1.0 + 0.015 * l50 / (20.0 + l50).sqrt();
+    let s_c = 1.0 + 0.045 * c_bar_p;
+    let s_h = 1.0 + 0.015 * c_bar_p * t;
+    let r_t = -(2.0 * d_theta).to_radians().sin() * r_c;
+    let (l, c, h) = (dl / (k.k_l * s_l), dc / (k.k_c * s_c), dh / (k.k_h * s_h));
+    (l * l + c * c + h * h + r_t * c * h).sqrt()
+}
