@@ -200,3 +200,64 @@ fn cie_1931_matrix_follows_from_its_primaries_and_equal_energy_white() {
     let line = [Xy::new(0.2, 0.2), Xy::new(0.3, 0.3), Xy::new(0.4, 0.4)];
     assert!(xyz_from_rgb_primaries(line, Xy::new(1.0 / 3.0, 1.0 / 3.0)).is_err());
 }
+
+#[test]
+fn negative_values_in_sample_illuminant_or_batch_are_errors_naming_the_wavelength() {
+    use tristimulus::colorimetry::integration::{Weights, rows_to_xyz};
+    let observer = Observer::cie1931_2();
+    let shape = SpectralShape::new(380.0, 780.0, 5.0).unwrap();
+    let noisy = Spectrum::from_fn(shape, |w| if w == 500.0 { -0.01 } else { 0.5 }).unwrap();
+    for method in [Method::Integration, Method::AstmE308] {
+        let err = sd_to_xyz(
+            &noisy,
+            &observer,
+            None,
+            method,
+            Normalisation::PerfectDiffuser,
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(
+            err.contains("-0.01 at 500 nm is negative"),
+            "{method:?}: {err}"
+        );
+    }
+    let clipped = noisy.map(|v| v.max(0.0)).unwrap();
+    assert!(
+        sd_to_xyz(
+            &clipped,
+            &observer,
+            None,
+            Method::Integration,
+            Normalisation::PerfectDiffuser
+        )
+        .is_ok()
+    );
+    let bad_light = Spectrum::from_fn(shape, |w| if w == 600.0 { -1.0 } else { 100.0 }).unwrap();
+    let err = sd_to_xyz(
+        &clipped,
+        &observer,
+        Some(&bad_light),
+        Method::Integration,
+        Normalisation::PerfectDiffuser,
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        err.contains("illuminant") && err.contains("negative"),
+        "{err}"
+    );
+    // The batch finds the bad row in the same pass as the sums.
+    let weights = Weights::new(&observer, None, Normalisation::PerfectDiffuser).unwrap();
+    let good = vec![0.5; observer.wavelengths().len()];
+    let mut bad = good.clone();
+    bad[140] = -0.2; // 500 nm
+    let err = rows_to_xyz(&weights, &[&good, &good, &bad])
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("row 2") && err.contains("500 nm"), "{err}");
+    let mut nan = good.clone();
+    nan[3] = f64::NAN;
+    let err = rows_to_xyz(&weights, &[&nan]).unwrap_err().to_string();
+    assert!(err.contains("row 0") && err.contains("not finite"), "{err}");
+}

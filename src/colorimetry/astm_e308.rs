@@ -203,6 +203,8 @@ pub fn sd_to_xyz_astm_e308(
 ) -> Result<Xyz> {
     // The illuminant on the observer's full grid, as handle_spectral_arguments.
     let s_full = illuminant_on(observer, illuminant)?;
+    super::check_non_negative("illuminant", s_full.wavelengths(), s_full.values())?;
+    super::check_non_negative("sample", sample.wavelengths(), sample.values())?;
     let (first, last) = sample.range();
     let w = observer.wavelengths();
     if last < w[0] || first > w[w.len() - 1] {

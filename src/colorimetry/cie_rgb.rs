@@ -168,6 +168,7 @@ pub fn sd_to_cie_rgb(
     let observer = Observer::from_cmfs(dataset.name(), MultiSpectrum::named(rgb_cmfs)?)?;
     let weights = Weights::new(&observer, illuminant, Normalisation::PerfectDiffuser)?;
     let r = on_grid(sample, observer.shape(), observer.wavelengths())?;
+    super::check_non_negative("sample", r.wavelengths(), r.values())?;
     let v = weights.apply(r.values());
     Ok([v.x, v.y, v.z])
 }

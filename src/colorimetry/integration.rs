@@ -34,6 +34,7 @@ impl Weights {
         normalisation: Normalisation,
     ) -> Result<Self> {
         let s = illuminant_on(observer, illuminant)?;
+        super::check_non_negative("illuminant", s.wavelengths(), s.values())?;
         let s = s.values();
         // colour-science's `cmfs.shape.interval`: the least spacing.
         let d_w = observer.shape().interval();
@@ -86,6 +87,12 @@ impl Weights {
     /// When `r` has another length.
     #[inline]
     pub fn apply(&self, r: &[f64]) -> Xyz {
+        self.apply_with_least(r).0
+    }
+
+    /// [`Weights::apply`], and the least of the values, found in the same pass.
+    #[inline]
+    pub(crate) fn apply_with_least(&self, r: &[f64]) -> (Xyz, f64) {
         assert_eq!(
             r.len(),
             self.wx.len(),
@@ -97,12 +104,12 @@ impl Weights {
                 && std::arch::is_x86_feature_detected!("fma")
             {
                 // SAFETY: the CPU has just been found to support AVX2 and FMA.
-                let [x, y, z] = unsafe { dot3_avx2_fma(r, &self.wx, &self.wy, &self.wz) };
-                return Xyz::new(x, y, z);
+                let [x, y, z, least] = unsafe { dot3_avx2_fma(r, &self.wx, &self.wy, &self.wz) };
+                return (Xyz::new(x, y, z), least);
             }
         }
-        let [x, y, z] = dot3_portable(r, &self.wx, &self.wy, &self.wz);
-        Xyz::new(x, y, z)
+        let [x, y, z, least] = dot3_portable(r, &self.wx, &self.wy, &self.wz);
+        (Xyz::new(x, y, z), least)
     }
 }
 
@@ -112,7 +119,8 @@ const LANES: usize = 8;
 
 /// Eight partial sums per dot product, multiplies and adds (SSE2, which
 /// every x86-64 has, or whatever the target offers).
-fn dot3_portable(r: &[f64], wx: &[f64], wy: &[f64], wz: &[f64]) -> [f64; 3] {
+fn dot3_portable(r: &[f64], wx: &[f64], wy: &[f64], wz: &[f64]) -> [f64; 4] {
+    let mut least = f64::INFINITY;
     let mut ax = [0.0f64; LANES];
     let mut ay = [0.0f64; LANES];
     let mut az = [0.0f64; LANES];
@@ -126,6 +134,7 @@ fn dot3_portable(r: &[f64], wx: &[f64], wy: &[f64], wz: &[f64]) -> [f64; 3] {
             ax[l] += r[l] * x[l];
             ay[l] += r[l] * y[l];
             az[l] += r[l] * z[l];
+            least = least.min(r[l]);
         }
     }
     let (mut x, mut y, mut z) = (0.0, 0.0, 0.0);
@@ -138,8 +147,9 @@ fn dot3_portable(r: &[f64], wx: &[f64], wy: &[f64], wz: &[f64]) -> [f64; 3] {
         x += r[j] * wx[j];
         y += r[j] * wy[j];
         z += r[j] * wz[j];
+        least = least.min(r[j]);
     }
-    [x, y, z]
+    [x, y, z, least]
 }
 
 /// The same sums in 256-bit registers: two per dot product (eight partial
@@ -150,7 +160,7 @@ fn dot3_portable(r: &[f64], wx: &[f64], wy: &[f64], wz: &[f64]) -> [f64; 3] {
 /// as long as `r`.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-unsafe fn dot3_avx2_fma(r: &[f64], wx: &[f64], wy: &[f64], wz: &[f64]) -> [f64; 3] {
+unsafe fn dot3_avx2_fma(r: &[f64], wx: &[f64], wy: &[f64], wz: &[f64]) -> [f64; 4] {
     use std::arch::x86_64::*;
     debug_assert!(wx.len() >= r.len() && wy.len() >= r.len() && wz.len() >= r.len());
     let n = r.len() / LANES * LANES;
@@ -160,6 +170,7 @@ unsafe fn dot3_avx2_fma(r: &[f64], wx: &[f64], wy: &[f64], wz: &[f64]) -> [f64; 
         let mut ax = [_mm256_setzero_pd(); 2];
         let mut ay = [_mm256_setzero_pd(); 2];
         let mut az = [_mm256_setzero_pd(); 2];
+        let mut least = _mm256_set1_pd(f64::INFINITY);
         let mut i = 0;
         while i < n {
             for h in 0..2 {
@@ -168,6 +179,7 @@ unsafe fn dot3_avx2_fma(r: &[f64], wx: &[f64], wy: &[f64], wz: &[f64]) -> [f64; 
                 ax[h] = _mm256_fmadd_pd(v, _mm256_loadu_pd(px.add(k)), ax[h]);
                 ay[h] = _mm256_fmadd_pd(v, _mm256_loadu_pd(py.add(k)), ay[h]);
                 az[h] = _mm256_fmadd_pd(v, _mm256_loadu_pd(pz.add(k)), az[h]);
+                least = _mm256_min_pd(least, v);
             }
             i += LANES;
         }
@@ -177,12 +189,16 @@ unsafe fn dot3_avx2_fma(r: &[f64], wx: &[f64], wy: &[f64], wz: &[f64]) -> [f64; 
             (lanes[0] + lanes[1]) + (lanes[2] + lanes[3])
         };
         let (mut x, mut y, mut z) = (sum(ax), sum(ay), sum(az));
+        let mut lanes = [0.0f64; 4];
+        _mm256_storeu_pd(lanes.as_mut_ptr(), least);
+        let mut least = lanes.iter().copied().fold(f64::INFINITY, f64::min);
         for j in n..r.len() {
             x = r[j].mul_add(wx[j], x);
             y = r[j].mul_add(wy[j], y);
             z = r[j].mul_add(wz[j], z);
+            least = least.min(r[j]);
         }
-        [x, y, z]
+        [x, y, z, least]
     }
 }
 
@@ -195,7 +211,11 @@ pub fn sd_to_xyz_integration(
 ) -> Result<Xyz> {
     let weights = Weights::new(observer, illuminant, normalisation)?;
     let r = on_grid(sample, observer.shape(), observer.wavelengths())?;
-    Ok(weights.apply(r.values()))
+    let (xyz, least) = weights.apply_with_least(r.values());
+    if least < 0.0 {
+        super::check_non_negative("sample", r.wavelengths(), r.values())?;
+    }
+    Ok(xyz)
 }
 
 /// XYZ of every column of `samples` by integration, the weights computed
@@ -224,12 +244,13 @@ pub fn msds_to_xyz_integration(
     let columns: Vec<&[f64]> = (0..on_observer.n_columns())
         .filter_map(|j| on_observer.values(j))
         .collect();
-    Ok(batch(&weights, &columns))
+    checked(&weights, &columns, batch(&weights, &columns))
 }
 
 /// XYZ of many spectra given as rows on the weights' wavelengths.
 ///
-/// Errors when a row has another length or holds a non-finite value.
+/// Errors when a row has another length or holds a NaN, infinite or
+/// negative value.
 pub fn rows_to_xyz(weights: &Weights, rows: &[&[f64]]) -> Result<Vec<Xyz>> {
     let n = weights.wavelengths().len();
     if let Some(i) = rows.iter().position(|row| row.len() != n) {
@@ -238,39 +259,50 @@ pub fn rows_to_xyz(weights: &Weights, rows: &[&[f64]]) -> Result<Vec<Xyz>> {
             format!("row {i} has {} values for {n} wavelengths", rows[i].len()),
         ));
     }
-    let xyz = batch(weights, rows);
-    // A NaN or infinite value anywhere in a row makes its sum non-finite
-    // (∞·0 is NaN too), so checking the results finds every bad row without
-    // a second pass over the data; only a bad row is searched for its culprit.
-    if let Some(i) = xyz
-        .iter()
-        .position(|c| !(c.x.is_finite() && c.y.is_finite() && c.z.is_finite()))
-    {
-        let row = rows[i];
-        return Err(match row.iter().position(|v| !v.is_finite()) {
-            Some(j) => Error::invalid(
-                "spectra",
-                format!(
-                    "row {i}: value {} at {} nm is not finite",
-                    row[j],
-                    weights.wavelengths()[j]
+    checked(weights, rows, batch(weights, rows))
+}
+
+/// The XYZ of a batch, or an error naming the first row with a NaN,
+/// infinite or negative value.
+///
+/// The least value of each row comes out of the same pass as its sums, and
+/// a NaN or infinite value anywhere in a row makes its sums non-finite (∞·0
+/// is NaN too), so no second pass over the data is needed; only a bad row
+/// is searched for its culprit.
+fn checked(weights: &Weights, rows: &[&[f64]], results: Vec<(Xyz, f64)>) -> Result<Vec<Xyz>> {
+    let wavelengths = weights.wavelengths();
+    for (i, (c, least)) in results.iter().enumerate() {
+        if !(c.x.is_finite() && c.y.is_finite() && c.z.is_finite()) {
+            let row = rows[i];
+            return Err(match row.iter().position(|v| !v.is_finite()) {
+                Some(j) => Error::invalid(
+                    "spectra",
+                    format!(
+                        "row {i}: value {} at {} nm is not finite",
+                        row[j], wavelengths[j]
+                    ),
                 ),
-            ),
-            None => Error::invalid("spectra", format!("row {i}: its XYZ overflows f64")),
-        });
+                None => Error::invalid("spectra", format!("row {i}: its XYZ overflows f64")),
+            });
+        }
+        if *least < 0.0 {
+            super::check_non_negative(&format!("row {i}"), wavelengths, rows[i])?;
+        }
     }
-    Ok(xyz)
+    Ok(results.into_iter().map(|(c, _)| c).collect())
 }
 
 /// Below this many spectra one thread does the work.
 const PARALLEL_THRESHOLD: usize = 2048;
 
-fn batch(weights: &Weights, rows: &[&[f64]]) -> Vec<Xyz> {
+fn batch(weights: &Weights, rows: &[&[f64]]) -> Vec<(Xyz, f64)> {
     if rows.len() < PARALLEL_THRESHOLD {
-        return rows.iter().map(|r| weights.apply(r)).collect();
+        return rows.iter().map(|r| weights.apply_with_least(r)).collect();
     }
     use rayon::prelude::*;
-    rows.par_iter().map(|r| weights.apply(r)).collect()
+    rows.par_iter()
+        .map(|r| weights.apply_with_least(r))
+        .collect()
 }
 
 #[cfg(test)]
@@ -318,6 +350,8 @@ mod tests {
                 "portable {c}"
             );
         }
+        let least = r.iter().copied().fold(f64::INFINITY, f64::min);
+        assert_eq!(portable[3], least, "least value");
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
         {
@@ -326,6 +360,7 @@ mod tests {
             for c in 0..3 {
                 assert!((fused[c] - reference[c]).abs() <= tolerance(c), "fma {c}");
             }
+            assert_eq!(fused[3], least);
         }
     }
 }

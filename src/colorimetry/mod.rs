@@ -229,9 +229,11 @@ impl Method {
 /// For a light source pass its spectrum as `sample`, no illuminant, and
 /// [`Normalisation::Absolute`]`(K_M)`.
 ///
-/// Errors when the sample does not overlap the observer, when its values
-/// are not finite (see [`Spectrum::new`]), when ASTM E308 is asked for data
-/// not at 1, 5, 10 or 20 nm, or when the illuminant gives Σ ȳ S = 0.
+/// Errors when the sample does not overlap the observer, when the sample or
+/// the illuminant holds a negative value (colour-science computes with
+/// them; clip measurement noise first), when ASTM E308 is asked for data not
+/// at 1, 5, 10 or 20 nm, or when the illuminant gives Σ ȳ S = 0. NaN and
+/// infinite values cannot reach here: [`Spectrum::new`] refuses them.
 ///
 /// ```
 /// use tristimulus::colorimetry::{sd_to_xyz, Method, Normalisation, Observer};
@@ -261,6 +263,23 @@ pub fn sd_to_xyz(
             normalisation,
             astm_e308::Options::default(),
         ),
+    }
+}
+
+/// Errors when `values` (on `wavelengths`) hold a negative number: a
+/// reflectance, transmittance or spectral power below zero has no
+/// colorimetric meaning (colour-science computes with it regardless).
+pub(crate) fn check_non_negative(what: &str, wavelengths: &[f64], values: &[f64]) -> Result<()> {
+    match values.iter().position(|&v| v < 0.0) {
+        None => Ok(()),
+        Some(i) => Err(Error::invalid(
+            "spectrum",
+            format!(
+                "{what}: value {} at {} nm is negative; tristimulus values need non-negative spectra \
+                 (clip measurement noise first, e.g. spectrum.map(|v| v.max(0.0)))",
+                values[i], wavelengths[i]
+            ),
+        )),
     }
 }
 
