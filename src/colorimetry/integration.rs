@@ -120,7 +120,7 @@ const LANES: usize = 8;
 /// Eight partial sums per dot product, multiplies and adds (SSE2, which
 /// every x86-64 has, or whatever the target offers).
 fn dot3_portable(r: &[f64], wx: &[f64], wy: &[f64], wz: &[f64]) -> [f64; 4] {
-    let mut least = f64::INFINITY;
+    let mut lanes_least = [f64::INFINITY; LANES];
     let mut ax = [0.0f64; LANES];
     let mut ay = [0.0f64; LANES];
     let mut az = [0.0f64; LANES];
@@ -134,9 +134,10 @@ fn dot3_portable(r: &[f64], wx: &[f64], wy: &[f64], wz: &[f64]) -> [f64; 4] {
             ax[l] += r[l] * x[l];
             ay[l] += r[l] * y[l];
             az[l] += r[l] * z[l];
-            least = least.min(r[l]);
+            lanes_least[l] = lanes_least[l].min(r[l]);
         }
     }
+    let mut least = lanes_least.iter().copied().fold(f64::INFINITY, f64::min);
     let (mut x, mut y, mut z) = (0.0, 0.0, 0.0);
     for l in 0..LANES {
         x += ax[l];
@@ -170,7 +171,8 @@ unsafe fn dot3_avx2_fma(r: &[f64], wx: &[f64], wy: &[f64], wz: &[f64]) -> [f64; 
         let mut ax = [_mm256_setzero_pd(); 2];
         let mut ay = [_mm256_setzero_pd(); 2];
         let mut az = [_mm256_setzero_pd(); 2];
-        let mut least = _mm256_set1_pd(f64::INFINITY);
+        // One running minimum per half, so that neither is a chain of latencies.
+        let mut least = [_mm256_set1_pd(f64::INFINITY); 2];
         let mut i = 0;
         while i < n {
             for h in 0..2 {
@@ -179,7 +181,7 @@ unsafe fn dot3_avx2_fma(r: &[f64], wx: &[f64], wy: &[f64], wz: &[f64]) -> [f64; 
                 ax[h] = _mm256_fmadd_pd(v, _mm256_loadu_pd(px.add(k)), ax[h]);
                 ay[h] = _mm256_fmadd_pd(v, _mm256_loadu_pd(py.add(k)), ay[h]);
                 az[h] = _mm256_fmadd_pd(v, _mm256_loadu_pd(pz.add(k)), az[h]);
-                least = _mm256_min_pd(least, v);
+                least[h] = _mm256_min_pd(least[h], v);
             }
             i += LANES;
         }
@@ -190,7 +192,7 @@ unsafe fn dot3_avx2_fma(r: &[f64], wx: &[f64], wy: &[f64], wz: &[f64]) -> [f64; 
         };
         let (mut x, mut y, mut z) = (sum(ax), sum(ay), sum(az));
         let mut lanes = [0.0f64; 4];
-        _mm256_storeu_pd(lanes.as_mut_ptr(), least);
+        _mm256_storeu_pd(lanes.as_mut_ptr(), _mm256_min_pd(least[0], least[1]));
         let mut least = lanes.iter().copied().fold(f64::INFINITY, f64::min);
         for j in n..r.len() {
             x = r[j].mul_add(wx[j], x);
