@@ -367,3 +367,75 @@ fn eval_answers_a_line_that_is_not_utf8_and_goes_on() {
     assert_eq!(a[2]["id"], 2);
     assert!(a[2]["ok"].as_f64().is_some(), "{}", a[2]);
 }
+
+#[test]
+fn spectrum_xyz_prints_the_librarys_values_for_each_patch() {
+    use tristimulus::colorimetry::{Method, Normalisation, Observer, sd_to_xyz};
+    let out = run(&["spectrum", "xyz", "--scale", "100", "colorchecker-ohta"]);
+    let text = assert_success(&out);
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines.len(), 24, "{text}");
+    let patch = Spectrum::named("colorchecker-ohta/dark skin").unwrap();
+    let d65 = Spectrum::named("D65").unwrap();
+    let xyz = sd_to_xyz(
+        &patch,
+        &Observer::cie1931_2(),
+        Some(&d65),
+        Method::AstmE308,
+        Normalisation::PerfectDiffuser,
+    )
+    .unwrap();
+    let got: Vec<f64> = lines[0].split(',').map(|c| c.parse().unwrap()).collect();
+    assert_eq!(got, vec![xyz.x * 100.0, xyz.y * 100.0, xyz.z * 100.0]);
+}
+
+#[test]
+fn spectrum_xyz_refuses_what_does_not_apply_and_names_the_spectrum() {
+    let err = assert_clean_failure(&run(&[
+        "spectrum",
+        "xyz",
+        "--emissive",
+        "--output",
+        "lab",
+        "colorchecker-ohta",
+    ]));
+    assert!(err.contains("--emissive"), "{err}");
+    let dir = TempDir::new("xyz-2nm");
+    let mut text = String::from("nm,sample\n");
+    for i in 0..=200 {
+        text.push_str(&format!("{},0.5\n", 380 + 2 * i));
+    }
+    let file = dir.file("two-nm.csv", &text);
+    let err = assert_clean_failure(&run(&[
+        "spectrum",
+        "xyz",
+        "--method",
+        "astm-e308",
+        file.to_str().unwrap(),
+    ]));
+    assert!(
+        err.contains("spectrum 1 (sample)") && err.contains("1, 5, 10 or 20 nm"),
+        "{err}"
+    );
+    let err = assert_clean_failure(&run(&[
+        "spectrum",
+        "xyz",
+        "--scale",
+        "7",
+        "colorchecker-ohta",
+    ]));
+    assert!(err.contains("--scale 7"), "{err}");
+}
+
+#[test]
+fn spectrum_photometry_prints_a_header_and_one_line_per_spectrum() {
+    let out = run(&["spectrum", "photometry", "--vision", "scotopic", "A"]);
+    let text = assert_success(&out);
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines.len(), 2, "{text}");
+    assert!(lines[0].starts_with("spectrum,luminous_flux"), "{text}");
+    let fields: Vec<&str> = lines[1].split(',').collect();
+    assert_eq!(fields.len(), 4, "{text}");
+    let efficiency: f64 = fields[2].parse().unwrap();
+    assert!(efficiency > 0.0 && efficiency < 1.0, "{efficiency}");
+}
