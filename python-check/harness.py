@@ -804,15 +804,20 @@ def csv_rows():
 def cli_rows(binary):
     """The CLI's own output, parsed back, against colour-science."""
     rows = []
+    failed_commands = []
 
     def run(*args):
         proc = subprocess.run([binary, *args], capture_output=True, text=True)
         if proc.returncode != 0:
-            raise RuntimeError(f"tristim {' '.join(args)}: {proc.stderr.strip()}")
+            # An empty answer: the row's comparison then fails on its shape
+            # and the error is kept for the report.
+            failed_commands.append(f"tristim {' '.join(args)}: {proc.stderr.strip()}")
+            return ""
         return proc.stdout
 
     def pairs(text):
         return np.array([[float(c) for c in line.split(",")] for line in text.splitlines()])
+
 
     def csv_lines(text):
         return np.array([[float(c) for c in line.split(",")] for line in text.splitlines()])
@@ -823,6 +828,12 @@ def cli_rows(binary):
 
     def compare(row, got, want):
         row.cli_cases = getattr(row, "cli_cases", 0) + 1
+        if got.size == 0 and failed_commands:
+            row.failures.append(failed_commands.pop())
+            return
+        if not np.all(np.isfinite(got)):
+            row.failures.append("non-finite values in the output")
+            return
         if got.shape != want.shape:
             row.failures.append(f"shape {got.shape}, expected {want.shape}")
             return
@@ -880,8 +891,10 @@ def cli_rows(binary):
                                             ("cie1931-2", "FL11", "integration", "Integration")]:
         cmfs, il = cmfs_by[obs], SDS_ILLUMINANTS[il_name]
         ref = np.array([colour.sd_to_XYZ(checker[k], cmfs, il, method=cs_method) for k in keys])
-        white = colour.sd_to_XYZ(SpectralDistribution(np.ones(len(cmfs.wavelengths)),
-                                                      cmfs.wavelengths), cmfs, il,
+        # Lab's white: the perfect diffuser on the samples' own wavelengths,
+        # by the same method.
+        wl = checker[keys[0]].wavelengths
+        white = colour.sd_to_XYZ(SpectralDistribution(np.ones(len(wl)), wl), cmfs, il,
                                  method=cs_method) / 100
         base = ["spectrum", "xyz", "--observer", obs, "--illuminant", il_name, "--method", method]
         compare(row, csv_lines(run(*base, "--scale", "100", path)), ref)
@@ -1080,6 +1093,14 @@ def colorimetry_rows():
     lab1 = np.column_stack([RNG.uniform(0, 100, 500), RNG.uniform(-100, 100, 500),
                             RNG.uniform(-100, 100, 500)])
     lab2 = lab1 + RNG.normal(0, 5, (500, 3))
+    # Edge cases: greys, grey against chromatic, zero chroma with -0.0, hues
+    # exactly 180° apart (Sharma et al. 2005's pair-14 situation), identical.
+    edges1 = np.array([[50, 0, 0], [50, 0, 0], [60, -0.0, 0.0], [50, 10, 0], [50, 0, 10],
+                       [40, 3, 4], [75, -20, 20]])
+    edges2 = np.array([[60, 0, 0], [50, 5, 5], [60, 0.0, -0.0], [50, -10, 0], [50, 0, -10],
+                       [40, 3, 4], [70, 20, -20]])
+    lab1 = np.concatenate([lab1, edges1])
+    lab2 = np.concatenate([lab2, edges2])
     pairs = np.concatenate([lab1, lab2], axis=1)
     for k in [(1.0, 1.0, 1.0), (2.0, 1.0, 1.0)]:
         row.case({"fn": "delta_e_2000", "pairs": pairs.tolist(), "k": list(k)},
@@ -1092,7 +1113,8 @@ def colorimetry_rows():
                  colour.XYZ_to_Lab(xyz, [0.3127, 0.3290]).tolist())
     rows.append(row)
     row = Row("wyman2013::cmfs_1931 (multi-lobe fit)",
-              "Wyman, Sloan & Shirley 2013 Eq. 2 evaluated in numpy", SAME_ALGORITHM,
+              "the paper's Eq. 2 re-evaluated in numpy (checks the code; the chart's "
+              "ΔE checks the constants)", SAME_ALGORITHM,
               ["wyman2013::cmfs_1931", "wyman2013::observer"])
 
     def g(l, mu, t1, t2):

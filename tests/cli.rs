@@ -439,3 +439,35 @@ fn spectrum_photometry_prints_a_header_and_one_line_per_spectrum() {
     let efficiency: f64 = fields[2].parse().unwrap();
     assert!(efficiency > 0.0 && efficiency < 1.0, "{efficiency}");
 }
+
+#[test]
+fn spectrum_xyz_lab_of_a_perfect_white_at_5_nm_is_100_0_0_under_fl11() {
+    // The white of Lab is computed on the samples' own wavelengths by the
+    // same method, so a perfect white sample is exactly the white.
+    let dir = TempDir::new("xyz-white");
+    let mut text = String::from("nm,white\n");
+    for i in 0..=80 {
+        text.push_str(&format!("{},1\n", 380 + 5 * i));
+    }
+    let file = dir.file("white.csv", &text);
+    for method in ["astm-e308", "integration"] {
+        let out = run(&[
+            "spectrum",
+            "xyz",
+            "--illuminant",
+            "FL11",
+            "--method",
+            method,
+            "--output",
+            "lab",
+            file.to_str().unwrap(),
+        ]);
+        let text = assert_success(&out);
+        let lab: Vec<f64> = text.trim().split(',').map(|c| c.parse().unwrap()).collect();
+        assert!((lab[0] - 100.0).abs() < 1e-12, "{method}: {text}");
+        assert!(
+            lab[1].abs() < 1e-12 && lab[2].abs() < 1e-12,
+            "{method}: {text}"
+        );
+    }
+}

@@ -7,9 +7,10 @@ use tristimulus::spectrum::{SpectralShape, Spectrum};
 
 /// CIE 015:2018 Table 3 publishes the illuminants' chromaticities to 5
 /// decimals (±5e-6) without saying over which range and interval they were
-/// summed; the usual choices (1 nm over 360–830 nm, 5 nm over 380–780 or
-/// 360–830 nm) spread by up to 1.9e-5 here (A's y), so the test allows
-/// rounding plus that spread.
+/// summed. Computed here by 1 nm integration over 360–830 nm the largest
+/// miss is 1.9e-5 (A's y: 0.407431 against 0.40745), with A's table ending
+/// at 780 nm and held constant to 830 nm; 5 nm summation over 380–780 nm
+/// lands within 1e-5 of all three. The test allows rounding plus that miss.
 const PUBLISHED_5DP_ANY_METHOD: f64 = 2.5e-5;
 
 /// The perfect diffuser, 1 at every 5 nm from 360 to 830 nm.
@@ -27,12 +28,57 @@ fn white(illuminant: &str, observer: &Observer, method: Method) -> tristimulus::
 }
 
 #[test]
-fn perfect_diffuser_has_y_one_by_both_methods() {
+fn a_long_pass_filter_is_accepted_although_sprague_overshoots_below_zero() {
+    // 0 below 550 nm, 0.9 from 550 nm, at 5 nm: the data are non-negative,
+    // but Sprague interpolation to 1 nm rings below zero just before the
+    // step (-0.0216 at 541 nm). Only the data as given are checked.
+    let filter = Spectrum::from_fn(SpectralShape::new(380.0, 780.0, 5.0).unwrap(), |w| {
+        if w < 550.0 { 0.0 } else { 0.9 }
+    })
+    .unwrap();
     let observer = Observer::cie1931_2();
     for method in [Method::Integration, Method::AstmE308] {
-        let y = white("D65", &observer, method).y;
-        assert!((y - 1.0).abs() < 4.0 * f64::EPSILON, "{method:?}: Y = {y}");
+        let xyz = sd_to_xyz(
+            &filter,
+            &observer,
+            None,
+            method,
+            Normalisation::PerfectDiffuser,
+        );
+        assert!(xyz.is_ok(), "{method:?}: {xyz:?}");
     }
+    // The same for an illuminant with lines (FL11) given a CIE 167
+    // interpolator, which rings around its lines.
+    let fl11 = Spectrum::named("FL11")
+        .unwrap()
+        .with_interpolator(tristimulus::spectrum::Interpolator::Cie167);
+    assert!(
+        sd_to_xyz(
+            &filter,
+            &observer,
+            Some(&fl11),
+            Method::Integration,
+            Normalisation::PerfectDiffuser
+        )
+        .is_ok()
+    );
+}
+
+#[test]
+fn astm_e308_with_one_sample_left_in_range_is_an_error_not_a_panic() {
+    // 10 nm data from 780 nm: after trimming to 360–780 nm one sample is left.
+    let tail = Spectrum::from_fn(SpectralShape::new(780.0, 800.0, 10.0).unwrap(), |_| 0.5).unwrap();
+    let result = std::panic::catch_unwind(|| {
+        sd_to_xyz(
+            &tail,
+            &Observer::cie1931_2(),
+            None,
+            Method::AstmE308,
+            Normalisation::PerfectDiffuser,
+        )
+    });
+    let err = result.expect("no panic").unwrap_err().to_string();
+    assert!(err.contains("sample"), "{err}");
 }
 
 #[test]

@@ -8,9 +8,11 @@
 //!   and illuminant with the Lagrange interpolating coefficients of E2022
 //!   (cubic at the ends of the range, four-point inside), and the factors of
 //!   wavelengths beyond the measured range added to the end ones.
-//! - 20 nm data: first interpolated to 10 nm as E308 §7.3 prescribes (four-
-//!   point midpoint formula inside, cubic extrapolation of two points at each
-//!   end), then as 10 nm.
+//! - 20 nm data: first interpolated to 10 nm as E308 §7.3 prescribes (the
+//!   four-point midpoint formula inside; two points beyond each end by
+//!   quadratic extrapolation from three 20 nm samples, `3v₀ − 3v₁ + v₂`, of
+//!   which only the nearer one is used once the data are trimmed back), then
+//!   as 10 nm.
 //!
 //! Data at 10 or 20 nm that do not start and end on a multiple of 10 nm are
 //! aligned to the observer's 1 nm grid first (ASTM E308 does not define that
@@ -69,7 +71,12 @@ pub fn lagrange_coefficients(r: f64, n: usize) -> Vec<f64> {
 /// ASTM E2022's Lagrange coefficients for `interval` nm data: `interval − 1`
 /// rows for the 1 nm points between two measured ones, three columns
 /// ("boundary", the first and last intervals) or four ("inner").
+///
+/// An `interval` below 2 has no points in between: no rows.
 pub fn lagrange_coefficients_astm_e2022(interval: usize, inner: bool) -> Vec<Vec<f64>> {
+    if interval < 2 {
+        return Vec::new();
+    }
     let n = interval - 1;
     let (start, stop) = (1.0 / interval as f64, 1.0 - 1.0 / interval as f64);
     let step = if n > 1 {
@@ -203,7 +210,9 @@ pub fn sd_to_xyz_astm_e308(
 ) -> Result<Xyz> {
     // The illuminant on the observer's full grid, as handle_spectral_arguments.
     let s_full = illuminant_on(observer, illuminant)?;
-    super::check_non_negative("illuminant", s_full.wavelengths(), s_full.values())?;
+    if let Some(s) = illuminant {
+        super::check_non_negative("illuminant", s.wavelengths(), s.values())?;
+    }
     super::check_non_negative("sample", sample.wavelengths(), sample.values())?;
     let (first, last) = sample.range();
     let w = observer.wavelengths();
@@ -259,7 +268,7 @@ pub fn sd_to_xyz_astm_e308(
     if interval == 20.0 && options.mi_20nm_interpolation_method {
         sd = interpolate_20nm_to_10nm(&sd, &cmfs)?;
     }
-    let xyz = weighting_factor_method(&sd, &cmfs, &s_full, k)?;
+    let xyz = super::finite_xyz(weighting_factor_method(&sd, &cmfs, &s_full, k)?)?;
     // Weighting factors are normalised to Σ W_y = 100; absolute k as given.
     Ok(match normalisation {
         Normalisation::PerfectDiffuser => Xyz::new(xyz.x / 100.0, xyz.y / 100.0, xyz.z / 100.0),
@@ -269,8 +278,9 @@ pub fn sd_to_xyz_astm_e308(
 
 /// 20 nm data to 10 nm by ASTM E308 §7.3, as colour-science does it: trim
 /// to the observer's range, align to 10 nm two points beyond each end,
-/// replace the two outer points at each end by cubic extrapolation and each
-/// in-between point by the four-point formula, then trim back.
+/// replace the two outer points at each end by quadratic extrapolation from
+/// three 20 nm samples and each in-between point by the four-point formula,
+/// then trim back.
 fn interpolate_20nm_to_10nm(sd: &Spectrum, cmfs: &Observer) -> Result<Spectrum> {
     let shape = cmfs.shape();
     let (first, last) = sd.range();
@@ -331,6 +341,17 @@ fn weighting_factor_method(
     };
     let interval = sd.interval();
     let step = interval.round() as usize;
+    if sd.len() < 2 || step < 2 {
+        return Err(Error::unsuitable(
+            "ASTM E308",
+            format!(
+                "{} sample(s) left within the observer's {}–{} nm; weighting factors need at least two at 10 or 20 nm",
+                sd.len(),
+                shape.start(),
+                shape.end()
+            ),
+        ));
+    }
     let mut w = weighting_factors(
         [cmfs.column(0), cmfs.column(1), cmfs.column(2)],
         s.values(),

@@ -165,10 +165,10 @@ pub fn sd_to_cie_rgb(
             message: "not RGB colour-matching functions; use wright-guild1931-2, stiles-burch1955-2 or stiles-burch1959-10".into(),
         });
     }
+    super::check_non_negative("sample", sample.wavelengths(), sample.values())?;
     let observer = Observer::from_cmfs(dataset.name(), MultiSpectrum::named(rgb_cmfs)?)?;
     let weights = Weights::new(&observer, illuminant, Normalisation::PerfectDiffuser)?;
     let r = on_grid(sample, observer.shape(), observer.wavelengths())?;
-    super::check_non_negative("sample", r.wavelengths(), r.values())?;
-    let v = weights.apply(r.values());
+    let v = super::finite_xyz(weights.apply(r.values()))?;
     Ok([v.x, v.y, v.z])
 }

@@ -17,6 +17,10 @@ use crate::error::{Error, Result};
 use crate::spectrum::Spectrum;
 use crate::xyz::Xyz;
 
+/// The most nodes [`sd_to_xyz_gauss_legendre`] takes: finding them costs
+/// O(N²), and far fewer already resolve every tabulated sample.
+pub const MAX_NODES: usize = 4096;
+
 /// Nodes and weights of the N-point Gauss–Legendre rule on [−1, 1].
 pub fn nodes_and_weights(n: usize) -> Vec<(f64, f64)> {
     let mut out = Vec::with_capacity(n);
@@ -61,10 +65,10 @@ pub fn sd_to_xyz_gauss_legendre(
     n: usize,
     normalisation: Normalisation,
 ) -> Result<Xyz> {
-    if n < 1 {
+    if !(1..=MAX_NODES).contains(&n) {
         return Err(Error::invalid(
             "nodes",
-            "a Gauss–Legendre rule needs at least one node",
+            format!("{n} nodes; a Gauss–Legendre rule here takes 1 to {MAX_NODES}"),
         ));
     }
     let w = observer.wavelengths();
@@ -105,7 +109,7 @@ pub fn sd_to_xyz_gauss_legendre(
         }
         Normalisation::Absolute(k) => k,
     };
-    Ok(Xyz::new(k * x, k * y, k * z))
+    super::finite_xyz(Xyz::new(k * x, k * y, k * z))
 }
 
 #[cfg(test)]

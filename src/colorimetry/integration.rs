@@ -33,8 +33,13 @@ impl Weights {
         illuminant: Option<&Spectrum>,
         normalisation: Normalisation,
     ) -> Result<Self> {
+        // The illuminant as given must be non-negative; interpolating it onto
+        // the observer's grid may overshoot below zero near a spectral line
+        // (Sprague ringing), which is accepted, as colour-science accepts it.
+        if let Some(s) = illuminant {
+            super::check_non_negative("illuminant", s.wavelengths(), s.values())?;
+        }
         let s = illuminant_on(observer, illuminant)?;
-        super::check_non_negative("illuminant", s.wavelengths(), s.values())?;
         let s = s.values();
         // colour-science's `cmfs.shape.interval`: the least spacing.
         let d_w = observer.shape().interval();
@@ -42,12 +47,16 @@ impl Weights {
         let k = match normalisation {
             Normalisation::PerfectDiffuser => {
                 let sum: f64 = y.iter().zip(s).map(|(y, s)| y * s).sum::<f64>() * d_w;
-                if sum == 0.0 || !sum.is_finite() {
+                if !sum.is_finite() {
                     return Err(Error::invalid(
                         "illuminant",
-                        format!(
-                            "Σ ȳ·S·Δλ = {sum}; the illuminant has no luminance to normalise by"
-                        ),
+                        format!("Σ ȳ·S·Δλ = {sum} overflows f64; scale the illuminant down"),
+                    ));
+                }
+                if sum == 0.0 {
+                    return Err(Error::invalid(
+                        "illuminant",
+                        "Σ ȳ·S·Δλ = 0; the illuminant has no luminance to normalise by",
                     ));
                 }
                 1.0 / sum
@@ -211,13 +220,12 @@ pub fn sd_to_xyz_integration(
     illuminant: Option<&Spectrum>,
     normalisation: Normalisation,
 ) -> Result<Xyz> {
+    // The sample as given must be non-negative (interpolation overshoot on
+    // the observer's grid is accepted, as for the illuminant).
+    super::check_non_negative("sample", sample.wavelengths(), sample.values())?;
     let weights = Weights::new(observer, illuminant, normalisation)?;
     let r = on_grid(sample, observer.shape(), observer.wavelengths())?;
-    let (xyz, least) = weights.apply_with_least(r.values());
-    if least < 0.0 {
-        super::check_non_negative("sample", r.wavelengths(), r.values())?;
-    }
-    Ok(xyz)
+    super::finite_xyz(weights.apply(r.values()))
 }
 
 /// XYZ of every column of `samples` by integration, the weights computed
@@ -229,6 +237,11 @@ pub fn msds_to_xyz_integration(
     illuminant: Option<&Spectrum>,
     normalisation: Normalisation,
 ) -> Result<Vec<Xyz>> {
+    for (j, label) in samples.labels().iter().enumerate() {
+        if let Some(values) = samples.values(j) {
+            super::check_non_negative(label, samples.wavelengths(), values)?;
+        }
+    }
     let weights = Weights::new(observer, illuminant, normalisation)?;
     let on_observer = if samples.wavelengths() == observer.wavelengths() {
         std::borrow::Cow::Borrowed(samples)
@@ -246,7 +259,9 @@ pub fn msds_to_xyz_integration(
     let columns: Vec<&[f64]> = (0..on_observer.n_columns())
         .filter_map(|j| on_observer.values(j))
         .collect();
-    checked(&weights, &columns, batch(&weights, &columns))
+    // Negative values were looked for in the data as given; aligning may
+    // overshoot below zero, which is accepted.
+    checked(&weights, &columns, batch(&weights, &columns), false)
 }
 
 /// XYZ of many spectra given as rows on the weights' wavelengths.
@@ -261,7 +276,7 @@ pub fn rows_to_xyz(weights: &Weights, rows: &[&[f64]]) -> Result<Vec<Xyz>> {
             format!("row {i} has {} values for {n} wavelengths", rows[i].len()),
         ));
     }
-    checked(weights, rows, batch(weights, rows))
+    checked(weights, rows, batch(weights, rows), true)
 }
 
 /// The XYZ of a batch, or an error naming the first row with a NaN,
@@ -271,7 +286,12 @@ pub fn rows_to_xyz(weights: &Weights, rows: &[&[f64]]) -> Result<Vec<Xyz>> {
 /// a NaN or infinite value anywhere in a row makes its sums non-finite (∞·0
 /// is NaN too), so no second pass over the data is needed; only a bad row
 /// is searched for its culprit.
-fn checked(weights: &Weights, rows: &[&[f64]], results: Vec<(Xyz, f64)>) -> Result<Vec<Xyz>> {
+fn checked(
+    weights: &Weights,
+    rows: &[&[f64]],
+    results: Vec<(Xyz, f64)>,
+    refuse_negative: bool,
+) -> Result<Vec<Xyz>> {
     let wavelengths = weights.wavelengths();
     for (i, (c, least)) in results.iter().enumerate() {
         if !(c.x.is_finite() && c.y.is_finite() && c.z.is_finite()) {
@@ -287,7 +307,7 @@ fn checked(weights: &Weights, rows: &[&[f64]], results: Vec<(Xyz, f64)>) -> Resu
                 None => Error::invalid("spectra", format!("row {i}: its XYZ overflows f64")),
             });
         }
-        if *least < 0.0 {
+        if refuse_negative && *least < 0.0 {
             super::check_non_negative(&format!("row {i}"), wavelengths, rows[i])?;
         }
     }

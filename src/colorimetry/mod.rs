@@ -230,9 +230,11 @@ impl Method {
 /// [`Normalisation::Absolute`]`(K_M)`.
 ///
 /// Errors when the sample does not overlap the observer, when the sample or
-/// the illuminant holds a negative value (colour-science computes with
-/// them; clip measurement noise first), when ASTM E308 is asked for data not
-/// at 1, 5, 10 or 20 nm, or when the illuminant gives Σ ȳ S = 0. NaN and
+/// the illuminant as given holds a negative value (colour-science computes
+/// with them; clip measurement noise first — values that interpolation
+/// makes negative between the given samples are accepted), when ASTM E308
+/// is asked for data not at 1, 5, 10 or 20 nm or too few of them, when the
+/// illuminant gives Σ ȳ S = 0, or when the result overflows f64. NaN and
 /// infinite values cannot reach here: [`Spectrum::new`] refuses them.
 ///
 /// ```
@@ -283,6 +285,22 @@ pub(crate) fn check_non_negative(what: &str, wavelengths: &[f64], values: &[f64]
     }
 }
 
+/// `xyz`, or an error where it overflowed f64 (values near `f64::MAX`, or a
+/// huge absolute k).
+pub(crate) fn finite_xyz(xyz: Xyz) -> Result<Xyz> {
+    if xyz.x.is_finite() && xyz.y.is_finite() && xyz.z.is_finite() {
+        Ok(xyz)
+    } else {
+        Err(Error::invalid(
+            "tristimulus values",
+            format!(
+                "({}, {}, {}) overflow f64; scale the spectrum or k down",
+                xyz.x, xyz.y, xyz.z
+            ),
+        ))
+    }
+}
+
 /// Equal energy (S = 1) on the observer's grid: colour-science's illuminant
 /// `E` when none is given.
 pub(crate) fn equal_energy(shape: SpectralShape) -> Result<Spectrum> {
@@ -305,9 +323,13 @@ pub(crate) fn illuminant_on(
 
 /// `spectrum` on exactly the wavelengths `grid` of `shape`: unchanged if it
 /// is already there, else aligned to `shape` (colour-science's
-/// `reshape_sd`); where aligning cannot land on the grid (a spectrum whose
-/// own grid is offset from it, where colour-science fails on mismatched
-/// array lengths) it is sampled at the grid's wavelengths instead.
+/// `reshape_sd`). Where aligning cannot land on the grid — a spectrum whose
+/// own grid is offset from the observer's, say 5 nm data from 382.5 nm —
+/// it is sampled at the grid's wavelengths instead. colour-science then
+/// either fails on mismatched array lengths (observers from 360 nm) or
+/// stretches the grid (the 2015 observers from 390 nm: 390, 391.0013, ...)
+/// and gives other numbers, by up to 6e-3 relative; tristimulus's are the
+/// spectrum's values at the observer's wavelengths.
 pub(crate) fn on_grid(spectrum: &Spectrum, shape: SpectralShape, grid: &[f64]) -> Result<Spectrum> {
     if spectrum.wavelengths() == grid {
         return Ok(spectrum.clone());

@@ -46,8 +46,9 @@ fn f(t: f64) -> f64 {
 /// for the white, or both 0–100); colour-science's `XYZ_to_Lab(XYZ,
 /// illuminant=xy of white)` when `white` has Y = 1.
 ///
-/// A white component of 0 gives NaN in that coordinate (no white, no
-/// ratio).
+/// The white's components must be positive: a zero component makes the
+/// coordinates that use it non-finite (Yₙ = 0 all three; Xₙ = 0 a*, Zₙ = 0
+/// b*).
 pub fn xyz_to_lab(xyz: Xyz, white: Xyz) -> Lab {
     let fx = f(xyz.x / white.x);
     let fy = f(xyz.y / white.y);

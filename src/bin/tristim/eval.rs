@@ -622,20 +622,22 @@ fn dispatch(request: &Value) -> Answer {
             let pairs = field(request, "pairs")?
                 .as_array()
                 .ok_or("argument \"pairs\" must be an array of [L1,a1,b1,L2,a2,b2]")?;
-            let k = numbers(request, "k").unwrap_or_else(|_| vec![1.0, 1.0, 1.0]);
-            let weights = tristimulus::difference::ciede2000::Weights {
-                k_l: k[0],
-                k_c: k[1],
-                k_h: k[2],
+            let k = match request.get("k") {
+                None => vec![1.0, 1.0, 1.0],
+                Some(_) => numbers(request, "k")?,
             };
+            let [k_l, k_c, k_h] = k[..] else {
+                return Err("argument \"k\" must be [kL, kC, kH]".into());
+            };
+            let weights = tristimulus::difference::ciede2000::Weights { k_l, k_c, k_h };
             let mut out = Vec::with_capacity(pairs.len());
             for p in pairs {
                 let v: Vec<f64> = p
                     .as_array()
                     .ok_or("a pair must be six numbers")?
                     .iter()
-                    .filter_map(Value::as_f64)
-                    .collect();
+                    .map(|x| x.as_f64().ok_or("a pair must be six numbers"))
+                    .collect::<Result<_, _>>()?;
                 let [l1, a1, b1, l2, a2, b2] = v[..] else {
                     return Err("a pair must be six numbers".into());
                 };
@@ -677,7 +679,13 @@ fn dispatch(request: &Value) -> Answer {
             Ok(json!(values))
         }
         "gauss_legendre" => {
-            let n = number(request, "n")? as usize;
+            let n = number(request, "n")?;
+            if !((1.0..=4096.0).contains(&n) && n.fract() == 0.0) {
+                return Err(format!(
+                    "argument \"n\" = {n}: expected a whole number of nodes, 1 to 4096"
+                ));
+            }
+            let n = n as usize;
             if request.get("wavelengths").is_some() {
                 let sample = spectrum(request)?;
                 let observer = lib(Observer::named(text(request, "observer")?))?;

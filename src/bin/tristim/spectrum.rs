@@ -96,6 +96,9 @@ pub enum SpectrumCommand {
     },
     /// Luminous flux, efficiency and efficacy of each spectrum in a CSV file
     /// (a dataset name works too); a header line, then one line per spectrum.
+    /// Flux uses K_m = 683 lm/W (photopic) or 1700 lm/W (scotopic); the
+    /// efficacy column is 683 lm/W × efficiency for both, as colour-science
+    /// defines it.
     Photometry {
         /// photopic (CIE 1924 V, K_m = 683 lm/W) or scotopic (CIE 1951 V′, 1700 lm/W).
         #[arg(long, default_value = "photopic")]
@@ -391,18 +394,23 @@ fn xyz(
             Normalisation::PerfectDiffuser,
         )
     };
-    // The perfect diffuser's XYZ under the illuminant: Lab's white.
+    // The perfect diffuser's XYZ under the illuminant, Lab's white: ones on
+    // the samples' own wavelengths, through the same method, so that a
+    // perfect white sample comes out as L* = 100, a* = b* = 0.
     let white = match output {
-        "lab" => Some(sd_to_xyz(
-            &Spectrum::new(
-                observer.wavelengths().to_vec(),
-                vec![1.0; observer.wavelengths().len()],
-            )?,
-            &observer,
-            illuminant.as_ref(),
-            method,
-            normalisation,
-        )?),
+        "lab" => {
+            let ones = Spectrum::new(
+                spectra.wavelengths().to_vec(),
+                vec![1.0; spectra.wavelengths().len()],
+            )?;
+            Some(sd_to_xyz(
+                &ones,
+                &observer,
+                illuminant.as_ref(),
+                method,
+                normalisation,
+            )?)
+        }
         _ => None,
     };
     for (j, sample) in spectra.to_spectra().iter().enumerate() {
@@ -455,7 +463,7 @@ fn photometry(vision: &str, source: &str, out: &mut impl Write) -> Result<(), Cl
     let (_, spectra) = input::spectra(source)?;
     writeln!(
         out,
-        "spectrum,luminous_flux,luminous_efficiency,luminous_efficacy_lm_per_w"
+        "spectrum,luminous_flux,luminous_efficiency,luminous_efficacy_683_lm_per_w"
     )?;
     for (s, label) in spectra.to_spectra().iter().zip(spectra.labels()) {
         writeln!(
