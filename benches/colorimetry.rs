@@ -92,6 +92,20 @@ fn batch(c: &mut Criterion) {
         b.iter(|| rows.iter().map(|r| weights.apply(r)).collect::<Vec<_>>())
     });
     group.finish();
+    // The same work on 100 spectra (377 KB, inside the 2 MB L2 per core):
+    // the gap to the 10,000 (38 MB, from L3) is the cost of bringing the
+    // data in.
+    let mut group = c.benchmark_group("batch 100 × 471 (in L2)");
+    group.throughput(Throughput::Elements(100));
+    group.bench_function("Weights::apply, one thread", |b| {
+        b.iter(|| {
+            rows[..100]
+                .iter()
+                .map(|r| weights.apply(r))
+                .collect::<Vec<_>>()
+        })
+    });
+    group.finish();
 }
 
 criterion_group!(benches, one_spectrum, batch);
