@@ -991,6 +991,39 @@ def colorimetry_rows():
                        "method": method}
                 row.case(req, ref.tolist())
     rows.append(row)
+    # Offset grids: tristimulus samples the spectrum at the observer's
+    # wavelengths; colour-science fails (360 nm observers) or stretches the
+    # grid (2015 observers). The reference is that sampling done with
+    # colour-science's own interpolators, then the integral in numpy; the
+    # note measures how far colour-science's own sd_to_XYZ lands.
+    row = Row("sd_to_xyz on grids offset from the observer's (integration)",
+              "colour-science's interpolators at the observer's wavelengths, summed in numpy",
+              SAME_INTEGRAL, ["colorimetry::sd_to_xyz"])
+    cs_gap = 0.0
+    for obs_name, key in [("cie1931-2", "CIE 1931 2 Degree Standard Observer"),
+                          ("cie2015-2", "CIE 2015 2 Degree Standard Observer")]:
+        cmfs = MSDS_CMFS[key]
+        for start in [382.5, 360.5]:
+            w = np.arange(start, 780.0, 5.0 if start == 382.5 else 1.0)
+            for p in patches[:3]:
+                sd = SpectralDistribution(p.copy().align(SpectralShape(360, 830, 1))[w], w)
+                il = SDS_ILLUMINANTS["D65"]
+                grid = cmfs.wavelengths
+                r, srel = sd[grid], il[grid]
+                xyz = (r * srel) @ cmfs.values / (srel @ cmfs.values[:, 1])
+                row.case({"fn": "sd_to_xyz", "wavelengths": w.tolist(), "values": sd.values.tolist(),
+                          "observer": obs_name, "method": "integration",
+                          "illuminant": {"wavelengths": il.wavelengths.tolist(),
+                                         "values": il.values.tolist(), "interpolator": "linear"}},
+                         xyz.tolist())
+                try:
+                    theirs = colour.sd_to_XYZ(sd, cmfs, il, method="Integration") / 100
+                    cs_gap = max(cs_gap, float(np.max(np.abs(theirs - xyz) / np.abs(xyz))))
+                except Exception:
+                    pass
+    row.note = (f"colour-science's own sd_to_XYZ, where it runs at all, is off this by up to "
+                f"{cs_gap:.2g} relative")
+    rows.append(row)
     row = Row("integration::msds_to_xyz (batch, weights once)",
               "colour.msds_to_XYZ(method='Integration') / 100", SAME_INTEGRAL,
               ["integration::msds_to_xyz_integration", "integration::rows_to_xyz"])
@@ -1030,6 +1063,30 @@ def colorimetry_rows():
                       "values": sd.values.tolist(), "vision": vision,
                       "own_interpolator": "linear" if sd.interpolator is LinearInterpolator else "cie167"},
                      want, lambda a: {k: [v] for k, v in a.items()})
+    rows.append(row)
+    # Photometry where colour-science's alignment of V(λ) stretches the grid:
+    # the reference is V evaluated at the spectrum's own wavelengths with
+    # colour-science's interpolator (zero beyond its table), then trapezoids.
+    row = Row("photometry on grids colour-science stretches",
+              "V at the spectrum's wavelengths (colour's Sprague, 0 beyond), numpy.trapezoid",
+              SAME_ALGORITHM, ["photometry::luminous_flux", "photometry::luminous_efficiency"])
+    cs_gap = 0.0
+    lef = PHOT["CIE 1924 Photopic Standard Observer"]
+    for w in [np.arange(300.0, 901.0, 20.0), np.arange(360.5, 831.0, 1.0)]:
+        sd = sd_blackbody(4000, SpectralShape(300, 900, 0.5))
+        sd = SpectralDistribution(sd[w], w)
+        v = np.where((w >= lef.wavelengths[0]) & (w <= lef.wavelengths[-1]),
+                     lef[np.clip(w, lef.wavelengths[0], lef.wavelengths[-1])], 0.0)
+        flux = 683 * np.trapezoid(v * sd.values, w)
+        eff = np.trapezoid(v * sd.values, w) / np.trapezoid(sd.values, w)
+        row.case({"fn": "photometry", "wavelengths": w.tolist(), "values": sd.values.tolist(),
+                  "vision": "photopic"}, {"flux": [flux], "efficiency": [eff]},
+                 lambda a: {"flux": [a["flux"]], "efficiency": [a["efficiency"]]})
+        try:
+            cs_gap = max(cs_gap, abs(colour.luminous_flux(sd, lef) / flux - 1))
+        except Exception:
+            pass
+    row.note = f"colour-science's own luminous_flux is off this by up to {cs_gap:.2g} relative"
     rows.append(row)
     row = Row("Observer::spectral_locus and wavelength_to_xyz",
               "MSDS_CMFS values; colour.wavelength_to_XYZ", SAME_ALGORITHM,

@@ -328,7 +328,7 @@ pub(crate) fn illuminant_on(
 /// it is sampled at the grid's wavelengths instead. colour-science then
 /// either fails on mismatched array lengths (observers from 360 nm) or
 /// stretches the grid (the 2015 observers from 390 nm: 390, 391.0013, ...)
-/// and gives other numbers, by up to 6e-3 relative; tristimulus's are the
+/// and gives other numbers, by a few 1e-3 relative; tristimulus's are the
 /// spectrum's values at the observer's wavelengths.
 pub(crate) fn on_grid(spectrum: &Spectrum, shape: SpectralShape, grid: &[f64]) -> Result<Spectrum> {
     if spectrum.wavelengths() == grid {
