@@ -60,6 +60,15 @@ fn grid(start: f64, end: f64, step: f64) -> SpectralShape {
     SpectralShape::new(start, end, step).expect("valid grid")
 }
 
+/// Each spectrum's values at `shape`'s wavelengths, through its own interpolator.
+fn sampled(spectra: &[Spectrum], shape: SpectralShape) -> Vec<Spectrum> {
+    let w = shape.wavelengths();
+    spectra
+        .iter()
+        .map(|p| Spectrum::new(w.clone(), p.sample(&w).unwrap()).unwrap())
+        .collect()
+}
+
 fn cases(illuminant: &Spectrum, patches: &[Spectrum]) -> Vec<Case> {
     let full = Observer::cie1931_2();
     let mut out = Vec::new();
@@ -72,17 +81,8 @@ fn cases(illuminant: &Spectrum, patches: &[Spectrum]) -> Vec<Case> {
             .interpolate(shape, None)
             .unwrap();
         let observer = Observer::from_cmfs("cie1931-2", cmfs).unwrap();
-        let s = Spectrum::new(
-            shape.wavelengths(),
-            illuminant.sample(&shape.wavelengths()).unwrap(),
-        )
-        .unwrap();
-        let on_grid: Vec<Spectrum> = patches
-            .iter()
-            .map(|p| {
-                Spectrum::new(shape.wavelengths(), p.sample(&shape.wavelengths()).unwrap()).unwrap()
-            })
-            .collect();
+        let s = sampled(std::slice::from_ref(illuminant), shape).remove(0);
+        let on_grid = sampled(patches, shape);
         let white = ones(shape);
         out.push(Case {
             name: format!("integration {step} nm"),
@@ -101,12 +101,7 @@ fn cases(illuminant: &Spectrum, patches: &[Spectrum]) -> Vec<Case> {
     }
     for step in [10.0, 20.0] {
         let shape = grid(380.0, 780.0, step);
-        let on_grid: Vec<Spectrum> = patches
-            .iter()
-            .map(|p| {
-                Spectrum::new(shape.wavelengths(), p.sample(&shape.wavelengths()).unwrap()).unwrap()
-            })
-            .collect();
+        let on_grid = sampled(patches, shape);
         let white = ones(shape);
         let (observer, s) = (full.clone(), illuminant.clone());
         out.push(Case {
@@ -127,17 +122,8 @@ fn cases(illuminant: &Spectrum, patches: &[Spectrum]) -> Vec<Case> {
     {
         let shape = grid(360.0, 830.0, 1.0);
         let observer = wyman2013::observer(shape).unwrap();
-        let s = Spectrum::new(
-            shape.wavelengths(),
-            illuminant.sample(&shape.wavelengths()).unwrap(),
-        )
-        .unwrap();
-        let on_grid: Vec<Spectrum> = patches
-            .iter()
-            .map(|p| {
-                Spectrum::new(shape.wavelengths(), p.sample(&shape.wavelengths()).unwrap()).unwrap()
-            })
-            .collect();
+        let s = sampled(std::slice::from_ref(illuminant), shape).remove(0);
+        let on_grid = sampled(patches, shape);
         let white = ones(shape);
         out.push(Case {
             name: "Wyman 2013 fit at 1 nm".into(),

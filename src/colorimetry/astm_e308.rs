@@ -214,18 +214,7 @@ pub fn sd_to_xyz_astm_e308(
         super::check_non_negative("illuminant", s.wavelengths(), s.values())?;
     }
     super::check_non_negative("sample", sample.wavelengths(), sample.values())?;
-    let (first, last) = sample.range();
-    let w = observer.wavelengths();
-    if last < w[0] || first > w[w.len() - 1] {
-        return Err(Error::invalid(
-            "spectrum",
-            format!(
-                "{first}–{last} nm does not overlap the observer's {}–{} nm",
-                w[0],
-                w[w.len() - 1]
-            ),
-        ));
-    }
+    super::check_overlap(sample, observer.wavelengths())?;
     let mut sd = sample.clone();
     let mut interval = sd.interval();
     if ![1.0, 5.0, 10.0, 20.0].contains(&interval) {

@@ -321,6 +321,19 @@ pub(crate) fn illuminant_on(
     }
 }
 
+/// Errors when `spectrum` lies wholly outside the observer's wavelengths `grid`.
+pub(crate) fn check_overlap(spectrum: &Spectrum, grid: &[f64]) -> Result<()> {
+    let (first, last) = spectrum.range();
+    let (lo, hi) = (grid[0], grid[grid.len() - 1]);
+    if last < lo || first > hi {
+        return Err(Error::invalid(
+            "spectrum",
+            format!("{first}–{last} nm does not overlap the observer's {lo}–{hi} nm"),
+        ));
+    }
+    Ok(())
+}
+
 /// `spectrum` on exactly the wavelengths `grid` of `shape`: unchanged if it
 /// is already there, else aligned to `shape` (colour-science's
 /// `reshape_sd`). Where aligning cannot land on the grid — a spectrum whose
@@ -334,17 +347,7 @@ pub(crate) fn on_grid(spectrum: &Spectrum, shape: SpectralShape, grid: &[f64]) -
     if spectrum.wavelengths() == grid {
         return Ok(spectrum.clone());
     }
-    let (first, last) = spectrum.range();
-    if last < grid[0] || first > grid[grid.len() - 1] {
-        return Err(Error::invalid(
-            "spectrum",
-            format!(
-                "{first}–{last} nm does not overlap the observer's {}–{} nm",
-                grid[0],
-                grid[grid.len() - 1]
-            ),
-        ));
-    }
+    check_overlap(spectrum, grid)?;
     let aligned = spectrum.align(shape, None, None)?;
     if aligned.wavelengths() == grid {
         return Ok(aligned);

@@ -788,18 +788,7 @@ fn dispatch(request: &Value) -> Answer {
         }
         "multi" => {
             let wavelengths = numbers(request, "wavelengths")?;
-            let columns = field(request, "columns")?
-                .as_array()
-                .ok_or("argument \"columns\" must be an array of arrays")?
-                .iter()
-                .map(|c| {
-                    c.as_array()
-                        .ok_or("a column must be an array of numbers".to_string())?
-                        .iter()
-                        .map(|v| v.as_f64().ok_or("a column holds a non-number".to_string()))
-                        .collect::<Result<Vec<f64>, String>>()
-                })
-                .collect::<Result<Vec<Vec<f64>>, String>>()?;
+            let columns = columns(request)?;
             let labels = (1..=columns.len()).map(|j| format!("s{j}")).collect();
             let mut m = lib(MultiSpectrum::new(wavelengths, columns, labels))?;
             if let Some(name) = request.get("own_interpolator").and_then(Value::as_str) {
