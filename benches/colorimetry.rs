@@ -10,22 +10,9 @@ use tristimulus::colorimetry::integration::{Weights, rows_to_xyz};
 use tristimulus::colorimetry::{Method, Normalisation, Observer, sd_to_xyz};
 use tristimulus::spectrum::{SpectralShape, Spectrum};
 
-/// 10,000 reflectances on 360–830 nm at 1 nm, deterministic (a cheap LCG).
-fn reflectances(n: usize, len: usize) -> Vec<Vec<f64>> {
-    let mut state = 0x2545_f491_4f6c_dd1du64;
-    (0..n)
-        .map(|_| {
-            (0..len)
-                .map(|_| {
-                    state = state
-                        .wrapping_mul(6364136223846793005)
-                        .wrapping_add(1442695040888963407);
-                    (state >> 11) as f64 / (1u64 << 53) as f64
-                })
-                .collect()
-        })
-        .collect()
-}
+#[path = "../examples/support/mod.rs"]
+mod support;
+use support::reflectances;
 
 fn one_spectrum(c: &mut Criterion) {
     let observer = Observer::cie1931_2();

@@ -16,7 +16,6 @@
 
 use std::fmt::Write as _;
 use std::hint::black_box;
-use std::time::Instant;
 
 use tristimulus::colorimetry::gauss_legendre::sd_to_xyz_gauss_legendre;
 use tristimulus::colorimetry::{Method, Normalisation, Observer, sd_to_xyz, wyman2013};
@@ -32,28 +31,12 @@ struct Case {
     compute: Box<dyn Fn(Option<usize>) -> Xyz>,
 }
 
+#[path = "support/mod.rs"]
+mod support;
+
 /// Best-of-5 time per call, ns.
 fn time_per_call(f: &dyn Fn()) -> f64 {
-    let mut n = 1usize;
-    loop {
-        let t = Instant::now();
-        for _ in 0..n {
-            f();
-        }
-        if t.elapsed().as_secs_f64() > 0.02 {
-            break;
-        }
-        n *= 2;
-    }
-    (0..5)
-        .map(|_| {
-            let t = Instant::now();
-            for _ in 0..n {
-                f();
-            }
-            t.elapsed().as_secs_f64() * 1e9 / n as f64
-        })
-        .fold(f64::INFINITY, f64::min)
+    support::best_ns_per_call(5, f)
 }
 
 fn grid(start: f64, end: f64, step: f64) -> SpectralShape {
@@ -69,10 +52,37 @@ fn sampled(spectra: &[Spectrum], shape: SpectralShape) -> Vec<Spectrum> {
         .collect()
 }
 
+/// A case calling `sd_to_xyz` by `method` on the patches sampled on `shape`,
+/// its white the perfect diffuser on the same grid.
+fn sd_to_xyz_case(
+    name: String,
+    observer: Observer,
+    illuminant: Spectrum,
+    method: Method,
+    patches: &[Spectrum],
+    shape: SpectralShape,
+) -> Case {
+    let on_grid = sampled(patches, shape);
+    let white = Spectrum::from_fn(shape, |_| 1.0).unwrap();
+    Case {
+        name,
+        compute: Box::new(move |i| {
+            let r = i.map_or(&white, |i| &on_grid[i]);
+            sd_to_xyz(
+                r,
+                &observer,
+                Some(&illuminant),
+                method,
+                Normalisation::PerfectDiffuser,
+            )
+            .unwrap()
+        }),
+    }
+}
+
 fn cases(illuminant: &Spectrum, patches: &[Spectrum]) -> Vec<Case> {
     let full = Observer::cie1931_2();
     let mut out = Vec::new();
-    let ones = |shape: SpectralShape| Spectrum::from_fn(shape, |_| 1.0).unwrap();
     // 360–830 nm does not divide into 20 nm steps; 370–830 nm does.
     for (step, start) in [(1.0, 360.0), (5.0, 360.0), (10.0, 360.0), (20.0, 370.0)] {
         let shape = grid(start, 830.0, step);
@@ -82,68 +92,47 @@ fn cases(illuminant: &Spectrum, patches: &[Spectrum]) -> Vec<Case> {
             .unwrap();
         let observer = Observer::from_cmfs("cie1931-2", cmfs).unwrap();
         let s = sampled(std::slice::from_ref(illuminant), shape).remove(0);
-        let on_grid = sampled(patches, shape);
-        let white = ones(shape);
-        out.push(Case {
-            name: format!("integration {step} nm"),
-            compute: Box::new(move |i| {
-                let r = i.map_or(&white, |i| &on_grid[i]);
-                sd_to_xyz(
-                    r,
-                    &observer,
-                    Some(&s),
-                    Method::Integration,
-                    Normalisation::PerfectDiffuser,
-                )
-                .unwrap()
-            }),
-        });
+        let name = format!("integration {step} nm");
+        out.push(sd_to_xyz_case(
+            name,
+            observer,
+            s,
+            Method::Integration,
+            patches,
+            shape,
+        ));
     }
     for step in [10.0, 20.0] {
         let shape = grid(380.0, 780.0, step);
-        let on_grid = sampled(patches, shape);
-        let white = ones(shape);
         let (observer, s) = (full.clone(), illuminant.clone());
-        out.push(Case {
-            name: format!("ASTM E308 {step} nm"),
-            compute: Box::new(move |i| {
-                let r = i.map_or(&white, |i| &on_grid[i]);
-                sd_to_xyz(
-                    r,
-                    &observer,
-                    Some(&s),
-                    Method::AstmE308,
-                    Normalisation::PerfectDiffuser,
-                )
-                .unwrap()
-            }),
-        });
+        let name = format!("ASTM E308 {step} nm");
+        out.push(sd_to_xyz_case(
+            name,
+            observer,
+            s,
+            Method::AstmE308,
+            patches,
+            shape,
+        ));
     }
     {
         let shape = grid(360.0, 830.0, 1.0);
         let observer = wyman2013::observer(shape).unwrap();
         let s = sampled(std::slice::from_ref(illuminant), shape).remove(0);
-        let on_grid = sampled(patches, shape);
-        let white = ones(shape);
-        out.push(Case {
-            name: "Wyman 2013 fit at 1 nm".into(),
-            compute: Box::new(move |i| {
-                let r = i.map_or(&white, |i| &on_grid[i]);
-                sd_to_xyz(
-                    r,
-                    &observer,
-                    Some(&s),
-                    Method::Integration,
-                    Normalisation::PerfectDiffuser,
-                )
-                .unwrap()
-            }),
-        });
+        let name = "Wyman 2013 fit at 1 nm".to_string();
+        out.push(sd_to_xyz_case(
+            name,
+            observer,
+            s,
+            Method::Integration,
+            patches,
+            shape,
+        ));
     }
     for n in [8usize, 16, 32, 64, 128] {
         let (observer, s) = (full.clone(), illuminant.clone());
         let patches = patches.to_vec();
-        let white = ones(grid(360.0, 830.0, 5.0));
+        let white = Spectrum::from_fn(grid(360.0, 830.0, 5.0), |_| 1.0).unwrap();
         out.push(Case {
             name: format!("Gauss-Legendre {n}"),
             compute: Box::new(move |i| {

@@ -6,36 +6,18 @@
 //! `python3 python-check/speed.py`. Alone: `cargo run --release --example spectrum_speed`.
 
 use std::hint::black_box;
-use std::time::Instant;
 
 use tristimulus::colorimetry::integration::{Weights, rows_to_xyz};
 use tristimulus::colorimetry::{Method, Normalisation, Observer, sd_to_xyz};
 use tristimulus::spectrum::{Interpolator, SpectralShape, Spectrum, blackbody, daylight};
 use tristimulus::xyz::Xy;
 
-/// Nanoseconds per call of `f`: the best of 7 repeats of a batch sized to
-/// take about 20 ms.
-fn time(mut f: impl FnMut()) -> f64 {
-    let mut batch = 1usize;
-    loop {
-        let start = Instant::now();
-        for _ in 0..batch {
-            f();
-        }
-        if start.elapsed().as_secs_f64() > 0.02 {
-            break;
-        }
-        batch *= 2;
-    }
-    (0..7)
-        .map(|_| {
-            let start = Instant::now();
-            for _ in 0..batch {
-                f();
-            }
-            start.elapsed().as_secs_f64() * 1e9 / batch as f64
-        })
-        .fold(f64::INFINITY, f64::min)
+#[path = "support/mod.rs"]
+mod support;
+
+/// Nanoseconds per call of `f`: the best of 7 batches of about 20 ms.
+fn time(f: impl FnMut()) -> f64 {
+    support::best_ns_per_call(7, f)
 }
 
 fn main() -> tristimulus::Result<()> {
@@ -58,19 +40,7 @@ fn main() -> tristimulus::Result<()> {
     // colour-science with caching off does), and 10,000 of them at once.
     let observer = Observer::cie1931_2();
     let on_grid = patch.align(full, None, None)?;
-    let mut state = 0x2545_f491_4f6c_dd1du64;
-    let batch: Vec<Vec<f64>> = (0..10_000)
-        .map(|_| {
-            (0..471)
-                .map(|_| {
-                    state = state
-                        .wrapping_mul(6364136223846793005)
-                        .wrapping_add(1442695040888963407);
-                    (state >> 11) as f64 / (1u64 << 53) as f64
-                })
-                .collect()
-        })
-        .collect();
+    let batch = support::reflectances(10_000, 471);
     let rows: Vec<&[f64]> = batch.iter().map(Vec::as_slice).collect();
     let sd_to_xyz_ns = time(|| {
         black_box(

@@ -98,9 +98,10 @@ SAME_SPLINE_OTHER_SOLVER = 1e-12
 #: 1e5 × 1e-16 ≈ 1e-11 relative to the values' scale.
 SPLINE_NEAR_COINCIDENT_KNOTS = 1e-11
 
-#: Spectrum → XYZ by the same method (issue 3): sums of a few hundred
-#: products in another order (BLAS dot products in colour-science) and the
-#: normalising constant applied at another step; well inside 1e-10.
+#: Spectrum → XYZ by the same method: the issue's acceptance bound. The
+#: difference is sums of a few hundred products in another order (BLAS dot
+#: products in colour-science) and the normalising constant applied at
+#: another step, so the observed errors are a few 1e-15.
 SAME_INTEGRAL = 1e-10
 
 #: The Wright & Guild RGB CMFs (Broadbent's 2009 recomputation from the
@@ -157,6 +158,12 @@ class Row:
         """Expect ``extract(answer)`` (default: the answer) to equal ``expected``;
         ``expected`` None means tristimulus must answer with an error."""
         self.cases.append((request, expected, extract))
+
+
+def illuminant_request(il):
+    """An illuminant as `tristim eval` takes it, with colour-science's linear interpolator."""
+    return {"wavelengths": il.wavelengths.tolist(), "values": il.values.tolist(),
+            "interpolator": "linear"}
 
 
 def flat(value) -> np.ndarray:
@@ -957,9 +964,7 @@ def colorimetry_rows():
     def request(sd, observer, illuminant, method):
         return {"fn": "sd_to_xyz", "wavelengths": sd.wavelengths.tolist(),
                 "values": sd.values.tolist(), "observer": observer,
-                "illuminant": {"wavelengths": illuminant.wavelengths.tolist(),
-                               "values": illuminant.values.tolist(), "interpolator": "linear"},
-                "method": method}
+                "illuminant": illuminant_request(illuminant), "method": method}
 
     for method, cs_method in [("integration", "Integration"), ("astm-e308", "ASTM E308")]:
         row = Row(f"colorimetry::sd_to_xyz {method}",
@@ -1013,8 +1018,7 @@ def colorimetry_rows():
                 xyz = (r * srel) @ cmfs.values / (srel @ cmfs.values[:, 1])
                 row.case({"fn": "sd_to_xyz", "wavelengths": w.tolist(), "values": sd.values.tolist(),
                           "observer": obs_name, "method": "integration",
-                          "illuminant": {"wavelengths": il.wavelengths.tolist(),
-                                         "values": il.values.tolist(), "interpolator": "linear"}},
+                          "illuminant": illuminant_request(il)},
                          xyz.tolist())
                 try:
                     theirs = colour.sd_to_XYZ(sd, cmfs, il, method="Integration") / 100
@@ -1035,16 +1039,14 @@ def colorimetry_rows():
             ref = colour.msds_to_XYZ(batch, cmfs, il, method="Integration", shape=cmfs.shape) / 100
             row.case({"fn": "msds_to_xyz", "wavelengths": cmfs.wavelengths.tolist(),
                       "columns": batch.tolist(), "observer": obs_name,
-                      "illuminant": {"wavelengths": il.wavelengths.tolist(),
-                                     "values": il.values.tolist(), "interpolator": "linear"}},
+                      "illuminant": illuminant_request(il)},
                      ref.tolist())
             msds = colour.MultiSpectralDistributions(
                 np.stack([p.values for p in patches], axis=1), patches[0].wavelengths)
             ref = colour.msds_to_XYZ(msds, cmfs, il, method="Integration") / 100
             row.case({"fn": "msds_to_xyz", "wavelengths": msds.wavelengths.tolist(),
                       "columns": msds.values.T.tolist(), "observer": obs_name,
-                      "illuminant": {"wavelengths": il.wavelengths.tolist(),
-                                     "values": il.values.tolist(), "interpolator": "linear"}},
+                      "illuminant": illuminant_request(il)},
                      ref.tolist())
     rows.append(row)
     row = Row("photometry (flux, efficiency, efficacy; photopic, scotopic)",
@@ -1140,8 +1142,7 @@ def colorimetry_rows():
                 ref = colour.sd_to_XYZ(p, rgb_cmfs, il, method="Integration") / 100
                 row.case({"fn": "cie_rgb", "op": "sd_to_rgb", "cmfs": name,
                           "wavelengths": p.wavelengths.tolist(), "values": p.values.tolist(),
-                          "illuminant": {"wavelengths": il.wavelengths.tolist(),
-                                         "values": il.values.tolist(), "interpolator": "linear"}},
+                          "illuminant": illuminant_request(il)},
                          ref.tolist())
     rows.append(row)
     row = Row("ciede2000::delta_e_2000 (random pairs, k = 1 and 2,1,1)",

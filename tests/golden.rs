@@ -277,7 +277,7 @@ fn value_at_nan_is_an_error() {
 }
 
 #[test]
-fn value_at_infinite_wavelength_is_an_error_or_finite() {
+fn value_at_infinite_wavelength_is_an_error() {
     // Infinite wavelengths are refused like NaN, whatever the extrapolator.
     for extrapolator in [
         Extrapolator::Constant,

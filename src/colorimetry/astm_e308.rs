@@ -210,10 +210,7 @@ pub fn sd_to_xyz_astm_e308(
 ) -> Result<Xyz> {
     // The illuminant on the observer's full grid, as handle_spectral_arguments.
     let s_full = illuminant_on(observer, illuminant)?;
-    if let Some(s) = illuminant {
-        super::check_non_negative("illuminant", s.wavelengths(), s.values())?;
-    }
-    super::check_non_negative("sample", sample.wavelengths(), sample.values())?;
+    super::check_inputs(sample, illuminant)?;
     super::check_overlap(sample, observer.wavelengths())?;
     let mut sd = sample.clone();
     let mut interval = sd.interval();

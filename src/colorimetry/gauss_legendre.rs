@@ -78,10 +78,7 @@ pub fn sd_to_xyz_gauss_legendre(
         .iter()
         .map(|(x, _)| 0.5 * (b - a) * x + 0.5 * (a + b))
         .collect();
-    super::check_non_negative("sample", sample.wavelengths(), sample.values())?;
-    if let Some(s) = illuminant {
-        super::check_non_negative("illuminant", s.wavelengths(), s.values())?;
-    }
+    super::check_inputs(sample, illuminant)?;
     let r = sample.sample(&lambdas)?;
     let s = match illuminant {
         Some(s) => s.sample(&lambdas)?,

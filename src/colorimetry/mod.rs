@@ -285,6 +285,14 @@ pub(crate) fn check_non_negative(what: &str, wavelengths: &[f64], values: &[f64]
     }
 }
 
+/// [`check_non_negative`] on a sample and, if given, an illuminant, as given.
+pub(crate) fn check_inputs(sample: &Spectrum, illuminant: Option<&Spectrum>) -> Result<()> {
+    if let Some(s) = illuminant {
+        check_non_negative("illuminant", s.wavelengths(), s.values())?;
+    }
+    check_non_negative("sample", sample.wavelengths(), sample.values())
+}
+
 /// `xyz`, or an error where it overflowed f64 (values near `f64::MAX`, or a
 /// huge absolute k).
 pub(crate) fn finite_xyz(xyz: Xyz) -> Result<Xyz> {

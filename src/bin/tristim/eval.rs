@@ -307,6 +307,14 @@ fn illuminant(request: &Value) -> Result<Option<Spectrum>, String> {
     }
 }
 
+/// Absolute with the request's `k` if it has one, else the perfect diffuser.
+fn normalisation(request: &Value) -> Normalisation {
+    match request.get("k").and_then(Value::as_f64) {
+        Some(k) => Normalisation::Absolute(k),
+        None => Normalisation::PerfectDiffuser,
+    }
+}
+
 /// The request's `columns`: an array of arrays of numbers.
 fn columns(request: &Value) -> Result<Vec<Vec<f64>>, String> {
     field(request, "columns")?
@@ -513,10 +521,7 @@ fn dispatch(request: &Value) -> Answer {
                 Some(m) => lib(Method::from_name(m))?,
                 None => Method::default(),
             };
-            let normalisation = match request.get("k").and_then(Value::as_f64) {
-                Some(k) => Normalisation::Absolute(k),
-                None => Normalisation::PerfectDiffuser,
-            };
+            let normalisation = normalisation(request);
             let xyz = lib(colorimetry::sd_to_xyz(
                 &sample,
                 &observer,
@@ -531,10 +536,7 @@ fn dispatch(request: &Value) -> Answer {
             let illuminant = illuminant(request)?;
             let wavelengths = numbers(request, "wavelengths")?;
             let columns = columns(request)?;
-            let normalisation = match request.get("k").and_then(Value::as_f64) {
-                Some(k) => Normalisation::Absolute(k),
-                None => Normalisation::PerfectDiffuser,
-            };
+            let normalisation = normalisation(request);
             let xyz = if wavelengths == observer.wavelengths() {
                 // Rows straight onto the weights.
                 let weights = lib(Weights::new(&observer, illuminant.as_ref(), normalisation))?;

@@ -1,0 +1,50 @@
+//! What the timing programs under examples/ and the criterion benches share
+//! (included with `#[path]`; not an example of its own).
+
+#![allow(dead_code)]
+
+use std::time::Instant;
+
+/// Nanoseconds per call of `f`: the best of `repeats` batches, each sized to
+/// take about 20 ms.
+pub fn best_ns_per_call(repeats: usize, mut f: impl FnMut()) -> f64 {
+    let mut batch = 1usize;
+    loop {
+        let start = Instant::now();
+        for _ in 0..batch {
+            f();
+        }
+        if start.elapsed().as_secs_f64() > 0.02 {
+            break;
+        }
+        batch *= 2;
+    }
+    (0..repeats)
+        .map(|_| {
+            let start = Instant::now();
+            for _ in 0..batch {
+                f();
+            }
+            start.elapsed().as_secs_f64() * 1e9 / batch as f64
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// `n` deterministic pseudo-random reflectances of `len` values in [0, 1)
+/// (a 64-bit LCG, Knuth's MMIX constants): the work of a batch does not
+/// depend on the values.
+pub fn reflectances(n: usize, len: usize) -> Vec<Vec<f64>> {
+    let mut state = 0x2545_f491_4f6c_dd1du64;
+    (0..n)
+        .map(|_| {
+            (0..len)
+                .map(|_| {
+                    state = state
+                        .wrapping_mul(6364136223846793005)
+                        .wrapping_add(1442695040888963407);
+                    (state >> 11) as f64 / (1u64 << 53) as f64
+                })
+                .collect()
+        })
+        .collect()
+}
