@@ -52,16 +52,16 @@ fn a_long_pass_filter_is_accepted_although_sprague_overshoots_below_zero() {
     let fl11 = Spectrum::named("FL11")
         .unwrap()
         .with_interpolator(tristimulus::spectrum::Interpolator::Cie167);
-    assert!(
-        sd_to_xyz(
+    for method in [Method::Integration, Method::AstmE308] {
+        let xyz = sd_to_xyz(
             &filter,
             &observer,
             Some(&fl11),
-            Method::Integration,
-            Normalisation::PerfectDiffuser
-        )
-        .is_ok()
-    );
+            method,
+            Normalisation::PerfectDiffuser,
+        );
+        assert!(xyz.is_ok(), "{method:?}: {xyz:?}");
+    }
 }
 
 #[test]

@@ -236,8 +236,11 @@ pub fn sd_to_xyz_astm_e308(
         Normalisation::PerfectDiffuser => None,
         Normalisation::Absolute(k) => Some(k),
     };
+    // Integration aligns the illuminant as given to its (trimmed) observer:
+    // the same values as aligning s_full again, and it checks the data as
+    // given rather than their interpolation onto the full grid.
     if interval == 1.0 {
-        return integration::sd_to_xyz_integration(&sd, &cmfs, Some(&s_full), normalisation);
+        return integration::sd_to_xyz_integration(&sd, &cmfs, illuminant, normalisation);
     }
     if interval == 5.0 && options.mi_5nm_omission_method {
         let shape = cmfs.shape();
@@ -249,7 +252,7 @@ pub fn sd_to_xyz_astm_e308(
         } else {
             cmfs
         };
-        return integration::sd_to_xyz_integration(&sd, &cmfs, Some(&s_full), normalisation);
+        return integration::sd_to_xyz_integration(&sd, &cmfs, illuminant, normalisation);
     }
     if interval == 20.0 && options.mi_20nm_interpolation_method {
         sd = interpolate_20nm_to_10nm(&sd, &cmfs)?;
