@@ -147,6 +147,31 @@ def family(file, keys, *, name, title, publication, kind, aliases_of=lambda k: (
     )
 
 
+def write_chromaticities() -> None:
+    """data/chromaticities-illuminants.csv: colour.CCS_ILLUMINANTS for the two standard observers."""
+    observers = {"CIE 1931 2 Degree Standard Observer": "cie1931-2",
+                 "CIE 1964 10 Degree Standard Observer": "cie1964-10"}
+    lines = [
+        "# title: CIE illuminant chromaticity coordinates xy, per standard observer",
+        "# publication: " + CIE_015 + " (Tables 3, 10, 11 and 12); other whites as colour-science "
+        "cites them (ACES: SMPTE ST 2065-1; DCI-P3: SMPTE RP 431-2)",
+        f"# source: colour-science {colour.__version__}, colour.CCS_ILLUMINANTS",
+        "# produced: python-check/generate_data.py (do not edit; values are "
+        "Python repr of colour-science's binary64 values, so they round-trip exactly)",
+        "# name: illuminant-chromaticities",
+        "# kind: chromaticities",
+        "illuminant,observer,x,y",
+    ]
+    for key, observer in observers.items():
+        for name, xy in colour.CCS_ILLUMINANTS[key].items():
+            if "," in name:
+                raise ValueError(f"illuminant name with a comma: {name!r}")
+            lines.append(f"{name},{observer},{fmt(xy[0])},{fmt(xy[1])}")
+    with open(os.path.join(DATA, "chromaticities-illuminants.csv"), "w", encoding="utf-8",
+              newline="\n") as f:
+        f.write("\n".join(lines) + "\n")
+
+
 def write_readme() -> None:
     """data/README.md: how the files are made, and one line per file from its header."""
     out = [
@@ -176,7 +201,7 @@ def write_readme() -> None:
         "|---|---|---|---|---|---|",
     ]
     for f in sorted(os.listdir(DATA)):
-        if not f.endswith(".csv"):
+        if not f.endswith(".csv") or f.startswith("chromaticities-"):
             continue
         meta, columns, rows = {}, None, []
         with open(os.path.join(DATA, f), encoding="utf-8") as handle:
@@ -196,6 +221,12 @@ def write_readme() -> None:
         listed = ", ".join(columns) if len(columns) <= 4 else f"{len(columns)} spectra"
         out.append(f"| `{f}` | {names} | {rows[0]}–{rows[-1]} nm, {len(rows)} rows | {listed} "
                    f"| {meta['publication']} | {meta['source']} |")
+    out += ["", "## Chromaticities", "",
+            "`chromaticities-illuminants.csv`: the xy of every illuminant colour-science knows "
+            "(`colour.CCS_ILLUMINANTS`), for `cie1931-2` and `cie1964-10`, one row "
+            "`illuminant,observer,x,y` each. These are the published coordinates (CIE 015, "
+            "mostly to 4 or 5 decimals), not values integrated from the spectra; they are the "
+            "whites of Lab, Luv and chromatic adaptation, as in colour-science."]
     with open(os.path.join(DATA, "README.md"), "w", encoding="utf-8", newline="\n") as handle:
         handle.write("\n".join(out) + "\n")
 
@@ -295,6 +326,7 @@ def main() -> int:
           columns=[(k, sd.values) for k, sd in zip(names, sds)],
           aliases=("ColorChecker N Ohta", "cc_ohta"),
           columns_are_datasets=True, column_prefix="colorchecker-ohta/")
+    write_chromaticities()
     write_readme()
     return 0
 

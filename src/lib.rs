@@ -46,6 +46,41 @@
 
 #![warn(missing_docs)]
 
+/// approx's `AbsDiffEq`, `RelativeEq` and `UlpsEq` for a colour value type
+/// with `f64` fields, comparing field by field (all must be close).
+#[macro_export]
+#[doc(hidden)]
+macro_rules! impl_approx {
+    ($t:ident { $($f:ident),+ }) => {
+        impl approx::AbsDiffEq for $t {
+            type Epsilon = f64;
+            fn default_epsilon() -> f64 {
+                f64::EPSILON
+            }
+            fn abs_diff_eq(&self, other: &Self, epsilon: f64) -> bool {
+                $(f64::abs_diff_eq(&self.$f, &other.$f, epsilon))&&+
+            }
+        }
+        impl approx::RelativeEq for $t {
+            fn default_max_relative() -> f64 {
+                f64::EPSILON
+            }
+            fn relative_eq(&self, other: &Self, epsilon: f64, max_relative: f64) -> bool {
+                $(f64::relative_eq(&self.$f, &other.$f, epsilon, max_relative))&&+
+            }
+        }
+        impl approx::UlpsEq for $t {
+            fn default_max_ulps() -> u32 {
+                4
+            }
+            fn ulps_eq(&self, other: &Self, epsilon: f64, max_ulps: u32) -> bool {
+                $(f64::ulps_eq(&self.$f, &other.$f, epsilon, max_ulps))&&+
+            }
+        }
+    };
+}
+
+pub mod adaptation;
 pub mod colorimetry;
 pub mod datasets;
 pub mod difference;

@@ -54,6 +54,16 @@ impl Xyz {
     pub fn scaled(self, k: f64) -> Xyz {
         Xyz::new(self.x * k, self.y * k, self.z * k)
     }
+
+    /// `[X, Y, Z]`.
+    pub const fn to_array(self) -> [f64; 3] {
+        [self.x, self.y, self.z]
+    }
+
+    /// XYZ from `[X, Y, Z]`.
+    pub const fn from_array(v: [f64; 3]) -> Self {
+        Xyz::new(v[0], v[1], v[2])
+    }
 }
 
 /// CIE 1931 (or 1964) chromaticity coordinates x = X/(X+Y+Z), y = Y/(X+Y+Z).
@@ -70,6 +80,12 @@ impl Xy {
     /// xy from its two components.
     pub const fn new(x: f64, y: f64) -> Self {
         Xy { x, y }
+    }
+
+    /// The XYZ of this chromaticity with Y = 1 (a white point's XYZ);
+    /// black where y = 0, as colour-science's `xy_to_XYZ`.
+    pub fn to_xyz(self) -> Xyz {
+        XyY::new(self.x, self.y, 1.0).to_xyz()
     }
 }
 
@@ -101,3 +117,7 @@ impl XyY {
         Xyz::new(self.x * ratio, self.big_y, (1.0 - self.x - self.y) * ratio)
     }
 }
+
+crate::impl_approx!(Xyz { x, y, z });
+crate::impl_approx!(Xy { x, y });
+crate::impl_approx!(XyY { x, y, big_y });

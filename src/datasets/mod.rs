@@ -25,6 +25,7 @@ use std::sync::OnceLock;
 
 use crate::error::{Error, Result};
 use crate::spectrum::{Extrapolator, Interpolator};
+use crate::xyz::Xy;
 
 /// What a dataset holds.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -85,7 +86,7 @@ mod generated {
     use super::{DatasetKind, Extrapolator, Interpolator, Table};
     include!(concat!(env!("OUT_DIR"), "/datasets.rs"));
 }
-use generated::TABLES;
+use generated::{CHROMATICITIES, TABLES};
 
 /// A named dataset: a whole table, or one column of a table whose columns
 /// are datasets of their own (`FL11` of the FL table).
@@ -257,9 +258,80 @@ pub fn find(name: &str) -> Result<&'static Dataset> {
     })
 }
 
+/// The published chromaticity xy of the illuminant `name` for the standard
+/// observer `observer` (`"cie1931-2"` or `"cie1964-10"`, or any alias of
+/// those CMF datasets), as colour-science's `CCS_ILLUMINANTS` holds it:
+/// `illuminant_xy("D65", "cie1931-2")` is (0.3127, 0.3290).
+///
+/// These are CIE 015's tabulated coordinates (mostly 4–5 decimals), the
+/// whites colour-science uses for Lab, Luv and adaptation; they differ in
+/// the fifth decimal from xy integrated from the spectra. Names are matched
+/// as [`find`] matches them, and `F1`–`F12` stand for `FL1`–`FL12`.
+///
+/// Errors naming the valid illuminants when there is no such row.
+pub fn illuminant_xy(name: &str, observer: &str) -> Result<Xy> {
+    let observer_name = find(observer)?.name().to_string();
+    let wanted = normalise_name(name);
+    let wanted = match wanted.strip_prefix('f') {
+        Some(rest) if rest.chars().next().is_some_and(|c| c.is_ascii_digit()) => {
+            format!("fl{rest}")
+        }
+        _ => wanted,
+    };
+    let rows: Vec<_> = CHROMATICITIES
+        .iter()
+        .filter(|row| row.1 == observer_name)
+        .collect();
+    if rows.is_empty() {
+        return Err(Error::invalid(
+            "observer",
+            format!(
+                "no illuminant chromaticities are tabulated for {observer_name} \
+                 (there are for cie1931-2 and cie1964-10)"
+            ),
+        ));
+    }
+    match rows.iter().find(|row| normalise_name(row.0) == wanted) {
+        Some(row) => Ok(Xy::new(row.2, row.3)),
+        None => Err(Error::UnknownDataset {
+            name: name.to_string(),
+            hint: format!(
+                " (illuminant chromaticities for {observer_name}: {})",
+                rows.iter().map(|r| r.0).collect::<Vec<_>>().join(", ")
+            ),
+        }),
+    }
+}
+
+/// The names of the illuminants with a tabulated chromaticity for
+/// `observer` (see [`illuminant_xy`]).
+pub fn illuminant_names(observer: &str) -> Result<Vec<&'static str>> {
+    let observer_name = find(observer)?.name().to_string();
+    Ok(CHROMATICITIES
+        .iter()
+        .filter(|row| row.1 == observer_name)
+        .map(|row| row.0)
+        .collect())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn illuminant_chromaticities_are_colour_sciences() {
+        let d65 = illuminant_xy("D65", "cie1931-2").unwrap();
+        assert_eq!((d65.x, d65.y), (0.3127, 0.329));
+        let d65_10 = illuminant_xy("d65", "CIE 1964 10 Degree Standard Observer").unwrap();
+        assert_eq!((d65_10.x, d65_10.y), (0.31382, 0.331));
+        assert_eq!(
+            illuminant_xy("F11", "cie1931-2").unwrap(),
+            illuminant_xy("FL11", "cie1931-2").unwrap()
+        );
+        let err = illuminant_xy("D66", "cie1931-2").unwrap_err().to_string();
+        assert!(err.contains("D65"), "{err}");
+        assert!(illuminant_xy("D65", "cie2015-2").is_err());
+    }
 
     #[test]
     fn every_issue_dataset_is_present() {
