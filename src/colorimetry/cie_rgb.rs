@@ -53,39 +53,7 @@ pub fn cie_rgb_from_xyz_1931() -> Matrix3<f64> {
         .expect("the CIE 1931 matrix is invertible")
 }
 
-/// The normalised primary matrix: XYZ from linear RGB for primaries of
-/// chromaticity `primaries` (R, G, B) such that RGB = (1, 1, 1) has the
-/// chromaticity `white` and Y = 1 (for E, x = y = 1/3, that is X = Y = Z =
-/// 1, CIE 1931's convention).
-///
-/// Errors when the primaries are collinear or a y is 0.
-pub fn xyz_from_rgb_primaries(primaries: [Xy; 3], white: Xy) -> Result<Matrix3<f64>> {
-    let column = |p: Xy| -> Result<Vector3<f64>> {
-        if p.y == 0.0 || !p.x.is_finite() || !p.y.is_finite() {
-            return Err(Error::invalid(
-                "primaries",
-                format!("chromaticity ({}, {}) needs a finite, non-zero y", p.x, p.y),
-            ));
-        }
-        Ok(Vector3::new(p.x / p.y, 1.0, (1.0 - p.x - p.y) / p.y))
-    };
-    let p = Matrix3::from_columns(&[
-        column(primaries[0])?,
-        column(primaries[1])?,
-        column(primaries[2])?,
-    ]);
-    let w = column(white)?;
-    // Collinear primaries make P singular; in floating point its determinant
-    // is then rounding noise, far below the product of the columns' lengths.
-    let volume = p.column(0).norm() * p.column(1).norm() * p.column(2).norm();
-    let collinear = || Error::invalid("primaries", "collinear primaries span no gamut");
-    if p.determinant().abs() <= 1e-12 * volume {
-        return Err(collinear());
-    }
-    let inverse = p.try_inverse().ok_or_else(collinear)?;
-    let s = inverse * w;
-    Ok(p * Matrix3::from_diagonal(&s))
-}
+pub use crate::models::rgb::xyz_from_rgb_primaries;
 
 /// The chromaticities, in `observer`, of the CIE 1931 RGB primaries 700,
 /// 546.1 and 435.8 nm.

@@ -1,4 +1,5 @@
-//! CIE 1976 L*a*b* (CIELAB) from XYZ and back.
+//! CIE 1976 L*a*b* (CIELAB) from XYZ and back, and its cylindrical form
+//! LCh(ab).
 //!
 //! ```text
 //! L* = 116 f(Y/Yn) − 16,  a* = 500 (f(X/Xn) − f(Y/Yn)),  b* = 200 (f(Y/Yn) − f(Z/Zn))
@@ -13,6 +14,8 @@
 //! - CIE 015:2018 *Colorimetry*, 4th ed., §8.2.1. doi:10.25039/TR.015.2018
 //! - Lindbloom, B. (2003). A continuity study of the CIE L* function.
 //!   <http://www.brucelindbloom.com/LContinuity.html> (the rational ε, κ).
+
+use std::f64::consts::TAU;
 
 use crate::xyz::Xyz;
 
@@ -57,5 +60,86 @@ pub fn xyz_to_lab(xyz: Xyz, white: Xyz) -> Lab {
         l: 116.0 * fy - 16.0,
         a: 500.0 * (fx - fy),
         b: 200.0 * (fy - fz),
+    }
+}
+
+crate::impl_approx!(Lab { l, a, b });
+
+/// XYZ of the CIELAB colour `lab` relative to the white `white` (the
+/// inverse of [`xyz_to_lab`]); colour-science's `Lab_to_XYZ`.
+pub fn lab_to_xyz(lab: Lab, white: Xyz) -> Xyz {
+    let fy = (lab.l + 16.0) / 116.0;
+    let fx = lab.a / 500.0 + fy;
+    let fz = fy - lab.b / 200.0;
+    Xyz::new(
+        white.x * f_inverse(fx),
+        white.y * f_inverse(fy),
+        white.z * f_inverse(fz),
+    )
+}
+
+/// The inverse of f: t³ above 6/29 (= ε^(1/3)), the line below.
+fn f_inverse(f: f64) -> f64 {
+    if f > 24.0 / 116.0 {
+        f * f * f
+    } else {
+        (f - 16.0 / 116.0) * (108.0 / 841.0)
+    }
+}
+
+impl Lab {
+    /// L*, a*, b* from their values.
+    pub const fn new(l: f64, a: f64, b: f64) -> Self {
+        Lab { l, a, b }
+    }
+
+    /// LCh(ab): chroma C* = √(a*² + b*²) and hue angle h = atan2(b*, a*)
+    /// in radians in [0, 2π); hue 0 where the chroma is 0 (greys, black), as
+    /// colour-science's `Lab_to_LCHab` (which gives degrees).
+    pub fn to_lch(self) -> Lch {
+        let (c, h) = polar(self.a, self.b);
+        Lch {
+            l: self.l,
+            c,
+            h,
+        }
+    }
+}
+
+/// Chroma and hue in [0, 2π) of the Cartesian pair (a, b); hue 0 at the
+/// origin. A hue that rounds up to 2π is 0.
+pub(crate) fn polar(a: f64, b: f64) -> (f64, f64) {
+    let h = b.atan2(a).rem_euclid(TAU);
+    (a.hypot(b), if h >= TAU { 0.0 } else { h })
+}
+
+/// CIE LCh(ab): lightness, chroma and hue of CIELAB in polar form.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Lch {
+    /// Lightness L*, as in [`Lab`].
+    pub l: f64,
+    /// Chroma C*ab ≥ 0.
+    pub c: f64,
+    /// Hue angle h_ab in radians, [0, 2π); 0 for greys.
+    pub h: f64,
+}
+
+crate::impl_approx!(Lch { l, c, h });
+
+impl Lch {
+    /// L, C, h (radians) from their values.
+    pub const fn new(l: f64, c: f64, h: f64) -> Self {
+        Lch { l, c, h }
+    }
+
+    /// CIELAB: a* = C cos h, b* = C sin h (colour-science's `LCHab_to_Lab`).
+    pub fn to_lab(self) -> Lab {
+        let (s, c) = self.h.sin_cos();
+        Lab {
+            l: self.l,
+            a: self.c * c,
+            b: self.c * s,
+        }
     }
 }

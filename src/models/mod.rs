@@ -1,5 +1,24 @@
-//! Colour models built on the XYZ types. So far: CIE 1976 L*a*b*
-//! ([`lab`]); the RGB spaces, LCh, Luv, u′v′, CMY(K), YIQ, YCbCr, HSV and
-//! HSL follow.
+//! Colour models built on the XYZ types.
+//!
+//! - CIE spaces: [`lab`] (CIELAB, LCh(ab)), [`luv`] (CIELUV, LCh(uv)),
+//!   [`ucs`] (CIE 1960 uv and CIE 1976 u′v′).
+//! - RGB colour spaces and transfer functions: [`rgb`].
+//! - Models of an RGB signal: [`cmy`] (CMY, CMYK), [`hsv`] (HSV, HSL),
+//!   [`yiq`], [`ycbcr`], [`hex`].
+//! - Any space to any other, as the CLI's `convert` does it: [`convert`].
+//! - Slices of pixels in single fused passes: [`bulk`].
+//!
+//! Scales follow the crate's conventions: XYZ with Y = 1 for the white,
+//! L* 0–100, RGB 0–1, hue angles in radians.
 
+pub mod bulk;
+pub mod cmy;
+pub mod convert;
+pub mod hex;
+pub mod hsv;
 pub mod lab;
+pub mod luv;
+pub mod rgb;
+pub mod ucs;
+pub mod ycbcr;
+pub mod yiq;

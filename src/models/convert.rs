@@ -1,0 +1,471 @@
+//! Any colour space to any other, through XYZ: the conversions `tristim
+//! convert` performs, for library users who want the same.
+//!
+//! The pipeline is source → XYZ → destination, where XYZ is relative to the
+//! *working white* ([`Options::white`], D65 for CIE 1931 2° by default,
+//! x = 0.3127, y = 0.3290 as in colour-science). That white is the reference
+//! white of Lab, Luv, LCh and u′v′. An RGB space whose own white differs
+//! (ProPhoto's D50, ACES's white, DCI-P3's) is adapted to and from the
+//! working white with [`Options::cat`] (CAT02 by default, as
+//! colour-science's `RGB_to_XYZ`; `None` for no adaptation). Between two
+//! RGB spaces this is the same matrix as colour-science's `RGB_to_RGB`: the
+//! von Kries diagonal scalings compose exactly.
+//!
+//! CMY, CMYK, HSV, HSL, YIQ and Y′CbCr are models of an RGB signal; they sit
+//! on [`Options::rgb`] (encoded sRGB unless chosen otherwise).
+//!
+//! ```
+//! use tristimulus::models::convert::{Converter, Options, Space};
+//!
+//! let to_lab = Converter::new(Space::Srgb, Space::Lab, &Options::default())?;
+//! let lab = to_lab.convert(&[1.0, 0.0, 0.0])?;              // sRGB red
+//! assert!((lab[0] - 53.24).abs() < 0.01);
+//! let back = Converter::new(Space::Lab, Space::Srgb, &Options::default())?;
+//! let rgb = back.convert(&lab)?;
+//! assert!((rgb[0] - 1.0).abs() < 1e-12 && rgb[1].abs() < 1e-12);
+//! # Ok::<(), tristimulus::Error>(())
+//! ```
+
+use nalgebra::{Matrix3, Vector3};
+
+use crate::adaptation::{Cat, apply, dst_from_src};
+use crate::error::{Error, Result};
+use crate::models::cmy::{cmy_to_cmyk, cmy_to_rgb, cmyk_to_cmy, rgb_to_cmy};
+use crate::models::hsv::{Hsl, Hsv, hsl_to_rgb, hsv_to_rgb, rgb_to_hsl, rgb_to_hsv};
+use crate::models::lab::{Lab, Lch, lab_to_xyz, xyz_to_lab};
+use crate::models::luv::{LchUv, Luv, luv_to_xyz, xyz_to_luv};
+use crate::models::rgb::RgbSpace;
+use crate::models::ucs::{uvl_1976_to_xyz, uvy_1960_to_xyz, xyz_to_uvl_1976, xyz_to_uvy_1960};
+use crate::models::ycbcr::{LumaWeights, Range, rgb_to_ycbcr, ycbcr_to_rgb};
+use crate::models::yiq::{YiqMatrix, rgb_to_yiq, yiq_to_rgb};
+use crate::xyz::{Xy, XyY, Xyz};
+
+/// A colour space or model, by the CLI's names.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Space {
+    /// CIE XYZ (Y = 1 for the working white).
+    Xyz,
+    /// CIE xyY.
+    XyY,
+    /// CIELAB.
+    Lab,
+    /// LCh(ab), hue in degrees at this interface (the CLI's convention).
+    Lch,
+    /// CIELUV.
+    Luv,
+    /// LCh(uv), hue in degrees.
+    LchUv,
+    /// CIE 1976 UCS (u′, v′, L*), colour-science's `XYZ_to_CIE1976UCS`.
+    Uv,
+    /// CIE 1960 UCS (u, v, Y), colour-science's `XYZ_to_CIE1960UCS`.
+    Uv1960,
+    /// Encoded sRGB.
+    Srgb,
+    /// Linear sRGB.
+    LinearSrgb,
+    /// Encoded Display P3.
+    DisplayP3,
+    /// Encoded ITU-R BT.2020.
+    Rec2020,
+    /// Encoded ITU-R BT.709.
+    Rec709,
+    /// Encoded DCI-P3.
+    DciP3,
+    /// Encoded Adobe RGB (1998).
+    AdobeRgb,
+    /// Encoded ProPhoto RGB.
+    ProPhotoRgb,
+    /// ACEScg (linear).
+    AcesCg,
+    /// ACES2065-1 (linear).
+    Aces2065_1,
+    /// CIE RGB (gamma 2.2 encoded).
+    CieRgb,
+    /// NTSC (1953), gamma 2.8 encoded.
+    Ntsc1953,
+    /// SMPTE C, gamma 2.2 encoded.
+    SmpteC,
+    /// CMY of the options' RGB signal.
+    Cmy,
+    /// CMYK (four values).
+    Cmyk,
+    /// YIQ ([`YiqMatrix`] from the options).
+    Yiq,
+    /// Y′CbCr (weights and range from the options).
+    YCbCr,
+    /// HSV, hue in degrees.
+    Hsv,
+    /// HSL, hue in degrees.
+    Hsl,
+}
+
+/// Every space, with its CLI name.
+pub const SPACES: &[(&str, Space)] = &[
+    ("xyz", Space::Xyz),
+    ("xyy", Space::XyY),
+    ("lab", Space::Lab),
+    ("lch", Space::Lch),
+    ("luv", Space::Luv),
+    ("lchuv", Space::LchUv),
+    ("uv", Space::Uv),
+    ("uv1960", Space::Uv1960),
+    ("srgb", Space::Srgb),
+    ("linear-srgb", Space::LinearSrgb),
+    ("display-p3", Space::DisplayP3),
+    ("rec2020", Space::Rec2020),
+    ("rec709", Space::Rec709),
+    ("dci-p3", Space::DciP3),
+    ("adobe-rgb", Space::AdobeRgb),
+    ("prophoto-rgb", Space::ProPhotoRgb),
+    ("acescg", Space::AcesCg),
+    ("aces2065-1", Space::Aces2065_1),
+    ("cie-rgb", Space::CieRgb),
+    ("ntsc1953", Space::Ntsc1953),
+    ("smpte-c", Space::SmpteC),
+    ("cmy", Space::Cmy),
+    ("cmyk", Space::Cmyk),
+    ("yiq", Space::Yiq),
+    ("ycbcr", Space::YCbCr),
+    ("hsv", Space::Hsv),
+    ("hsl", Space::Hsl),
+];
+
+impl Space {
+    /// The space called `name` (a name of [`SPACES`]); the error lists them.
+    pub fn named(name: &str) -> Result<Space> {
+        let wanted = name.trim().to_ascii_lowercase().replace('_', "-");
+        SPACES
+            .iter()
+            .find(|(n, _)| *n == wanted)
+            .map(|(_, s)| *s)
+            .ok_or_else(|| {
+                Error::invalid(
+                    "colour space",
+                    format!(
+                        "unknown space {name:?}; the spaces are {}",
+                        SPACES.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(" ")
+                    ),
+                )
+            })
+    }
+
+    /// The CLI name.
+    pub fn name(self) -> &'static str {
+        SPACES
+            .iter()
+            .find(|(_, s)| *s == self)
+            .map(|(n, _)| *n)
+            .unwrap_or("?")
+    }
+
+    /// How many numbers a colour in this space has (4 for CMYK, else 3).
+    pub fn components(self) -> usize {
+        if self == Space::Cmyk { 4 } else { 3 }
+    }
+
+    /// The RGB space and whether its values are encoded, for the RGB spaces.
+    pub fn rgb_space(self) -> Option<(RgbSpace, bool)> {
+        let s = match self {
+            Space::Srgb => (RgbSpace::srgb(), true),
+            Space::LinearSrgb => (RgbSpace::srgb(), false),
+            Space::DisplayP3 => (RgbSpace::display_p3(), true),
+            Space::Rec2020 => (RgbSpace::rec2020(), true),
+            Space::Rec709 => (RgbSpace::rec709(), true),
+            Space::DciP3 => (RgbSpace::dci_p3(), true),
+            Space::AdobeRgb => (RgbSpace::adobe_rgb(), true),
+            Space::ProPhotoRgb => (RgbSpace::prophoto_rgb(), true),
+            Space::AcesCg => (RgbSpace::acescg(), false),
+            Space::Aces2065_1 => (RgbSpace::aces2065_1(), false),
+            Space::CieRgb => (RgbSpace::cie_rgb(), true),
+            Space::Ntsc1953 => (RgbSpace::ntsc1953(), true),
+            Space::SmpteC => (RgbSpace::smpte_c(), true),
+            _ => return None,
+        };
+        Some(s)
+    }
+
+    fn is_signal_model(self) -> bool {
+        matches!(
+            self,
+            Space::Cmy | Space::Cmyk | Space::Yiq | Space::YCbCr | Space::Hsv | Space::Hsl
+        )
+    }
+}
+
+/// The choices a conversion depends on.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Options {
+    /// The working white (Y = 1): the white of Lab, Luv, u′v′ and the target
+    /// of RGB spaces' adaptation. Default D65 for CIE 1931 2°, (0.3127, 0.3290).
+    pub white: Xy,
+    /// The adaptation between an RGB space's white and the working white;
+    /// `None` takes the RGB space's XYZ as is. Default CAT02.
+    pub cat: Option<Cat>,
+    /// The RGB space and encoding under CMY, CMYK, HSV, HSL, YIQ and
+    /// Y′CbCr. Default encoded sRGB.
+    pub rgb: (RgbSpace, bool),
+    /// YIQ's matrix. Default FCC 1953.
+    pub yiq: YiqMatrix,
+    /// Y′CbCr's luma weights. Default BT.709 (colour-science's default).
+    pub ycbcr_weights: LumaWeights,
+    /// Y′CbCr's range. Default legal 8-bit (colour-science's default for
+    /// `RGB_to_YCbCr`'s output).
+    pub ycbcr_range: Range,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            white: Xy::new(0.3127, 0.329),
+            cat: Some(Cat::Cat02),
+            rgb: (RgbSpace::srgb(), true),
+            yiq: YiqMatrix::Fcc1953,
+            ycbcr_weights: LumaWeights::BT709,
+            ycbcr_range: Range::Legal { bits: 8 },
+        }
+    }
+}
+
+/// One side of a conversion, with what it needs precomputed.
+#[derive(Debug, Clone)]
+enum Side {
+    Cie(Space),
+    /// An RGB space: its matrix to or from working-white XYZ, and the space
+    /// (for its transfer function) if values are encoded.
+    Rgb(Matrix3<f64>, Option<RgbSpace>),
+    /// A model of an RGB signal over the RGB side.
+    Signal(Space, Box<Side>),
+}
+
+/// A conversion from one space to another, built once and applied to many
+/// colours.
+#[derive(Debug, Clone)]
+pub struct Converter {
+    from: Space,
+    to: Space,
+    source: Side,
+    destination: Side,
+    white: Xyz,
+    options: Options,
+}
+
+fn rgb_side(space: &RgbSpace, encoded: bool, white: Xy, cat: Option<Cat>, to_xyz: bool) -> Side {
+    let adapt = match cat {
+        Some(cat) if space.white() != white => {
+            let (space_white, white) = (space.white().to_xyz(), white.to_xyz());
+            if to_xyz {
+                dst_from_src(space_white, white, cat)
+            } else {
+                dst_from_src(white, space_white, cat)
+            }
+        }
+        _ => Matrix3::identity(),
+    };
+    let m = if to_xyz {
+        adapt * space.xyz_from_rgb()
+    } else {
+        space.rgb_from_xyz() * adapt
+    };
+    Side::Rgb(m, encoded.then(|| space.clone()))
+}
+
+impl Converter {
+    /// The conversion `from` → `to` under `options`. Errors if the working
+    /// white has y = 0 or is not finite, or the Y′CbCr range is invalid.
+    pub fn new(from: Space, to: Space, options: &Options) -> Result<Converter> {
+        let w = options.white;
+        if !(w.x.is_finite() && w.y.is_finite() && w.y > 0.0) {
+            return Err(Error::invalid(
+                "white",
+                format!("the working white ({}, {}) needs a finite y > 0", w.x, w.y),
+            ));
+        }
+        // Validate the range once here so convert() cannot fail on it.
+        rgb_to_ycbcr([0.0; 3], options.ycbcr_weights, options.ycbcr_range)?;
+        let white = w.to_xyz();
+        let side = |space: Space, to_xyz: bool| -> Side {
+            let rgb = |s: Space| match s.rgb_space() {
+                Some((rgb, encoded)) => rgb_side(&rgb, encoded, w, options.cat, to_xyz),
+                None => {
+                    let (rgb, encoded) = &options.rgb;
+                    rgb_side(rgb, *encoded, w, options.cat, to_xyz)
+                }
+            };
+            if space.rgb_space().is_some() {
+                rgb(space)
+            } else if space.is_signal_model() {
+                Side::Signal(space, Box::new(rgb(space)))
+            } else {
+                Side::Cie(space)
+            }
+        };
+        Ok(Converter {
+            from,
+            to,
+            source: side(from, true),
+            destination: side(to, false),
+            white,
+            options: options.clone(),
+        })
+    }
+
+    /// The source space.
+    pub fn from(&self) -> Space {
+        self.from
+    }
+
+    /// The destination space.
+    pub fn to(&self) -> Space {
+        self.to
+    }
+
+    /// `values` (as many as the source space has components) converted.
+    /// Errors naming the space when the count is wrong. Non-finite values
+    /// are carried through as IEEE arithmetic makes them, not refused:
+    /// callers reading user input check for them first (the CLI does).
+    pub fn convert(&self, values: &[f64]) -> Result<Vec<f64>> {
+        let n = self.from.components();
+        if values.len() != n {
+            return Err(Error::invalid(
+                "colour",
+                format!(
+                    "{} takes {n} values, got {}",
+                    self.from.name(),
+                    values.len()
+                ),
+            ));
+        }
+        if self.from == self.to {
+            return Ok(values.to_vec());
+        }
+        let xyz = self.to_xyz(&self.source, values);
+        Ok(self.from_xyz(&self.destination, xyz))
+    }
+
+    fn signal_to_rgb(&self, space: Space, v: &[f64]) -> [f64; 3] {
+        let o = &self.options;
+        let t = [v[0], v[1], v[2]];
+        match space {
+            Space::Cmy => cmy_to_rgb(t),
+            Space::Cmyk => cmy_to_rgb(cmyk_to_cmy([v[0], v[1], v[2], v[3]])),
+            Space::Yiq => yiq_to_rgb(t, o.yiq),
+            Space::YCbCr => ycbcr_to_rgb(t, o.ycbcr_weights, o.ycbcr_range)
+                .expect("range validated in Converter::new"),
+            Space::Hsv => hsv_to_rgb(Hsv {
+                h: v[0].to_radians(),
+                s: v[1],
+                v: v[2],
+            }),
+            Space::Hsl => hsl_to_rgb(Hsl {
+                h: v[0].to_radians(),
+                s: v[1],
+                l: v[2],
+            }),
+            _ => t,
+        }
+    }
+
+    fn rgb_to_signal(&self, space: Space, rgb: [f64; 3]) -> Vec<f64> {
+        let o = &self.options;
+        match space {
+            Space::Cmy => rgb_to_cmy(rgb).to_vec(),
+            Space::Cmyk => cmy_to_cmyk(rgb_to_cmy(rgb)).to_vec(),
+            Space::Yiq => rgb_to_yiq(rgb, o.yiq).to_vec(),
+            Space::YCbCr => rgb_to_ycbcr(rgb, o.ycbcr_weights, o.ycbcr_range)
+                .expect("range validated in Converter::new")
+                .to_vec(),
+            Space::Hsv => {
+                let h = rgb_to_hsv(rgb);
+                vec![degrees(h.h), h.s, h.v]
+            }
+            Space::Hsl => {
+                let h = rgb_to_hsl(rgb);
+                vec![degrees(h.h), h.s, h.l]
+            }
+            _ => rgb.to_vec(),
+        }
+    }
+
+    fn to_xyz(&self, side: &Side, v: &[f64]) -> Xyz {
+        let w = self.white;
+        match side {
+            Side::Rgb(m, encoded) => {
+                let rgb = [v[0], v[1], v[2]];
+                let rgb = match encoded {
+                    Some(space) => space.decode(rgb),
+                    None => rgb,
+                };
+                let x = m * Vector3::from(rgb);
+                Xyz::new(x.x, x.y, x.z)
+            }
+            Side::Signal(space, rgb_side) => {
+                self.to_xyz(rgb_side, &self.signal_to_rgb(*space, v))
+            }
+            Side::Cie(space) => {
+                let t = [v[0], v[1], v[2]];
+                match space {
+                    Space::Xyz => Xyz::from_array(t),
+                    Space::XyY => XyY::new(t[0], t[1], t[2]).to_xyz(),
+                    Space::Lab => lab_to_xyz(Lab::new(t[0], t[1], t[2]), w),
+                    Space::Lch => lab_to_xyz(Lch::new(t[0], t[1], t[2].to_radians()).to_lab(), w),
+                    Space::Luv => luv_to_xyz(Luv::new(t[0], t[1], t[2]), w),
+                    Space::LchUv => {
+                        luv_to_xyz(LchUv::new(t[0], t[1], t[2].to_radians()).to_luv(), w)
+                    }
+                    Space::Uv => uvl_1976_to_xyz(t, w),
+                    Space::Uv1960 => uvy_1960_to_xyz(t),
+                    _ => unreachable!("RGB spaces and signal models have their own sides"),
+                }
+            }
+        }
+    }
+
+    fn from_xyz(&self, side: &Side, xyz: Xyz) -> Vec<f64> {
+        let w = self.white;
+        match side {
+            Side::Rgb(m, encoded) => {
+                let rgb = apply(m, xyz).to_array();
+                match encoded {
+                    Some(space) => space.encode(rgb).to_vec(),
+                    None => rgb.to_vec(),
+                }
+            }
+            Side::Signal(space, rgb_side) => {
+                let rgb = self.from_xyz(rgb_side, xyz);
+                self.rgb_to_signal(*space, [rgb[0], rgb[1], rgb[2]])
+            }
+            Side::Cie(space) => match space {
+                Space::Xyz => xyz.to_array().to_vec(),
+                Space::XyY => {
+                    let v = xyz.to_xyy();
+                    vec![v.x, v.y, v.big_y]
+                }
+                Space::Lab => {
+                    let l = xyz_to_lab(xyz, w);
+                    vec![l.l, l.a, l.b]
+                }
+                Space::Lch => {
+                    let l = xyz_to_lab(xyz, w).to_lch();
+                    vec![l.l, l.c, degrees(l.h)]
+                }
+                Space::Luv => {
+                    let l = xyz_to_luv(xyz, w);
+                    vec![l.l, l.u, l.v]
+                }
+                Space::LchUv => {
+                    let l = xyz_to_luv(xyz, w).to_lch();
+                    vec![l.l, l.c, degrees(l.h)]
+                }
+                Space::Uv => xyz_to_uvl_1976(xyz, w).to_vec(),
+                Space::Uv1960 => xyz_to_uvy_1960(xyz).to_vec(),
+                _ => unreachable!("RGB spaces and signal models have their own sides"),
+            },
+        }
+    }
+}
+
+/// Radians in [0, 2π) to degrees in [0, 360).
+fn degrees(h: f64) -> f64 {
+    let d = h.to_degrees();
+    if d >= 360.0 { 0.0 } else { d }
+}
