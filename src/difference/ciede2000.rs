@@ -1,9 +1,25 @@
 //! CIEDE2000 colour difference.
 //!
 //! Implemented as Sharma, Wu & Dalal (2005) spell it out, with parametric
-//! factors k_L, k_C, k_H (1 for reference conditions). Mean hue: where the
-//! two hues are exactly 180° apart the rule "|h₁ − h₂| ≤ 180°" takes the
-//! plain mean, as in the paper's equations.
+//! factors k_L, k_C, k_H (1 for reference conditions).
+//!
+//! # Hues exactly 180° apart (Sharma's pair 14)
+//! The formula branches on |h′₁ − h′₂| ≤ 180° for the hue difference Δh′ and
+//! the mean hue h̄′, and at exactly 180° the two branches give different
+//! answers (the mean hue jumps by 180°). When (a′₂, b₂) is a negative
+//! multiple of (a′₁, b₁), the hues are 180° apart exactly, but the two
+//! angles from `atan2` carry their own rounding: for Sharma's pair 14,
+//! (50, −0.001, 2.49) and (50, 0.001, −2.49), glibc's `atan2` (Rust's and
+//! Python's `math.atan2`) gives h′₂ − h′₁ = 180.00000000000006°, which would
+//! take the other branch and ΔE₀₀ = 4.7461 instead of the published 4.8045;
+//! numpy's vectorised `arctan2` happens to give exactly 180° on some
+//! platforms and not others, which is why colour-science leaves pair 14 out
+//! of its tests. Here exact antipodality is decided without angles — the
+//! cross product a′₁b₂ − a′₂b₁ is exactly 0 and the dot product negative —
+//! and then |h′₁ − h′₂| is taken as exactly 180°, as the paper's equations
+//! say: Δh′ = ±180° (the sign of h′₂ − h′₁) and h̄′ the plain mean. All 34
+//! of Sharma's pairs, 14 included, reproduce the published values to 4
+//! decimals on every platform (tests/golden.rs).
 //!
 //! # References
 //! - CIE 142-2001 *Improvement to industrial colour-difference evaluation*.
@@ -62,19 +78,21 @@ pub fn delta_e_2000_weighted(lab1: Lab, lab2: Lab, k: Weights) -> f64 {
     let h1p = hue(lab1.b, a1);
     let h2p = hue(lab2.b, a2);
 
+    // Exactly opposite hues, found without the rounding of atan2.
+    let antipodal = a1 * lab2.b - a2 * lab1.b == 0.0 && a1 * a2 + lab1.b * lab2.b < 0.0;
+    let raw = h2p - h1p;
+    let apart = if antipodal { 180.0 } else { raw.abs() };
+
     let dl = lab2.l - lab1.l;
     let dc = c2p - c1p;
     let dh_angle = if c1p * c2p == 0.0 {
         0.0
+    } else if apart <= 180.0 {
+        if antipodal { 180f64.copysign(raw) } else { raw }
+    } else if raw > 180.0 {
+        raw - 360.0
     } else {
-        let d = h2p - h1p;
-        if d.abs() <= 180.0 {
-            d
-        } else if d > 180.0 {
-            d - 360.0
-        } else {
-            d + 360.0
-        }
+        raw + 360.0
     };
     let dh = 2.0 * (c1p * c2p).sqrt() * (dh_angle.to_radians() / 2.0).sin();
 
@@ -82,7 +100,7 @@ pub fn delta_e_2000_weighted(lab1: Lab, lab2: Lab, k: Weights) -> f64 {
     let c_bar_p = (c1p + c2p) / 2.0;
     let h_bar = if c1p * c2p == 0.0 {
         h1p + h2p
-    } else if (h1p - h2p).abs() <= 180.0 {
+    } else if apart <= 180.0 {
         (h1p + h2p) / 2.0
     } else if h1p + h2p < 360.0 {
         (h1p + h2p + 360.0) / 2.0

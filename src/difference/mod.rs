@@ -1,4 +1,88 @@
-//! Colour differences. So far CIEDE2000 ([`ciede2000`]); ΔE 1976, 1994 and
-//! CMC follow.
+//! Colour differences between CIELAB colours: ΔE*ab 1976 ([`cie1976`]),
+//! ΔE*94 ([`cie1994`]), CMC(l:c) ([`cmc`]) and CIEDE2000 ([`ciede2000`]).
+//!
+//! ```
+//! use tristimulus::difference::{delta_e, Method};
+//! use tristimulus::models::lab::Lab;
+//!
+//! let a = Lab::new(50.0, 2.6772, -79.7751);
+//! let b = Lab::new(50.0, 0.0, -82.7485);
+//! let d = delta_e(a, b, Method::Ciede2000 { k_l: 1.0, k_c: 1.0, k_h: 1.0 });
+//! assert!((d - 2.0425).abs() < 5e-5);             // Sharma et al. (2005), pair 1
+//! ```
 
+pub mod cie1976;
+pub mod cie1994;
 pub mod ciede2000;
+pub mod cmc;
+
+use crate::error::{Error, Result};
+use crate::models::lab::Lab;
+
+/// A colour-difference formula with its parameters.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Method {
+    /// ΔE*ab.
+    Cie1976,
+    /// ΔE*94 for the application.
+    Cie1994(cie1994::Application),
+    /// CMC(l:c).
+    Cmc {
+        /// Lightness weight l (2 for acceptability).
+        l: f64,
+        /// Chroma weight c (1).
+        c: f64,
+    },
+    /// CIEDE2000 with parametric factors.
+    Ciede2000 {
+        /// k_L.
+        k_l: f64,
+        /// k_C.
+        k_c: f64,
+        /// k_H.
+        k_h: f64,
+    },
+}
+
+impl Method {
+    /// `cie1976`, `cie1994` (graphic arts), `cie1994-textiles`, `cmc` (2:1),
+    /// `cmc-1:1`, `ciede2000`; the error lists them.
+    pub fn named(name: &str) -> Result<Method> {
+        Ok(match name.trim().to_ascii_lowercase().as_str() {
+            "cie1976" | "de76" | "cie76" => Method::Cie1976,
+            "cie1994" | "de94" | "cie94" => Method::Cie1994(cie1994::Application::GraphicArts),
+            "cie1994-textiles" => Method::Cie1994(cie1994::Application::Textiles),
+            "cmc" | "cmc-2:1" => Method::Cmc { l: 2.0, c: 1.0 },
+            "cmc-1:1" => Method::Cmc { l: 1.0, c: 1.0 },
+            "ciede2000" | "de2000" | "cie2000" => Method::Ciede2000 {
+                k_l: 1.0,
+                k_c: 1.0,
+                k_h: 1.0,
+            },
+            _ => {
+                return Err(Error::invalid(
+                    "delta E method",
+                    format!(
+                        "unknown method {name:?}; the methods are cie1976, cie1994, \
+                         cie1994-textiles, cmc, cmc-1:1, ciede2000"
+                    ),
+                ));
+            }
+        })
+    }
+}
+
+/// ΔE between `reference` and `sample` by `method` (1994 and CMC are not
+/// symmetric: their weights come from `reference`).
+pub fn delta_e(reference: Lab, sample: Lab, method: Method) -> f64 {
+    match method {
+        Method::Cie1976 => cie1976::delta_e_1976(reference, sample),
+        Method::Cie1994(app) => cie1994::delta_e_1994(reference, sample, app),
+        Method::Cmc { l, c } => cmc::delta_e_cmc(reference, sample, l, c),
+        Method::Ciede2000 { k_l, k_c, k_h } => ciede2000::delta_e_2000_weighted(
+            reference,
+            sample,
+            ciede2000::Weights { k_l, k_c, k_h },
+        ),
+    }
+}
