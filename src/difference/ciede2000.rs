@@ -9,12 +9,13 @@
 //! answers (the mean hue jumps by 180°). When (a′₂, b₂) is a negative
 //! multiple of (a′₁, b₁), the hues are 180° apart exactly, but the two
 //! angles from `atan2` carry their own rounding: for Sharma's pair 14,
-//! (50, −0.001, 2.49) and (50, 0.001, −2.49), glibc's `atan2` (Rust's and
-//! Python's `math.atan2`) gives h′₂ − h′₁ = 180.00000000000006°, which would
-//! take the other branch and ΔE₀₀ = 4.7461 instead of the published 4.8045;
-//! numpy's vectorised `arctan2` happens to give exactly 180° on some
-//! platforms and not others, which is why colour-science leaves pair 14 out
-//! of its tests. Here exact antipodality is decided without angles — the
+//! (50, −0.001, 2.49) and (50, 0.001, −2.49), hues computed as
+//! `degrees(atan2(b, a′)) % 360` with Python's `math` give h′₂ − h′₁ =
+//! 180.00000000000006°, which takes the other branch and ΔE₀₀ = 4.7461
+//! instead of the published 4.8045 (adding 360° to the negative angle, as
+//! below, happens to give exactly 180° for this pair, and not for others);
+//! numpy's vectorised `arctan2` gives exactly 180° on some platforms and not
+//! others, which is why colour-science leaves pair 14 out of its tests. Here exact antipodality is decided without angles — the
 //! cross product a′₁b₂ − a′₂b₁ is exactly 0 and the dot product negative —
 //! and then |h′₁ − h′₂| is taken as exactly 180°, as the paper's equations
 //! say: Δh′ = ±180° (the sign of h′₂ − h′₁) and h̄′ the plain mean. All 34
@@ -121,4 +122,36 @@ pub fn delta_e_2000_weighted(lab1: Lab, lab2: Lab, k: Weights) -> f64 {
     let r_t = -(2.0 * d_theta).to_radians().sin() * r_c;
     let (l, c, h) = (dl / (k.k_l * s_l), dc / (k.k_c * s_c), dh / (k.k_h * s_h));
     (l * l + c * c + h * h + r_t * c * h).sqrt()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Exactly opposite hues must take the paper's "|h′₁ − h′₂| ≤ 180°"
+    /// branch: ΔE equals its limit from pairs just under 180° apart, all
+    /// around the hue circle. Decided by the rounding of atan2 instead, some
+    /// angles take the other branch and miss by up to 0.5 at this chroma.
+    #[test]
+    fn exactly_opposite_hues_take_the_under_180_branch() {
+        let delta = 1e-4f64.to_radians();
+        for i in 0..7200 {
+            let theta = (i as f64 / 20.0 + 0.01).to_radians();
+            let (a, b) = (2.49 * theta.cos(), 2.49 * theta.sin());
+            let p = Lab::new(50.0, a, b);
+            let exact = delta_e_2000(p, Lab::new(50.0, -a, -b));
+            // Rotate the opposite colour towards p's hue by `delta`: towards
+            // the smaller angle difference in [0°, 360°).
+            let h1 = b.atan2(a).rem_euclid(std::f64::consts::TAU);
+            let h2 = (-b).atan2(-a).rem_euclid(std::f64::consts::TAU);
+            let turn = if h2 > h1 { -delta } else { delta };
+            let phi = theta + std::f64::consts::PI + turn;
+            let near = delta_e_2000(p, Lab::new(50.0, 2.49 * phi.cos(), 2.49 * phi.sin()));
+            assert!(
+                (exact - near).abs() < 1e-3,
+                "at {} degrees: exactly opposite {exact}, just under 180 degrees {near}",
+                i as f64 / 20.0 + 0.01
+            );
+        }
+    }
 }
