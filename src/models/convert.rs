@@ -247,6 +247,19 @@ pub struct Converter {
     destination: Side,
     white: Xyz,
     options: Options,
+    /// Both sides stand on the same RGB signal: convert without XYZ (so
+    /// sRGB → HSV is exactly colour-science's `RGB_to_HSV`, untouched by
+    /// sRGB's published matrices not being exact inverses).
+    direct: bool,
+}
+
+/// The RGB signal a space stands on, if any.
+fn base_rgb(space: Space, options: &Options) -> Option<(RgbSpace, bool)> {
+    match space.rgb_space() {
+        Some(s) => Some(s),
+        None if space.is_signal_model() => Some(options.rgb.clone()),
+        None => None,
+    }
 }
 
 fn rgb_side(space: &RgbSpace, encoded: bool, white: Xy, cat: Option<Cat>, to_xyz: bool) -> Side {
@@ -299,7 +312,12 @@ impl Converter {
                 Side::Cie(space)
             }
         };
+        let direct = matches!(
+            (base_rgb(from, options), base_rgb(to, options)),
+            (Some(a), Some(b)) if a == b
+        );
         Ok(Converter {
+            direct,
             from,
             to,
             source: side(from, true),
@@ -337,6 +355,10 @@ impl Converter {
         }
         if self.from == self.to {
             return Ok(values.to_vec());
+        }
+        if self.direct {
+            let rgb = self.signal_to_rgb(self.from, values);
+            return Ok(self.rgb_to_signal(self.to, rgb));
         }
         let xyz = self.to_xyz(&self.source, values);
         Ok(self.from_xyz(&self.destination, xyz))

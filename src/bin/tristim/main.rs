@@ -5,6 +5,7 @@
 //! `tristim: error: ...` with exit code 2; a closed pipe on stdout (as in
 //! `tristim ... | head`) ends the program quietly with success.
 
+mod convert;
 mod eval;
 mod input;
 mod spectrum;
@@ -27,6 +28,12 @@ enum Command {
     /// Spectral distributions: list, show, resample, blackbody, daylight.
     #[command(subcommand)]
     Spectrum(spectrum::SpectrumCommand),
+    /// Convert colours between spaces: one from the arguments, or one per
+    /// CSV line from stdin.
+    Convert(convert::ConvertArgs),
+    /// Colour difference of Lab pairs: one from the arguments, or six values
+    /// per stdin line.
+    DeltaE(convert::DeltaEArgs),
     /// JSON-lines evaluation endpoint over the library's public functions
     /// (one request per stdin line, one answer per stdout line); the
     /// colour-science harness drives this.
@@ -81,6 +88,8 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Spectrum(command) => spectrum::run(command, &mut out),
         Command::Eval => eval::run(io::stdin().lock(), &mut out),
+        Command::Convert(args) => convert::run_convert(args, io::stdin().lock(), &mut out),
+        Command::DeltaE(args) => convert::run_delta_e(args, io::stdin().lock(), &mut out),
     };
     let result = result.and_then(|()| out.flush().map_err(CliError::Io));
     match result {

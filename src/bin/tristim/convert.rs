@@ -1,0 +1,303 @@
+//! `tristim convert` and `tristim delta-e`: one colour from the arguments,
+//! or one per CSV line on stdin to one per line on stdout, in order.
+
+use std::io::{BufRead, Write};
+
+use clap::Args;
+use tristimulus::adaptation::Cat;
+use tristimulus::datasets;
+use tristimulus::difference::{self, Method};
+use tristimulus::models::convert::{Converter, Options, SPACES, Space};
+use tristimulus::models::hex;
+use tristimulus::models::lab::Lab;
+use tristimulus::models::ycbcr::{LumaWeights, Range};
+use tristimulus::models::yiq::YiqMatrix;
+use tristimulus::xyz::Xy;
+
+use crate::CliError;
+use crate::input::numbers;
+
+/// `tristim convert` arguments.
+#[derive(Debug, Args)]
+#[command(after_help = convert_help())]
+pub struct ConvertArgs {
+    /// Source space (see the list below).
+    #[arg(long)]
+    from: String,
+    /// Destination space.
+    #[arg(long)]
+    to: String,
+    /// The working white: Lab/Luv/u'v' reference white and the target of RGB
+    /// spaces' adaptation. An illuminant name (D65, D50, A, ...) or x,y.
+    #[arg(long, default_value = "D65")]
+    illuminant: String,
+    /// The observer whose illuminant chromaticities --illuminant names.
+    #[arg(long, default_value = "cie1931-2")]
+    observer: String,
+    /// Chromatic adaptation between an RGB space's white and the working
+    /// white: cat02 (default, as colour-science), cat16, bradford,
+    /// von-kries, xyz-scaling, ..., or none.
+    #[arg(long, default_value = "cat02")]
+    adaptation: String,
+    /// The RGB signal under cmy, cmyk, hsv, hsl, yiq and ycbcr: an RGB space
+    /// name of the list (encoded unless it is linear-srgb, acescg or
+    /// aces2065-1).
+    #[arg(long, default_value = "srgb")]
+    rgb: String,
+    /// YIQ matrix: fcc1953 (Python's colorsys) or ntsc (0.596/0.211 textbook).
+    #[arg(long, default_value = "fcc1953")]
+    yiq: String,
+    /// Y'CbCr luma weights: bt601, bt709, bt2020, smpte240m.
+    #[arg(long, default_value = "bt709")]
+    ycbcr_weights: String,
+    /// Y'CbCr range: full, or legal-8, legal-10, legal-12 (normalised code
+    /// values, as colour-science's defaults: legal 8-bit).
+    #[arg(long, default_value = "legal-8")]
+    ycbcr_range: String,
+    /// One colour: three numbers (four for cmyk), or '#rrggbb' for hex. With
+    /// none, colours are read from stdin, one CSV line each.
+    #[arg(allow_hyphen_values = true)]
+    values: Vec<String>,
+}
+
+fn convert_help() -> String {
+    format!(
+        "Spaces: {} hex\n\nHue (lch, lchuv, hsv, hsl) is in degrees. XYZ has Y = 1 for the \
+         working white; Lab/Luv L* is 0-100; RGB 0-1.",
+        SPACES.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(" ")
+    )
+}
+
+/// A space argument: a library space, or hex (encoded sRGB as a string).
+fn space(name: &str) -> Result<(Space, bool), CliError> {
+    if name.trim().eq_ignore_ascii_case("hex") {
+        return Ok((Space::Srgb, true));
+    }
+    Space::named(name).map(|s| (s, false)).map_err(|e| {
+        CliError::Usage(format!("{e} hex"))
+    })
+}
+
+/// The working white from a name or `x,y`.
+pub fn white(illuminant: &str, observer: &str) -> Result<Xy, CliError> {
+    if illuminant.contains(',') {
+        let v = numbers(illuminant, "--illuminant")?;
+        return match v[..] {
+            [x, y] if y > 0.0 => Ok(Xy::new(x, y)),
+            _ => Err(CliError::Usage(format!(
+                "--illuminant {illuminant:?}: expected x,y with y > 0, or a name such as D65"
+            ))),
+        };
+    }
+    Ok(datasets::illuminant_xy(illuminant, observer)?)
+}
+
+fn options(a: &ConvertArgs) -> Result<Options, CliError> {
+    let cat = if a.adaptation.trim().eq_ignore_ascii_case("none") {
+        None
+    } else {
+        Some(Cat::from_name(&a.adaptation)?)
+    };
+    let (rgb_space, _) = space(&a.rgb)?;
+    let rgb = rgb_space.rgb_space().ok_or_else(|| {
+        CliError::Usage(format!("--rgb {:?}: not an RGB space", a.rgb))
+    })?;
+    let yiq = match a.yiq.trim().to_ascii_lowercase().as_str() {
+        "fcc1953" | "fcc" => YiqMatrix::Fcc1953,
+        "ntsc" => YiqMatrix::Ntsc,
+        other => {
+            return Err(CliError::Usage(format!(
+                "--yiq {other:?}: expected fcc1953 or ntsc"
+            )));
+        }
+    };
+    let range = match a.ycbcr_range.trim().to_ascii_lowercase().as_str() {
+        "full" => Range::Full,
+        r => match r.strip_prefix("legal-").map(str::parse::<u32>) {
+            Some(Ok(bits)) => Range::Legal { bits },
+            _ => {
+                return Err(CliError::Usage(format!(
+                    "--ycbcr-range {r:?}: expected full or legal-BITS (legal-8, legal-10)"
+                )));
+            }
+        },
+    };
+    Ok(Options {
+        white: white(&a.illuminant, &a.observer)?,
+        cat,
+        rgb,
+        yiq,
+        ycbcr_weights: LumaWeights::named(&a.ycbcr_weights)?,
+        ycbcr_range: range,
+    })
+}
+
+/// Writes `values` as one CSV line in shortest round-trip form.
+fn write_values(out: &mut impl Write, values: &[f64]) -> std::io::Result<()> {
+    for (i, v) in values.iter().enumerate() {
+        if i > 0 {
+            out.write_all(b",")?;
+        }
+        write!(out, "{v}")?;
+    }
+    out.write_all(b"\n")
+}
+
+/// Parses the fields of one colour: numbers, or one hex string.
+fn parse_fields(fields: &[&str], hex_input: bool, n: usize, at: &str) -> Result<Vec<f64>, CliError> {
+    if hex_input {
+        return match fields {
+            [h] => Ok(hex::parse(h)
+                .map_err(|e| CliError::Usage(format!("{at}: {e}")))?
+                .to_vec()),
+            _ => Err(CliError::Usage(format!(
+                "{at}: hex takes one '#rrggbb' field, got {}",
+                fields.len()
+            ))),
+        };
+    }
+    if fields.len() != n {
+        return Err(CliError::Usage(format!(
+            "{at}: expected {n} values, got {}",
+            fields.len()
+        )));
+    }
+    fields
+        .iter()
+        .enumerate()
+        .map(|(i, f)| {
+            let t = f.trim();
+            t.parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| {
+                    CliError::Usage(format!(
+                        "{at}, field {}: {t:?} is not a finite number",
+                        i + 1
+                    ))
+                })
+        })
+        .collect()
+}
+
+fn emit(
+    out: &mut impl Write,
+    converter: &Converter,
+    values: &[f64],
+    hex_output: bool,
+    at: &str,
+) -> Result<(), CliError> {
+    let result = converter.convert(values)?;
+    if hex_output {
+        let h = hex::format([result[0], result[1], result[2]])
+            .map_err(|e| CliError::Usage(format!("{at}: {e}")))?;
+        writeln!(out, "{h}")?;
+    } else {
+        if let Some(bad) = result.iter().find(|v| !v.is_finite()) {
+            return Err(CliError::Usage(format!(
+                "{at}: the result has a non-finite value ({bad}) in {}",
+                converter.to().name()
+            )));
+        }
+        write_values(out, &result)?;
+    }
+    Ok(())
+}
+
+/// Runs `tristim convert`.
+pub fn run_convert(
+    a: ConvertArgs,
+    input: impl BufRead,
+    out: &mut impl Write,
+) -> Result<(), CliError> {
+    let (from, hex_input) = space(&a.from)?;
+    let (to, hex_output) = space(&a.to)?;
+    let converter = Converter::new(from, to, &options(&a)?)?;
+    let n = from.components();
+    if !a.values.is_empty() {
+        let fields: Vec<&str> = a
+            .values
+            .iter()
+            .flat_map(|v| v.split(','))
+            .filter(|v| !v.trim().is_empty())
+            .collect();
+        let values = parse_fields(&fields, hex_input, n, "arguments")?;
+        return emit(out, &converter, &values, hex_output, "arguments");
+    }
+    for_each_line(input, |line_no, fields| {
+        let at = format!("stdin line {line_no}");
+        let values = parse_fields(fields, hex_input, n, &at)?;
+        emit(out, &converter, &values, hex_output, &at)
+    })
+}
+
+/// Calls `f` with each non-empty stdin line's comma-separated fields.
+fn for_each_line(
+    mut input: impl BufRead,
+    mut f: impl FnMut(u64, &[&str]) -> Result<(), CliError>,
+) -> Result<(), CliError> {
+    let mut line = String::new();
+    let mut line_no = 0u64;
+    loop {
+        line.clear();
+        if input.read_line(&mut line).map_err(|e| {
+            CliError::Usage(format!("stdin line {}: {e}", line_no + 1))
+        })? == 0
+        {
+            return Ok(());
+        }
+        line_no += 1;
+        let text = line.trim_end_matches(['\n', '\r']);
+        if text.trim().is_empty() {
+            continue;
+        }
+        let fields: Vec<&str> = text.split(',').collect();
+        f(line_no, &fields)?;
+    }
+}
+
+/// `tristim delta-e` arguments.
+#[derive(Debug, Args)]
+pub struct DeltaEArgs {
+    /// cie1976, cie1994, cie1994-textiles, cmc (2:1), cmc-1:1, ciede2000.
+    #[arg(long, default_value = "ciede2000")]
+    method: String,
+    /// CIEDE2000's parametric factors kL,kC,kH.
+    #[arg(long, default_value = "1,1,1")]
+    k: String,
+    /// One pair: L1 a1 b1 L2 a2 b2 (the first is the reference for 1994 and
+    /// CMC). With none, pairs are read from stdin, six values a line.
+    #[arg(allow_hyphen_values = true)]
+    values: Vec<String>,
+}
+
+/// Runs `tristim delta-e`.
+pub fn run_delta_e(a: DeltaEArgs, input: impl BufRead, out: &mut impl Write) -> Result<(), CliError> {
+    let mut method = Method::named(&a.method)?;
+    if let Method::Ciede2000 { .. } = method {
+        let k = numbers(&a.k, "--k")?;
+        match k[..] {
+            [k_l, k_c, k_h] => method = Method::Ciede2000 { k_l, k_c, k_h },
+            _ => return Err(CliError::Usage(format!("--k {:?}: expected kL,kC,kH", a.k))),
+        }
+    }
+    let one = |out: &mut dyn Write, v: &[f64]| -> Result<(), CliError> {
+        let d = difference::delta_e(Lab::new(v[0], v[1], v[2]), Lab::new(v[3], v[4], v[5]), method);
+        writeln!(out, "{d}")?;
+        Ok(())
+    };
+    if !a.values.is_empty() {
+        let fields: Vec<&str> = a
+            .values
+            .iter()
+            .flat_map(|v| v.split(','))
+            .filter(|v| !v.trim().is_empty())
+            .collect();
+        let v = parse_fields(&fields, false, 6, "arguments")?;
+        return one(out, &v);
+    }
+    for_each_line(input, |line_no, fields| {
+        let v = parse_fields(fields, false, 6, &format!("stdin line {line_no}"))?;
+        one(out, &v)
+    })
+}
