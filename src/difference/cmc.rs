@@ -22,7 +22,11 @@ pub fn delta_e_cmc(reference: Lab, sample: Lab, l: f64, c: f64) -> f64 {
         0.040975 * reference.l / (1.0 + 0.01765 * reference.l)
     };
     let s_c = 0.0638 * c1 / (1.0 + 0.0131 * c1) + 0.638;
-    let h1 = reference.b.atan2(reference.a).to_degrees().rem_euclid(360.0);
+    let h1 = reference
+        .b
+        .atan2(reference.a)
+        .to_degrees()
+        .rem_euclid(360.0);
     let t = if (164.0..=345.0).contains(&h1) {
         0.56 + (0.2 * (h1 + 168.0).to_radians().cos()).abs()
     } else {

@@ -235,9 +235,7 @@ impl SrgbToLab {
         check_lengths(src.len(), dst.len())?;
         let transfer = self.transfer;
         drive(src, dst, |s, d| {
-            float_lab(s, d, &self.rows32, |v: f32| {
-                decode_f32(transfer, v)
-            })
+            float_lab(s, d, &self.rows32, |v: f32| decode_f32(transfer, v))
         });
         Ok(())
     }
@@ -437,7 +435,14 @@ impl RgbTransform {
     pub fn f32_to_f32(&self, src: &[[f32; 3]], dst: &mut [[f32; 3]]) -> Result<()> {
         check_lengths(src.len(), dst.len())?;
         drive(src, dst, |s, d| {
-            linear_pass(s, d, &self.rows, |v: f64| v as f32, self.decode, self.encode)
+            linear_pass(
+                s,
+                d,
+                &self.rows,
+                |v: f64| v as f32,
+                self.decode,
+                self.encode,
+            )
         });
         Ok(())
     }

@@ -232,7 +232,7 @@ enum Side {
     Cie(Space),
     /// An RGB space: its matrix to or from working-white XYZ, and the space
     /// (for its transfer function) if values are encoded.
-    Rgb(Matrix3<f64>, Option<RgbSpace>),
+    Rgb(Box<Matrix3<f64>>, Option<Box<RgbSpace>>),
     /// A model of an RGB signal over the RGB side.
     Signal(Space, Box<Side>),
 }
@@ -279,7 +279,7 @@ fn rgb_side(space: &RgbSpace, encoded: bool, white: Xy, cat: Option<Cat>, to_xyz
     } else {
         space.rgb_from_xyz() * adapt
     };
-    Side::Rgb(m, encoded.then(|| space.clone()))
+    Side::Rgb(Box::new(m), encoded.then(|| Box::new(space.clone())))
 }
 
 impl Converter {
@@ -360,8 +360,8 @@ impl Converter {
             let rgb = self.signal_to_rgb(self.from, values);
             return Ok(self.rgb_to_signal(self.to, rgb));
         }
-        let xyz = self.to_xyz(&self.source, values);
-        Ok(self.from_xyz(&self.destination, xyz))
+        let xyz = self.side_to_xyz(&self.source, values);
+        Ok(self.side_from_xyz(&self.destination, xyz))
     }
 
     fn signal_to_rgb(&self, space: Space, v: &[f64]) -> [f64; 3] {
@@ -408,7 +408,7 @@ impl Converter {
         }
     }
 
-    fn to_xyz(&self, side: &Side, v: &[f64]) -> Xyz {
+    fn side_to_xyz(&self, side: &Side, v: &[f64]) -> Xyz {
         let w = self.white;
         match side {
             Side::Rgb(m, encoded) => {
@@ -417,11 +417,11 @@ impl Converter {
                     Some(space) => space.decode(rgb),
                     None => rgb,
                 };
-                let x = m * Vector3::from(rgb);
+                let x = **m * Vector3::from(rgb);
                 Xyz::new(x.x, x.y, x.z)
             }
             Side::Signal(space, rgb_side) => {
-                self.to_xyz(rgb_side, &self.signal_to_rgb(*space, v))
+                self.side_to_xyz(rgb_side, &self.signal_to_rgb(*space, v))
             }
             Side::Cie(space) => {
                 let t = [v[0], v[1], v[2]];
@@ -442,7 +442,7 @@ impl Converter {
         }
     }
 
-    fn from_xyz(&self, side: &Side, xyz: Xyz) -> Vec<f64> {
+    fn side_from_xyz(&self, side: &Side, xyz: Xyz) -> Vec<f64> {
         let w = self.white;
         match side {
             Side::Rgb(m, encoded) => {
@@ -453,7 +453,7 @@ impl Converter {
                 }
             }
             Side::Signal(space, rgb_side) => {
-                let rgb = self.from_xyz(rgb_side, xyz);
+                let rgb = self.side_from_xyz(rgb_side, xyz);
                 self.rgb_to_signal(*space, [rgb[0], rgb[1], rgb[2]])
             }
             Side::Cie(space) => match space {

@@ -29,7 +29,11 @@ pub fn parse(text: &str) -> Result<[f64; 3]> {
     }
     let byte = |s: &str| u8::from_str_radix(s, 16).map_err(|_| bad());
     let bytes = match digits.len() {
-        6 => [byte(&digits[0..2])?, byte(&digits[2..4])?, byte(&digits[4..6])?],
+        6 => [
+            byte(&digits[0..2])?,
+            byte(&digits[2..4])?,
+            byte(&digits[4..6])?,
+        ],
         3 => {
             let d = |i: usize| byte(&digits[i..i + 1]).map(|v| v * 17);
             [d(0)?, d(1)?, d(2)?]

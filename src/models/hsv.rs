@@ -130,7 +130,11 @@ pub fn hsl_to_rgb(hsl: Hsl) -> [f64; 3] {
         return [l, l, l];
     }
     let h = hsl.h.rem_euclid(TAU) / TAU;
-    let j = if l < 0.5 { l * (1.0 + s) } else { l + s - s * l };
+    let j = if l < 0.5 {
+        l * (1.0 + s)
+    } else {
+        l + s - s * l
+    };
     let i = 2.0 * l - j;
     let channel = |mut vh: f64| {
         if vh < 0.0 {

@@ -98,11 +98,7 @@ impl Lab {
     /// colour-science's `Lab_to_LCHab` (which gives degrees).
     pub fn to_lch(self) -> Lch {
         let (c, h) = polar(self.a, self.b);
-        Lch {
-            l: self.l,
-            c,
-            h,
-        }
+        Lch { l: self.l, c, h }
     }
 }
 

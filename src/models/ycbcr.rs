@@ -52,7 +52,12 @@ impl LumaWeights {
 
     /// `bt601`, `bt709`, `bt2020` or `smpte240m`.
     pub fn named(name: &str) -> Result<LumaWeights> {
-        match name.trim().to_ascii_lowercase().replace(['-', '.', ' ', '_'], "").as_str() {
+        match name
+            .trim()
+            .to_ascii_lowercase()
+            .replace(['-', '.', ' ', '_'], "")
+            .as_str()
+        {
             "bt601" | "iturbt601" | "rec601" => Ok(LumaWeights::BT601),
             "bt709" | "iturbt709" | "rec709" => Ok(LumaWeights::BT709),
             "bt2020" | "iturbt2020" | "rec2020" => Ok(LumaWeights::BT2020),

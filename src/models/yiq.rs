@@ -36,11 +36,7 @@ impl YiqMatrix {
             YiqMatrix::Fcc1953 => {
                 // Rows expanded from the FCC's difference form.
                 let y = [0.30, 0.59, 0.11];
-                let i = [
-                    0.74 - 0.47 * y[0],
-                    -0.47 * y[1],
-                    -0.27 - 0.47 * y[2],
-                ];
+                let i = [0.74 - 0.47 * y[0], -0.47 * y[1], -0.27 - 0.47 * y[2]];
                 let q = [0.48 - 0.89 * y[0], -0.89 * y[1], 0.41 - 0.89 * y[2]];
                 matrix([y, i, q])
             }

@@ -73,9 +73,9 @@ fn space(name: &str) -> Result<(Space, bool), CliError> {
     if name.trim().eq_ignore_ascii_case("hex") {
         return Ok((Space::Srgb, true));
     }
-    Space::named(name).map(|s| (s, false)).map_err(|e| {
-        CliError::Usage(format!("{e} hex"))
-    })
+    Space::named(name)
+        .map(|s| (s, false))
+        .map_err(|e| CliError::Usage(format!("{e} hex")))
 }
 
 /// The working white from a name or `x,y`.
@@ -99,9 +99,9 @@ fn options(a: &ConvertArgs) -> Result<Options, CliError> {
         Some(Cat::from_name(&a.adaptation)?)
     };
     let (rgb_space, _) = space(&a.rgb)?;
-    let rgb = rgb_space.rgb_space().ok_or_else(|| {
-        CliError::Usage(format!("--rgb {:?}: not an RGB space", a.rgb))
-    })?;
+    let rgb = rgb_space
+        .rgb_space()
+        .ok_or_else(|| CliError::Usage(format!("--rgb {:?}: not an RGB space", a.rgb)))?;
     let yiq = match a.yiq.trim().to_ascii_lowercase().as_str() {
         "fcc1953" | "fcc" => YiqMatrix::Fcc1953,
         "ntsc" => YiqMatrix::Ntsc,
@@ -144,7 +144,12 @@ fn write_values(out: &mut impl Write, values: &[f64]) -> std::io::Result<()> {
 }
 
 /// Parses the fields of one colour: numbers, or one hex string.
-fn parse_fields(fields: &[&str], hex_input: bool, n: usize, at: &str) -> Result<Vec<f64>, CliError> {
+fn parse_fields(
+    fields: &[&str],
+    hex_input: bool,
+    n: usize,
+    at: &str,
+) -> Result<Vec<f64>, CliError> {
     if hex_input {
         return match fields {
             [h] => Ok(hex::parse(h)
@@ -240,9 +245,10 @@ fn for_each_line(
     let mut line_no = 0u64;
     loop {
         line.clear();
-        if input.read_line(&mut line).map_err(|e| {
-            CliError::Usage(format!("stdin line {}: {e}", line_no + 1))
-        })? == 0
+        if input
+            .read_line(&mut line)
+            .map_err(|e| CliError::Usage(format!("stdin line {}: {e}", line_no + 1)))?
+            == 0
         {
             return Ok(());
         }
@@ -272,7 +278,11 @@ pub struct DeltaEArgs {
 }
 
 /// Runs `tristim delta-e`.
-pub fn run_delta_e(a: DeltaEArgs, input: impl BufRead, out: &mut impl Write) -> Result<(), CliError> {
+pub fn run_delta_e(
+    a: DeltaEArgs,
+    input: impl BufRead,
+    out: &mut impl Write,
+) -> Result<(), CliError> {
     let mut method = Method::named(&a.method)?;
     if let Method::Ciede2000 { .. } = method {
         let k = numbers(&a.k, "--k")?;
@@ -282,7 +292,11 @@ pub fn run_delta_e(a: DeltaEArgs, input: impl BufRead, out: &mut impl Write) -> 
         }
     }
     let one = |out: &mut dyn Write, v: &[f64]| -> Result<(), CliError> {
-        let d = difference::delta_e(Lab::new(v[0], v[1], v[2]), Lab::new(v[3], v[4], v[5]), method);
+        let d = difference::delta_e(
+            Lab::new(v[0], v[1], v[2]),
+            Lab::new(v[3], v[4], v[5]),
+            method,
+        );
         writeln!(out, "{d}")?;
         Ok(())
     };

@@ -28,6 +28,9 @@ use tristimulus::xyz::{Xy, Xyz};
 
 use crate::CliError;
 
+#[path = "eval_models.rs"]
+mod models;
+
 /// The functions this endpoint serves, with the library items each reaches.
 /// The harness reads this list (`{"fn": "functions"}`) for its coverage line.
 pub const FUNCTIONS: &[(&str, &[&str])] = &[
@@ -354,6 +357,7 @@ fn dispatch(request: &Value) -> Answer {
         "functions" => Ok(json!(
             FUNCTIONS
                 .iter()
+                .chain(models::FUNCTIONS)
                 .map(|(f, items)| json!({"fn": f, "covers": items}))
                 .collect::<Vec<_>>()
         )),
@@ -811,8 +815,10 @@ fn dispatch(request: &Value) -> Answer {
             let columns: Vec<&[f64]> = (0..m.n_columns()).filter_map(|j| m.values(j)).collect();
             Ok(json!({"wavelengths": m.wavelengths(), "columns": columns}))
         }
-        other => Err(format!(
-            "unknown function {other:?}; {{\"fn\": \"functions\"}} lists them"
-        )),
+        other => models::dispatch(other, request).unwrap_or_else(|| {
+            Err(format!(
+                "unknown function {other:?}; {{\"fn\": \"functions\"}} lists them"
+            ))
+        }),
     }
 }

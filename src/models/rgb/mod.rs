@@ -94,7 +94,10 @@ pub struct RgbSpace {
 
 /// The names [`RgbSpace::named`] knows, with the constructor each stands
 /// for.
-const NAMED: &[(&str, fn() -> RgbSpace)] = &[
+/// A constructor of a named space.
+type Constructor = fn() -> RgbSpace;
+
+const NAMED: &[(&str, Constructor)] = &[
     ("srgb", RgbSpace::srgb),
     ("rec709", RgbSpace::rec709),
     ("rec2020", RgbSpace::rec2020),
@@ -111,7 +114,11 @@ const NAMED: &[(&str, fn() -> RgbSpace)] = &[
 
 const D65: Xy = Xy::new(0.3127, 0.329);
 const SRGB_PRIMARIES: [Xy; 3] = [Xy::new(0.64, 0.33), Xy::new(0.3, 0.6), Xy::new(0.15, 0.06)];
-const P3_PRIMARIES: [Xy; 3] = [Xy::new(0.68, 0.32), Xy::new(0.265, 0.69), Xy::new(0.15, 0.06)];
+const P3_PRIMARIES: [Xy; 3] = [
+    Xy::new(0.68, 0.32),
+    Xy::new(0.265, 0.69),
+    Xy::new(0.15, 0.06),
+];
 
 impl RgbSpace {
     /// A space from its primaries and white point, with the derived
@@ -150,11 +157,7 @@ impl RgbSpace {
             .expect("published primaries span a gamut")
     }
 
-    fn published(
-        mut self,
-        xyz_from_rgb: [[f64; 3]; 3],
-        rgb_from_xyz: [[f64; 3]; 3],
-    ) -> RgbSpace {
+    fn published(mut self, xyz_from_rgb: [[f64; 3]; 3], rgb_from_xyz: [[f64; 3]; 3]) -> RgbSpace {
         self.xyz_from_rgb = matrix(xyz_from_rgb);
         self.rgb_from_xyz = matrix(rgb_from_xyz);
         self
@@ -188,7 +191,11 @@ impl RgbSpace {
     pub fn rec2020() -> RgbSpace {
         RgbSpace::derived(
             "rec2020",
-            [Xy::new(0.708, 0.292), Xy::new(0.17, 0.797), Xy::new(0.131, 0.046)],
+            [
+                Xy::new(0.708, 0.292),
+                Xy::new(0.17, 0.797),
+                Xy::new(0.131, 0.046),
+            ],
             D65,
             "D65",
             Transfer::Bt2020 { twelve_bit: false },
@@ -217,7 +224,11 @@ impl RgbSpace {
     pub fn adobe_rgb() -> RgbSpace {
         RgbSpace::derived(
             "adobe-rgb",
-            [Xy::new(0.64, 0.33), Xy::new(0.21, 0.71), Xy::new(0.15, 0.06)],
+            [
+                Xy::new(0.64, 0.33),
+                Xy::new(0.21, 0.71),
+                Xy::new(0.15, 0.06),
+            ],
             D65,
             "D65",
             Transfer::Gamma(563.0 / 256.0),
@@ -269,7 +280,11 @@ impl RgbSpace {
     pub fn aces2065_1() -> RgbSpace {
         RgbSpace::derived(
             "aces2065-1",
-            [Xy::new(0.7347, 0.2653), Xy::new(0.0, 1.0), Xy::new(0.0001, -0.077)],
+            [
+                Xy::new(0.7347, 0.2653),
+                Xy::new(0.0, 1.0),
+                Xy::new(0.0001, -0.077),
+            ],
             Xy::new(0.32168, 0.33767),
             "ACES",
             Transfer::Linear,
@@ -292,7 +307,11 @@ impl RgbSpace {
     pub fn acescg() -> RgbSpace {
         RgbSpace::derived(
             "acescg",
-            [Xy::new(0.713, 0.293), Xy::new(0.165, 0.83), Xy::new(0.128, 0.044)],
+            [
+                Xy::new(0.713, 0.293),
+                Xy::new(0.165, 0.83),
+                Xy::new(0.128, 0.044),
+            ],
             Xy::new(0.32168, 0.33767),
             "ACES",
             Transfer::Linear,
@@ -320,7 +339,11 @@ impl RgbSpace {
     pub fn ntsc1953() -> RgbSpace {
         RgbSpace::derived(
             "ntsc1953",
-            [Xy::new(0.67, 0.33), Xy::new(0.21, 0.71), Xy::new(0.14, 0.08)],
+            [
+                Xy::new(0.67, 0.33),
+                Xy::new(0.21, 0.71),
+                Xy::new(0.14, 0.08),
+            ],
             Xy::new(0.31006, 0.31616),
             "C",
             Transfer::Gamma(2.8),
@@ -331,7 +354,11 @@ impl RgbSpace {
     pub fn smpte_c() -> RgbSpace {
         RgbSpace::derived(
             "smpte-c",
-            [Xy::new(0.63, 0.34), Xy::new(0.31, 0.595), Xy::new(0.155, 0.07)],
+            [
+                Xy::new(0.63, 0.34),
+                Xy::new(0.31, 0.595),
+                Xy::new(0.155, 0.07),
+            ],
             D65,
             "D65",
             Transfer::Gamma(2.2),
@@ -516,8 +543,14 @@ mod tests {
     #[test]
     fn unknown_space_lists_the_names() {
         let err = RgbSpace::named("srbg").unwrap_err().to_string();
-        assert!(err.contains("display-p3") && err.contains("acescg"), "{err}");
+        assert!(
+            err.contains("display-p3") && err.contains("acescg"),
+            "{err}"
+        );
         assert_eq!(RgbSpace::named("ITU-R BT.2020").unwrap().name(), "rec2020");
-        assert_eq!(RgbSpace::named("Adobe RGB (1998)").unwrap().name(), "adobe-rgb");
+        assert_eq!(
+            RgbSpace::named("Adobe RGB (1998)").unwrap().name(),
+            "adobe-rgb"
+        );
     }
 }

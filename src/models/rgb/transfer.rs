@@ -80,11 +80,7 @@ const HLG_C: f64 = 0.559910729529562;
 
 /// sign(x)·|x|^p (colour-science's `spow`).
 fn spow(x: f64, p: f64) -> f64 {
-    if x < 0.0 {
-        -(-x).powf(p)
-    } else {
-        x.powf(p)
-    }
+    if x < 0.0 { -(-x).powf(p) } else { x.powf(p) }
 }
 
 fn srgb_encode(l: f64) -> f64 {
@@ -238,7 +234,7 @@ impl Transfer {
             Transfer::Bt2020 { twelve_bit: false } => "bt2020".into(),
             Transfer::Bt2020 { twelve_bit: true } => "bt2020-12".into(),
             Transfer::ProPhoto => "prophoto".into(),
-            Transfer::St2084 { peak } if peak == 10000.0 => "st2084".into(),
+            Transfer::St2084 { peak: 10000.0 } => "st2084".into(),
             Transfer::St2084 { peak } => format!("st2084({peak})"),
             Transfer::Hlg => "hlg".into(),
         }
@@ -302,7 +298,10 @@ mod tests {
         for t in all {
             for &l in &[0.0, 1e-6, 0.001, 0.0031308, 0.018, 0.05, 0.18, 0.5, 1.0] {
                 let back = t.decode(t.encode(l));
-                assert!((back - l).abs() <= 1e-13 * l.max(1e-3), "{t:?} at {l}: {back}");
+                assert!(
+                    (back - l).abs() <= 1e-13 * l.max(1e-3),
+                    "{t:?} at {l}: {back}"
+                );
             }
             // BT.1886 clamps V + b at 0 and PQ's n at 0: no mirror there.
             if !matches!(t, Transfer::Bt1886 { .. } | Transfer::St2084 { .. }) {
@@ -318,6 +317,11 @@ mod tests {
             assert_eq!(Transfer::named(name).unwrap().name(), name);
         }
         assert!(Transfer::named("gamma-0").is_err());
-        assert!(Transfer::named("log").unwrap_err().to_string().contains("srgb"));
+        assert!(
+            Transfer::named("log")
+                .unwrap_err()
+                .to_string()
+                .contains("srgb")
+        );
     }
 }
