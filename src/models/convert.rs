@@ -22,7 +22,9 @@
 //! assert!((lab[0] - 53.24).abs() < 0.01);
 //! let back = Converter::new(Space::Lab, Space::Srgb, &Options::default())?;
 //! let rgb = back.convert(&lab)?;
-//! assert!((rgb[0] - 1.0).abs() < 1e-12 && rgb[1].abs() < 1e-12);
+//! // sRGB's published (IEC 61966-2-1) matrix and inverse are each rounded to
+//! // 4 decimals, so the round trip is off by up to about 1e-4.
+//! assert!((rgb[0] - 1.0).abs() < 2e-4 && rgb[1].abs() < 2e-4);
 //! # Ok::<(), tristimulus::Error>(())
 //! ```
 
