@@ -23,8 +23,9 @@
 //! let back = Converter::new(Space::Lab, Space::Srgb, &Options::default())?;
 //! let rgb = back.convert(&lab)?;
 //! // sRGB's published (IEC 61966-2-1) matrix and inverse are each rounded to
-//! // 4 decimals, so the round trip is off by up to about 1e-4.
-//! assert!((rgb[0] - 1.0).abs() < 2e-4 && rgb[1].abs() < 2e-4);
+//! // 4 decimals, so the round trip is off by about 2e-5 in linear light, and
+//! // up to 12.92 times that near black in the encoded signal.
+//! assert!((rgb[0] - 1.0).abs() < 5e-4 && rgb[1].abs() < 5e-4);
 //! # Ok::<(), tristimulus::Error>(())
 //! ```
 
