@@ -22,8 +22,10 @@
 //!
 //! # Speed
 //! The kernels are compiled twice, for AVX2 + FMA (chosen at run time when
-//! the CPU has them) and for the baseline x86-64 (or any other target); both
-//! give bit-identical results, since no operation is contracted into an FMA.
+//! the CPU has them) and for the baseline x86-64 (or any other target). The
+//! float kernels give bit-identical results either way (no operation is
+//! contracted into an FMA); the u8 → Lab kernel has hand-written AVX2 with
+//! FMAs, within the same f32 bound of the reference as the portable one.
 
 use rayon::prelude::*;
 
@@ -185,7 +187,10 @@ fn scaled_rows(space: &RgbSpace, white: Xyz) -> [[f64; 3]; 3] {
 pub struct SrgbToLab {
     rows: [[f64; 3]; 3],
     rows32: [[f32; 3]; 3],
-    lut: [f32; 256],
+    /// For each channel, its 256 code values' contributions to X/Xn, Y/Yn,
+    /// Z/Zn (the decoded value times the matrix column, in f64, rounded
+    /// once to f32), so a pixel is three loads and two additions.
+    columns: Box<[[[f32; 4]; 256]; 3]>,
     transfer: Transfer,
 }
 
@@ -200,14 +205,19 @@ impl SrgbToLab {
     pub fn with_space(space: &RgbSpace, white: Xyz) -> SrgbToLab {
         let rows = scaled_rows(space, white);
         let transfer = space.transfer();
-        let mut lut = [0f32; 256];
-        for (i, v) in lut.iter_mut().enumerate() {
-            *v = transfer.decode(i as f64 / 255.0) as f32;
+        let mut columns = Box::new([[[0f32; 4]; 256]; 3]);
+        for (channel, table) in columns.iter_mut().enumerate() {
+            for (code, entry) in table.iter_mut().enumerate() {
+                let linear = transfer.decode(code as f64 / 255.0);
+                for (r, v) in entry.iter_mut().take(3).enumerate() {
+                    *v = (rows[r][channel] * linear) as f32;
+                }
+            }
         }
         SrgbToLab {
             rows,
             rows32: rows.map(|r| r.map(|v| v as f32)),
-            lut,
+            columns,
             transfer,
         }
     }
@@ -271,27 +281,139 @@ fn decode_f32(transfer: Transfer, v: f32) -> f32 {
 
 #[inline(always)]
 fn u8_lab_body(k: &SrgbToLab, src: &[[u8; 3]], dst: &mut [[f32; 3]]) {
-    let m = &k.rows32;
+    let [cr, cg, cb] = &*k.columns;
     for (s, d) in src.chunks(BLOCK).zip(dst.chunks_mut(BLOCK)) {
         let mut t = [[0f32; BLOCK]; 3];
         for (i, p) in s.iter().enumerate() {
-            let (r, g, b) = (
-                k.lut[p[0] as usize],
-                k.lut[p[1] as usize],
-                k.lut[p[2] as usize],
-            );
-            for c in 0..3 {
-                t[c][i] = m[c][0] * r + m[c][1] * g + m[c][2] * b;
+            let (a, b, c) = (&cr[p[0] as usize], &cg[p[1] as usize], &cb[p[2] as usize]);
+            for (lane, row) in t.iter_mut().enumerate() {
+                row[i] = a[lane] + b[lane] + c[lane];
             }
         }
         lab_block(&t, d);
     }
 }
 
+/// The AVX2 + FMA kernel: eight pixels a step, each pixel's three table
+/// entries loaded as 128-bit vectors and summed two pixels to a register,
+/// transposed to X, Y, Z registers, Lab's f by two Halley steps, and
+/// transposed back. FMA rounds differently from the portable kernel's
+/// separate multiply and add, so the two differ by f32 rounding (both are
+/// measured against the f64 reference in the tests).
+///
+/// # Safety
+/// The CPU must support AVX2 and FMA; `src` and `dst` have the same length.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 unsafe fn u8_lab_avx2(k: &SrgbToLab, src: &[[u8; 3]], dst: &mut [[f32; 3]]) {
-    u8_lab_body(k, src, dst)
+    use std::arch::x86_64::*;
+
+    #[inline(always)]
+    unsafe fn f8(t: __m256) -> __m256 {
+        // SAFETY: register arithmetic only; the caller has AVX2 and FMA.
+        unsafe {
+            let x = _mm256_max_ps(t, _mm256_set1_ps(EPSILON as f32));
+            // Seed: a third of the bits (through f32: rounding the bits
+            // by up to 64 does not matter to a 3 % guess), plus the bias.
+            let bits = _mm256_cvtepi32_ps(_mm256_castps_si256(x));
+            let third = _mm256_cvttps_epi32(_mm256_mul_ps(bits, _mm256_set1_ps(1.0 / 3.0)));
+            let mut y =
+                _mm256_castsi256_ps(_mm256_add_epi32(third, _mm256_set1_epi32(709_921_077)));
+            let two = _mm256_set1_ps(2.0);
+            for _ in 0..2 {
+                let y3 = _mm256_mul_ps(_mm256_mul_ps(y, y), y);
+                let num = _mm256_fmadd_ps(two, x, y3);
+                let den = _mm256_fmadd_ps(two, y3, x);
+                y = _mm256_div_ps(_mm256_mul_ps(y, num), den);
+            }
+            let line = _mm256_mul_ps(
+                _mm256_fmadd_ps(_mm256_set1_ps(KAPPA as f32), t, _mm256_set1_ps(16.0)),
+                _mm256_set1_ps(1.0 / 116.0),
+            );
+            let cube_root_side = _mm256_cmp_ps(t, _mm256_set1_ps(EPSILON as f32), _CMP_GT_OQ);
+            _mm256_blendv_ps(line, y, cube_root_side)
+        }
+    }
+
+    /// Eight pixels to `out[0..25]` (the 25th float is spare).
+    ///
+    /// # Safety
+    /// AVX2 and FMA; `out` valid for 25 floats.
+    #[inline(always)]
+    unsafe fn block(columns: &[[[f32; 4]; 256]; 3], p: &[[u8; 3]], out: *mut f32) {
+        let [cr, cg, cb] = columns;
+        // SAFETY: table entries are [f32; 4] (16 bytes) indexed by u8 < 256;
+        // the stores are at out + 3j, four floats each, j < 8: out[0..25].
+        unsafe {
+            let mut v = [_mm256_setzero_ps(); 4];
+            for (j, vj) in v.iter_mut().enumerate() {
+                let (lo, hi) = (&p[j], &p[j + 4]);
+                let a =
+                    _mm256_loadu2_m128(cr[hi[0] as usize].as_ptr(), cr[lo[0] as usize].as_ptr());
+                let b =
+                    _mm256_loadu2_m128(cg[hi[1] as usize].as_ptr(), cg[lo[1] as usize].as_ptr());
+                let c =
+                    _mm256_loadu2_m128(cb[hi[2] as usize].as_ptr(), cb[lo[2] as usize].as_ptr());
+                *vj = _mm256_add_ps(_mm256_add_ps(a, b), c);
+            }
+            let pd = _mm256_castps_pd;
+            let t0 = pd(_mm256_unpacklo_ps(v[0], v[1]));
+            let t1 = pd(_mm256_unpackhi_ps(v[0], v[1]));
+            let t2 = pd(_mm256_unpacklo_ps(v[2], v[3]));
+            let t3 = pd(_mm256_unpackhi_ps(v[2], v[3]));
+            let x = _mm256_castpd_ps(_mm256_unpacklo_pd(t0, t2));
+            let y = _mm256_castpd_ps(_mm256_unpackhi_pd(t0, t2));
+            let z = _mm256_castpd_ps(_mm256_unpacklo_pd(t1, t3));
+            let (fx, fy, fz) = (f8(x), f8(y), f8(z));
+            let l = _mm256_fmsub_ps(_mm256_set1_ps(116.0), fy, _mm256_set1_ps(16.0));
+            let a = _mm256_mul_ps(_mm256_set1_ps(500.0), _mm256_sub_ps(fx, fy));
+            let b = _mm256_mul_ps(_mm256_set1_ps(200.0), _mm256_sub_ps(fy, fz));
+            let zero = _mm256_setzero_ps();
+            let u0 = pd(_mm256_unpacklo_ps(l, a));
+            let u1 = pd(_mm256_unpackhi_ps(l, a));
+            let u2 = pd(_mm256_unpacklo_ps(b, zero));
+            let u3 = pd(_mm256_unpackhi_ps(b, zero));
+            let q = [
+                _mm256_castpd_ps(_mm256_unpacklo_pd(u0, u2)),
+                _mm256_castpd_ps(_mm256_unpackhi_pd(u0, u2)),
+                _mm256_castpd_ps(_mm256_unpacklo_pd(u1, u3)),
+                _mm256_castpd_ps(_mm256_unpackhi_pd(u1, u3)),
+            ];
+            // In pixel order, so each store's spare fourth float is
+            // overwritten by the next pixel's L*.
+            for (j, qj) in q.iter().enumerate() {
+                _mm_storeu_ps(out.add(3 * j), _mm256_castps256_ps128(*qj));
+            }
+            for (j, qj) in q.iter().enumerate() {
+                _mm_storeu_ps(out.add(3 * (j + 4)), _mm256_extractf128_ps(*qj, 1));
+            }
+        }
+    }
+
+    debug_assert_eq!(src.len(), dst.len());
+    let n = src.len();
+    let out = dst.as_mut_ptr() as *mut f32;
+    let mut i = 0;
+    // Straight into `dst` while a pixel follows the block (its L* absorbs
+    // the spare float); the rest through a padded scratch block, so every
+    // pixel goes through the same arithmetic wherever a task boundary falls.
+    while i + 8 < n {
+        // SAFETY: out + 3i .. out + 3i + 25 ≤ 3n, as i + 8 < n.
+        unsafe { block(&k.columns, &src[i..i + 8], out.add(3 * i)) };
+        i += 8;
+    }
+    while i < n {
+        let m = (n - i).min(8);
+        let mut p = [[0u8; 3]; 8];
+        p[..m].copy_from_slice(&src[i..i + m]);
+        let mut scratch = [0f32; 25];
+        // SAFETY: scratch holds 25 floats.
+        unsafe { block(&k.columns, &p, scratch.as_mut_ptr()) };
+        for (j, d) in dst[i..i + m].iter_mut().enumerate() {
+            *d = [scratch[3 * j], scratch[3 * j + 1], scratch[3 * j + 2]];
+        }
+        i += m;
+    }
 }
 
 #[inline(always)]
@@ -521,13 +643,18 @@ mod tests {
             }
         }
         src.extend((0..=255u8).map(|v| [v, v, v]));
-        let mut dst = vec![[0f32; 3]; src.len()];
-        k.u8_to_f32(&src, &mut dst).unwrap();
+        // The dispatched kernel (AVX2 where the CPU has it) and the portable one.
+        let mut dispatched = vec![[0f32; 3]; src.len()];
+        k.u8_to_f32(&src, &mut dispatched).unwrap();
+        let mut portable = vec![[0f32; 3]; src.len()];
+        u8_lab_body(&k, &src, &mut portable);
         let mut worst = 0f64;
-        for (p, lab) in src.iter().zip(&dst) {
+        for (i, p) in src.iter().enumerate() {
             let r = reference(p.map(|v| f64::from(v) / 255.0), white);
             for c in 0..3 {
-                worst = worst.max((f64::from(lab[c]) - r[c]).abs());
+                for lab in [dispatched[i], portable[i]] {
+                    worst = worst.max((f64::from(lab[c]) - r[c]).abs());
+                }
             }
         }
         // a* = 500 (f_x − f_y) with f ≈ 1 held in f32: one ulp of 1.0 is
@@ -566,7 +693,7 @@ mod tests {
         let mut parallel = vec![[0f32; 3]; src.len()];
         k.u8_to_f32(&src, &mut parallel).unwrap();
         let mut serial = vec![[0f32; 3]; src.len()];
-        u8_lab_body(&k, &src, &mut serial);
+        k.u8_task(&src, &mut serial);
         assert_eq!(parallel, serial);
     }
 

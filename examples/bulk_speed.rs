@@ -1,0 +1,148 @@
+//! Bulk colour conversion: speed against palette in the same process, and
+//! the f32 paths' accuracy against the f64 reference over every 8-bit sRGB
+//! colour. `cargo run --release --example bulk_speed`
+//!
+//! Prints ns per pixel (best of several batches) on 1,000,000 pixels, one
+//! thread and all threads, for tristimulus and palette, and the ratio. The
+//! criterion version of the same cases is `cargo bench --bench models`.
+
+use palette::{FromColor, IntoColor, Lab as PLab, LinSrgb, Srgb, white_point::D65};
+use tristimulus::difference::ciede2000::delta_e_2000;
+use tristimulus::models::bulk::{SrgbToLab, XyzToLab};
+use tristimulus::models::lab::{Lab, xyz_to_lab};
+use tristimulus::models::rgb::RgbSpace;
+use tristimulus::xyz::{Xy, Xyz};
+
+#[path = "support/mod.rs"]
+mod support;
+use support::best_ns_per_call;
+
+const N: usize = 1_000_000;
+
+fn pixels_u8() -> Vec<[u8; 3]> {
+    let mut state = 0x9e37_79b9_7f4a_7c15u64;
+    (0..N)
+        .map(|_| {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            let v = state >> 40;
+            [v as u8, (v >> 8) as u8, (v >> 16) as u8]
+        })
+        .collect()
+}
+
+fn one_thread<T: Send>(f: impl FnOnce() -> T + Send) -> T {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap()
+        .install(f)
+}
+
+fn report(name: &str, ours: f64, theirs: Option<f64>) {
+    match theirs {
+        Some(t) => println!(
+            "{name:<48} {ours:>8.2} ns   palette {t:>8.2} ns   {:>6.1}x",
+            t / ours
+        ),
+        None => println!("{name:<48} {ours:>8.2} ns"),
+    }
+}
+
+fn main() {
+    let white = Xy::new(0.3127, 0.329).to_xyz();
+    let src = pixels_u8();
+    let k = SrgbToLab::new(white);
+    let mut out32 = vec![[0f32; 3]; N];
+
+    // Accuracy of the u8 → Lab f32 path over all 2^24 colours.
+    let all: Vec<[u8; 3]> = (0..1u32 << 24)
+        .map(|i| [(i >> 16) as u8, (i >> 8) as u8, i as u8])
+        .collect();
+    let mut lab_all = vec![[0f32; 3]; all.len()];
+    k.u8_to_f32(&all, &mut lab_all).unwrap();
+    let srgb = RgbSpace::srgb();
+    let mut worst = [0f64; 3];
+    for (p, l) in all.iter().zip(&lab_all) {
+        let r = xyz_to_lab(
+            srgb.rgb_to_xyz(p.map(|v| f64::from(v) / 255.0), true),
+            white,
+        );
+        for (c, want) in [r.l, r.a, r.b].into_iter().enumerate() {
+            worst[c] = worst[c].max((f64::from(l[c]) - want).abs());
+        }
+    }
+    println!(
+        "sRGB u8 -> Lab f32 over all 16,777,216 colours: max |dL| {:.2e}, |da| {:.2e}, |db| {:.2e} against the f64 reference",
+        worst[0], worst[1], worst[2]
+    );
+
+    let ns = |f: &mut dyn FnMut()| best_ns_per_call(5, f) / N as f64;
+    let ours1 = one_thread(|| ns(&mut || k.u8_to_f32(&src, &mut out32).unwrap()));
+    let ours_all = ns(&mut || k.u8_to_f32(&src, &mut out32).unwrap());
+    let theirs = ns(&mut || {
+        for (p, o) in src.iter().zip(out32.iter_mut()) {
+            let lab: PLab<D65, f32> = Srgb::new(p[0], p[1], p[2])
+                .into_linear::<f32>()
+                .into_color();
+            *o = [lab.l, lab.a, lab.b];
+        }
+    });
+    report("sRGB u8 -> Lab f32, one thread", ours1, Some(theirs));
+    let theirs_format = ns(&mut || {
+        for (p, o) in src.iter().zip(out32.iter_mut()) {
+            let lab: PLab<D65, f32> = Srgb::new(p[0], p[1], p[2])
+                .into_format::<f32>()
+                .into_linear()
+                .into_color();
+            *o = [lab.l, lab.a, lab.b];
+        }
+    });
+    report(
+        "  against palette's into_format::<f32>() path",
+        ours1,
+        Some(theirs_format),
+    );
+    report("sRGB u8 -> Lab f32, all threads", ours_all, Some(theirs));
+
+    let src64: Vec<[f64; 3]> = src
+        .iter()
+        .map(|p| p.map(|v| f64::from(v) / 255.0))
+        .collect();
+    let mut out64 = vec![[0f64; 3]; N];
+    let ours1 = one_thread(|| ns(&mut || k.f64_to_f64(&src64, &mut out64).unwrap()));
+    let theirs = ns(&mut || {
+        for (p, o) in src64.iter().zip(out64.iter_mut()) {
+            let lab: PLab<D65, f64> = Srgb::new(p[0], p[1], p[2])
+                .into_linear::<f64>()
+                .into_color();
+            *o = [lab.l, lab.a, lab.b];
+        }
+    });
+    report("sRGB f64 -> Lab f64, one thread", ours1, Some(theirs));
+
+    let xyz: Vec<[f64; 3]> = src64
+        .iter()
+        .map(|p| srgb.rgb_to_xyz(*p, true).to_array())
+        .collect();
+    let kx = XyzToLab::new(white);
+    let ours1 = one_thread(|| ns(&mut || kx.f64_to_f64(&xyz, &mut out64).unwrap()));
+    let theirs = ns(&mut || {
+        for (p, o) in xyz.iter().zip(out64.iter_mut()) {
+            let lab = PLab::<D65, f64>::from_color(palette::Xyz::<D65, f64>::new(p[0], p[1], p[2]));
+            *o = [lab.l, lab.a, lab.b];
+        }
+    });
+    report("XYZ f64 -> Lab f64, one thread", ours1, Some(theirs));
+
+    let labs: Vec<Lab> = out64.iter().map(|l| Lab::new(l[0], l[1], l[2])).collect();
+    let mut de = vec![0f64; N];
+    let ours1 = ns(&mut || {
+        for (i, d) in de.iter_mut().enumerate() {
+            *d = delta_e_2000(labs[i], labs[(i * 7 + 1) % N]);
+        }
+    });
+    report("CIEDE2000 per pair, one thread", ours1, None);
+    let _ = (LinSrgb::<f64>::new(0.0, 0.0, 0.0), Xyz::default());
+}
