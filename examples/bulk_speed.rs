@@ -7,7 +7,9 @@
 //! criterion version of the same cases is `cargo bench --bench models`.
 
 use palette::{FromColor, IntoColor, Lab as PLab, LinSrgb, Srgb, white_point::D65};
+use palette::color_difference::ImprovedCiede2000;
 use tristimulus::difference::ciede2000::delta_e_2000;
+use tristimulus::difference::{Method, delta_e_many};
 use tristimulus::models::bulk::{SrgbToLab, XyzToLab};
 use tristimulus::models::lab::{Lab, xyz_to_lab};
 use tristimulus::models::rgb::RgbSpace;
@@ -137,12 +139,23 @@ fn main() {
     report("XYZ f64 -> Lab f64, one thread", ours1, Some(theirs));
 
     let labs: Vec<Lab> = out64.iter().map(|l| Lab::new(l[0], l[1], l[2])).collect();
+    let mut others = labs.clone();
+    others.rotate_left(1);
     let mut de = vec![0f64; N];
-    let ours1 = ns(&mut || {
-        for (i, d) in de.iter_mut().enumerate() {
-            *d = delta_e_2000(labs[i], labs[(i * 7 + 1) % N]);
+    let method = Method::Ciede2000 { k_l: 1.0, k_c: 1.0, k_h: 1.0 };
+    let ours1 = one_thread(|| ns(&mut || delta_e_many(&labs, &others, method, &mut de).unwrap()));
+    let ours_all = ns(&mut || delta_e_many(&labs, &others, method, &mut de).unwrap());
+    let theirs = ns(&mut || {
+        for ((a, b), d) in labs.iter().zip(&others).zip(de.iter_mut()) {
+            let (p, q) = (
+                PLab::<D65, f64>::new(a.l, a.a, a.b),
+                PLab::<D65, f64>::new(b.l, b.a, b.b),
+            );
+            *d = p.improved_difference(q);
         }
     });
-    report("CIEDE2000 per pair, one thread", ours1, None);
+    report("CIEDE2000 per pair, one thread", ours1, Some(theirs));
+    report("CIEDE2000 per pair, all threads", ours_all, Some(theirs));
+    let _ = delta_e_2000;
     let _ = (LinSrgb::<f64>::new(0.0, 0.0, 0.0), Xyz::default());
 }

@@ -72,6 +72,45 @@ impl Method {
     }
 }
 
+/// ΔE of each pair `(reference[i], sample[i])` into `out[i]`, on all cores
+/// above [`crate::models::bulk::PARALLEL_THRESHOLD`] pairs. Errors if the
+/// three lengths differ.
+pub fn delta_e_many(
+    reference: &[Lab],
+    sample: &[Lab],
+    method: Method,
+    out: &mut [f64],
+) -> Result<()> {
+    use rayon::prelude::*;
+    if reference.len() != sample.len() || sample.len() != out.len() {
+        return Err(Error::invalid(
+            "colour pairs",
+            format!(
+                "{} references, {} samples and {} outputs",
+                reference.len(),
+                sample.len(),
+                out.len()
+            ),
+        ));
+    }
+    let run = |r: &[Lab], s: &[Lab], o: &mut [f64]| {
+        for ((r, s), o) in r.iter().zip(s).zip(o.iter_mut()) {
+            *o = delta_e(*r, *s, method);
+        }
+    };
+    const TASK: usize = 1 << 12;
+    if out.len() >= crate::models::bulk::PARALLEL_THRESHOLD {
+        reference
+            .par_chunks(TASK)
+            .zip(sample.par_chunks(TASK))
+            .zip(out.par_chunks_mut(TASK))
+            .for_each(|((r, s), o)| run(r, s, o));
+    } else {
+        run(reference, sample, out);
+    }
+    Ok(())
+}
+
 /// ΔE between `reference` and `sample` by `method` (1994 and CMC are not
 /// symmetric: their weights come from `reference`).
 pub fn delta_e(reference: Lab, sample: Lab, method: Method) -> f64 {
