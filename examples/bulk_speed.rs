@@ -6,8 +6,8 @@
 //! thread and all threads, for tristimulus and palette, and the ratio. The
 //! criterion version of the same cases is `cargo bench --bench models`.
 
-use palette::{FromColor, IntoColor, Lab as PLab, LinSrgb, Srgb, white_point::D65};
 use palette::color_difference::ImprovedCiede2000;
+use palette::{FromColor, IntoColor, Lab as PLab, LinSrgb, Srgb, white_point::D65};
 use tristimulus::difference::ciede2000::delta_e_2000;
 use tristimulus::difference::{Method, delta_e_many};
 use tristimulus::models::bulk::{SrgbToLab, XyzToLab};
@@ -142,7 +142,11 @@ fn main() {
     let mut others = labs.clone();
     others.rotate_left(1);
     let mut de = vec![0f64; N];
-    let method = Method::Ciede2000 { k_l: 1.0, k_c: 1.0, k_h: 1.0 };
+    let method = Method::Ciede2000 {
+        k_l: 1.0,
+        k_c: 1.0,
+        k_h: 1.0,
+    };
     let ours1 = one_thread(|| ns(&mut || delta_e_many(&labs, &others, method, &mut de).unwrap()));
     let ours_all = ns(&mut || delta_e_many(&labs, &others, method, &mut de).unwrap());
     let theirs = ns(&mut || {

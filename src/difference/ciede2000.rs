@@ -29,6 +29,7 @@
 //!   mathematical observations. *Color Research & Application* 30(1), 21–30.
 //!   doi:10.1002/col.20070
 
+use crate::difference::lanes::{F4, Real};
 use crate::models::lab::Lab;
 
 /// The parametric factors k_L, k_C, k_H.
@@ -68,91 +69,170 @@ pub fn delta_e_2000(lab1: Lab, lab2: Lab) -> f64 {
 /// sin h̄′ by the multiple-angle formulas. The test module keeps the paper's
 /// form with angles and checks the two agree to 1e-12 relative.
 pub fn delta_e_2000_weighted(lab1: Lab, lab2: Lab, k: Weights) -> f64 {
-    let pow25_7 = 6103515625.0; // 25⁷
-    let c1 = (lab1.a * lab1.a + lab1.b * lab1.b).sqrt();
-    let c2 = (lab2.a * lab2.a + lab2.b * lab2.b).sqrt();
-    let c_bar = (c1 + c2) / 2.0;
-    let c_bar7 = c_bar.powi(7);
-    let g = 0.5 * (1.0 - (c_bar7 / (c_bar7 + pow25_7)).sqrt());
-    let (a1, b1) = ((1.0 + g) * lab1.a, lab1.b);
-    let (a2, b2) = ((1.0 + g) * lab2.a, lab2.b);
+    formula([lab1.l, lab1.a, lab1.b], [lab2.l, lab2.a, lab2.b], k)
+}
+
+/// ΔE₀₀ of each pair `(reference[i], sample[i])` into `out[i]`, four pairs
+/// per step (the same arithmetic as [`delta_e_2000_weighted`], lane by
+/// lane, so the same numbers). Lengths must match (checked by the caller,
+/// [`crate::difference::delta_e_many`]).
+pub(crate) fn delta_e_2000_slice(reference: &[Lab], sample: &[Lab], k: Weights, out: &mut [f64]) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+        // SAFETY: the CPU has just been found to support AVX2 and FMA.
+        unsafe { slice_avx2(reference, sample, k, out) };
+        return;
+    }
+    slice_body(reference, sample, k, out);
+}
+
+/// [`slice_body`] compiled for AVX2 and FMA. No operation is contracted
+/// into an FMA that the portable build does not also fuse (`mul_add` is
+/// correctly rounded either way), so both builds give the same numbers.
+///
+/// # Safety
+/// The CPU must support AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn slice_avx2(reference: &[Lab], sample: &[Lab], k: Weights, out: &mut [f64]) {
+    slice_body(reference, sample, k, out)
+}
+
+#[inline(always)]
+fn slice_body(reference: &[Lab], sample: &[Lab], k: Weights, out: &mut [f64]) {
+    let mut r4 = reference.chunks_exact(4);
+    let mut s4 = sample.chunks_exact(4);
+    let mut o4 = out.chunks_exact_mut(4);
+    for ((r, s), o) in (&mut r4).zip(&mut s4).zip(&mut o4) {
+        let lane = |labs: &[Lab], f: fn(&Lab) -> f64| F4(std::array::from_fn(|i| f(&labs[i])));
+        let d = formula(
+            [lane(r, |c| c.l), lane(r, |c| c.a), lane(r, |c| c.b)],
+            [lane(s, |c| c.l), lane(s, |c| c.a), lane(s, |c| c.b)],
+            k,
+        );
+        o.copy_from_slice(&d.0);
+    }
+    for ((r, s), o) in r4
+        .remainder()
+        .iter()
+        .zip(s4.remainder())
+        .zip(o4.into_remainder())
+    {
+        *o = delta_e_2000_weighted(*r, *s, k);
+    }
+}
+
+/// The formula over any lane type.
+#[inline(always)]
+fn formula<T: Real>(lab1: [T; 3], lab2: [T; 3], k: Weights) -> T {
+    let n = T::splat;
+    let zero = n(0.0);
+    let [l1, a1_in, b1] = lab1;
+    let [l2, a2_in, b2] = lab2;
+    let pow25_7 = n(6103515625.0); // 25⁷
+    let c1 = (a1_in * a1_in + b1 * b1).sqrt();
+    let c2 = (a2_in * a2_in + b2 * b2).sqrt();
+    let c_bar7 = ((c1 + c2) / n(2.0)).powi7();
+    let g = n(0.5) * (n(1.0) - (c_bar7 / (c_bar7 + pow25_7)).sqrt());
+    let a1 = (n(1.0) + g) * a1_in;
+    let a2 = (n(1.0) + g) * a2_in;
     let c1p = (a1 * a1 + b1 * b1).sqrt();
     let c2p = (a2 * a2 + b2 * b2).sqrt();
     let c12 = c1p * c2p;
+    let grey = c12.eq(zero);
 
     // Hue difference: cross = C′₁C′₂ sin Δh′, dot = C′₁C′₂ cos Δh′; the
     // cross product without cancellation (Kahan's 2 × 2 determinant).
     let w = a2 * b1;
     let cross = a1.mul_add(b2, -w) + (-a2).mul_add(b1, w);
     let dot = a1 * a2 + b1 * b2;
-    let antipodal = cross == 0.0 && dot < 0.0;
+    let antipodal = T::and(cross.eq(zero), dot.lt(zero));
     // The upper-half-plane vector has the smaller hue in [0°, 360°).
-    let upper = |a: f64, b: f64| b > 0.0 || (b == 0.0 && a > 0.0);
-    let dh = if c12 == 0.0 {
-        0.0
-    } else {
-        // ΔH′ = 2√(C′₁C′₂) sin(Δh′/2) = sign(Δh′) √(2 C′₁C′₂ (1 − cos Δh′)),
-        // with 1 − cos Δh′ = sin²Δh′ / (1 + cos Δh′) where that is stable.
-        let magnitude = if dot >= 0.0 {
-            cross.abs() * (2.0 / (c12 + dot)).sqrt()
-        } else {
-            (2.0 * (c12 - dot)).sqrt()
-        };
-        let positive = if antipodal {
-            // Exactly 180° apart: Δh′ = h′₂ − h′₁ = ±180°, positive when
-            // colour 1 has the smaller hue.
-            upper(a1, b1)
-        } else {
-            cross > 0.0
-        };
-        if positive { magnitude } else { -magnitude }
-    };
+    let upper1 = T::or(b1.gt(zero), T::and(b1.eq(zero), a1.gt(zero)));
+    // ΔH′ = 2√(C′₁C′₂) sin(Δh′/2) = sign(Δh′) √(2 C′₁C′₂ (1 − cos Δh′)),
+    // with 1 − cos Δh′ = sin²Δh′ / (1 + cos Δh′) where that is stable.
+    let magnitude = T::select(
+        dot.ge(zero),
+        cross.abs() * (n(2.0) / (c12 + dot)).sqrt(),
+        (n(2.0) * (c12 - dot)).sqrt(),
+    );
+    // Exactly 180° apart: Δh′ = h′₂ − h′₁ = ±180°, positive when colour 1
+    // has the smaller hue.
+    let positive = T::select(
+        antipodal,
+        bool_lane::<T>(upper1),
+        bool_lane::<T>(cross.gt(zero)),
+    );
+    let dh = T::select(
+        grey,
+        zero,
+        T::select(positive.gt(zero), magnitude, -magnitude),
+    );
 
     // Mean hue as a unit vector (cos h̄′, sin h̄′).
-    let (hc, hs) = if c12 == 0.0 {
-        // The paper's h̄′ = h′₁ + h′₂: the hue of whichever is not grey.
-        let (a, b, c) = if c1p != 0.0 {
-            (a1, b1, c1p)
-        } else {
-            (a2, b2, c2p)
-        };
-        if c == 0.0 { (1.0, 0.0) } else { (a / c, b / c) }
-    } else if antipodal {
-        // |h′₁ − h′₂| = 180° takes the plain mean: 90° past the smaller hue.
-        let (a, b, c) = if upper(a1, b1) {
-            (a1, b1, c1p)
-        } else {
-            (a2, b2, c2p)
-        };
-        (-b / c, a / c)
-    } else {
-        let (sa, sb) = (a1 / c1p + a2 / c2p, b1 / c1p + b2 / c2p);
-        let norm = (sa * sa + sb * sb).sqrt();
-        (sa / norm, sb / norm)
-    };
-    let (c2h, s2h) = (hc * hc - hs * hs, 2.0 * hs * hc);
-    let (c3h, s3h) = (hc * (4.0 * hc * hc - 3.0), hs * (3.0 - 4.0 * hs * hs));
-    let (c4h, s4h) = (2.0 * c2h * c2h - 1.0, 2.0 * s2h * c2h);
-    let t =
-        1.0 - 0.17 * (hc * COS_30 + hs * SIN_30) + 0.24 * c2h + 0.32 * (c3h * COS_6 - s3h * SIN_6)
-            - 0.20 * (c4h * COS_63 + s4h * SIN_63);
-    let h_bar = hs.atan2(hc).to_degrees();
-    let h_bar = if h_bar < 0.0 { h_bar + 360.0 } else { h_bar };
-    let d_theta = 30.0 * (-((h_bar - 275.0) / 25.0).powi(2)).exp();
+    // Not both grey: the paper's h̄′ = h′₁ + h′₂ is the hue of the other.
+    let one_grey = T::not(c1p.eq(zero));
+    let (ga, gb, gc) = (
+        T::select(one_grey, a1, a2),
+        T::select(one_grey, b1, b2),
+        T::select(one_grey, c1p, c2p),
+    );
+    let both_grey = gc.eq(zero);
+    let (grey_c, grey_s) = (
+        T::select(both_grey, n(1.0), ga / gc),
+        T::select(both_grey, zero, gb / gc),
+    );
+    // |h′₁ − h′₂| = 180° takes the plain mean: 90° past the smaller hue.
+    let (ua, ub, uc) = (
+        T::select(upper1, a1, a2),
+        T::select(upper1, b1, b2),
+        T::select(upper1, c1p, c2p),
+    );
+    let (anti_c, anti_s) = (-ub / uc, ua / uc);
+    // Otherwise the bisector of the shorter arc.
+    let (sa, sb) = (a1 / c1p + a2 / c2p, b1 / c1p + b2 / c2p);
+    let norm = (sa * sa + sb * sb).sqrt();
+    let hc = T::select(grey, grey_c, T::select(antipodal, anti_c, sa / norm));
+    let hs = T::select(grey, grey_s, T::select(antipodal, anti_s, sb / norm));
 
-    let dl = lab2.l - lab1.l;
+    let (c2h, s2h) = (hc * hc - hs * hs, n(2.0) * hs * hc);
+    let (c3h, s3h) = (
+        hc * (n(4.0) * hc * hc - n(3.0)),
+        hs * (n(3.0) - n(4.0) * hs * hs),
+    );
+    let (c4h, s4h) = (n(2.0) * c2h * c2h - n(1.0), n(2.0) * s2h * c2h);
+    let t = n(1.0) - n(0.17) * (hc * n(COS_30) + hs * n(SIN_30))
+        + n(0.24) * c2h
+        + n(0.32) * (c3h * n(COS_6) - s3h * n(SIN_6))
+        - n(0.20) * (c4h * n(COS_63) + s4h * n(SIN_63));
+    let h_bar = hs.atan2(hc) * n(180.0 / std::f64::consts::PI);
+    let h_bar = T::select(h_bar.lt(zero), h_bar + n(360.0), h_bar);
+    let q = (h_bar - n(275.0)) / n(25.0);
+    let d_theta = n(30.0) * (-(q * q)).exp();
+
+    let dl = l2 - l1;
     let dc = c2p - c1p;
-    let l_bar = (lab1.l + lab2.l) / 2.0;
-    let c_bar_p = (c1p + c2p) / 2.0;
-    let c_bar_p7 = c_bar_p.powi(7);
-    let r_c = 2.0 * (c_bar_p7 / (c_bar_p7 + pow25_7)).sqrt();
-    let l50 = (l_bar - 50.0) * (l_bar - 50.0);
-    let s_l = 1.0 + 0.015 * l50 / (20.0 + l50).sqrt();
-    let s_c = 1.0 + 0.045 * c_bar_p;
-    let s_h = 1.0 + 0.015 * c_bar_p * t;
-    let r_t = -(2.0 * d_theta).to_radians().sin() * r_c;
-    let (l, c, h) = (dl / (k.k_l * s_l), dc / (k.k_c * s_c), dh / (k.k_h * s_h));
+    let l_bar = (l1 + l2) / n(2.0);
+    let c_bar_p = (c1p + c2p) / n(2.0);
+    let c_bar_p7 = c_bar_p.powi7();
+    let r_c = n(2.0) * (c_bar_p7 / (c_bar_p7 + pow25_7)).sqrt();
+    let l50 = (l_bar - n(50.0)) * (l_bar - n(50.0));
+    let s_l = n(1.0) + n(0.015) * l50 / (n(20.0) + l50).sqrt();
+    let s_c = n(1.0) + n(0.045) * c_bar_p;
+    let s_h = n(1.0) + n(0.015) * c_bar_p * t;
+    let r_t = -(n(2.0) * d_theta * n(std::f64::consts::PI / 180.0)).sin() * r_c;
+    let (l, c, h) = (
+        dl / (n(k.k_l) * s_l),
+        dc / (n(k.k_c) * s_c),
+        dh / (n(k.k_h) * s_h),
+    );
     (l * l + c * c + h * h + r_t * c * h).sqrt()
+}
+
+/// 1 where `m`, else 0, per lane.
+#[inline(always)]
+fn bool_lane<T: Real>(m: T::Mask) -> T {
+    T::select(m, T::splat(1.0), T::splat(0.0))
 }
 
 /// cos 30°, sin 30°, cos 6°, sin 6°, cos 63°, sin 63° (T's phase shifts),
@@ -234,6 +314,42 @@ mod tests {
         let r_t = -(2.0 * d_theta).to_radians().sin() * r_c;
         let (l, c, h) = (dl / (k.k_l * s_l), dc / (k.k_c * s_c), dh / (k.k_h * s_h));
         (l * l + c * c + h * h + r_t * c * h).sqrt()
+    }
+
+    #[test]
+    fn four_lane_slices_give_the_scalar_numbers() {
+        let labs: Vec<Lab> = (0..103)
+            .map(|i| {
+                let t = i as f64;
+                Lab::new(
+                    (t * 7.3) % 100.0,
+                    (t * 13.7) % 90.0 - 45.0,
+                    (t * 5.1) % 70.0 - 35.0,
+                )
+            })
+            .collect();
+        let mut others = labs.clone();
+        others.rotate_left(5);
+        // Greys and an exactly opposite pair among them.
+        others[3] = Lab::new(50.0, 0.0, 0.0);
+        let (p, q) = (Lab::new(50.0, -0.001, 2.49), Lab::new(50.0, 0.001, -2.49));
+        let mut reference = labs.clone();
+        reference[6] = p;
+        others[6] = q;
+        let k = Weights {
+            k_l: 2.0,
+            k_c: 1.0,
+            k_h: 1.0,
+        };
+        let mut out = vec![0.0; labs.len()];
+        delta_e_2000_slice(&reference, &others, k, &mut out);
+        for i in 0..labs.len() {
+            assert_eq!(
+                out[i],
+                delta_e_2000_weighted(reference[i], others[i], k),
+                "pair {i}"
+            );
+        }
     }
 
     #[test]

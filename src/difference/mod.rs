@@ -15,6 +15,7 @@ pub mod cie1976;
 pub mod cie1994;
 pub mod ciede2000;
 pub mod cmc;
+mod lanes;
 
 use crate::error::{Error, Result};
 use crate::models::lab::Lab;
@@ -93,9 +94,14 @@ pub fn delta_e_many(
             ),
         ));
     }
-    let run = |r: &[Lab], s: &[Lab], o: &mut [f64]| {
-        for ((r, s), o) in r.iter().zip(s).zip(o.iter_mut()) {
-            *o = delta_e(*r, *s, method);
+    let run = |r: &[Lab], s: &[Lab], o: &mut [f64]| match method {
+        Method::Ciede2000 { k_l, k_c, k_h } => {
+            ciede2000::delta_e_2000_slice(r, s, ciede2000::Weights { k_l, k_c, k_h }, o)
+        }
+        _ => {
+            for ((r, s), o) in r.iter().zip(s).zip(o.iter_mut()) {
+                *o = delta_e(*r, *s, method);
+            }
         }
     };
     const TASK: usize = 1 << 12;
