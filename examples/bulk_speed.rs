@@ -3,8 +3,10 @@
 //! colour. `cargo run --release --example bulk_speed`
 //!
 //! Prints ns per pixel (best of several batches) on 1,000,000 pixels, one
-//! thread and all threads, for tristimulus and palette, and the ratio. The
-//! criterion version of the same cases is `cargo bench --bench models`.
+//! thread and all threads, for tristimulus and palette, and the ratio; with
+//! `--json`, one JSON object of the same figures (python-check/speed.py
+//! reads it to set colour-science's times beside them). The criterion
+//! version of the same cases is `cargo bench --bench models`.
 
 use palette::color_difference::ImprovedCiede2000;
 use palette::{FromColor, IntoColor, Lab as PLab, LinSrgb, Srgb, white_point::D65};
@@ -20,6 +22,8 @@ mod support;
 use support::best_ns_per_call;
 
 const N: usize = 1_000_000;
+
+static JSON: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
 
 fn pixels_u8() -> Vec<[u8; 3]> {
     let mut state = 0x9e37_79b9_7f4a_7c15u64;
@@ -43,6 +47,9 @@ fn one_thread<T: Send>(f: impl FnOnce() -> T + Send) -> T {
 }
 
 fn report(name: &str, ours: f64, theirs: Option<f64>) {
+    if JSON.load(std::sync::atomic::Ordering::Relaxed) {
+        return;
+    }
     match theirs {
         Some(t) => println!(
             "{name:<48} {ours:>8.2} ns   palette {t:>8.2} ns   {:>6.1}x",
@@ -53,6 +60,9 @@ fn report(name: &str, ours: f64, theirs: Option<f64>) {
 }
 
 fn main() {
+    let json = std::env::args().any(|a| a == "--json");
+    JSON.store(json, std::sync::atomic::Ordering::Relaxed);
+    let mut figures: Vec<(&str, f64)> = Vec::new();
     let white = Xy::new(0.3127, 0.329).to_xyz();
     let src = pixels_u8();
     let k = SrgbToLab::new(white);
@@ -75,10 +85,17 @@ fn main() {
             worst[c] = worst[c].max((f64::from(l[c]) - want).abs());
         }
     }
-    println!(
-        "sRGB u8 -> Lab f32 over all 16,777,216 colours: max |dL| {:.2e}, |da| {:.2e}, |db| {:.2e} against the f64 reference",
-        worst[0], worst[1], worst[2]
-    );
+    figures.extend([
+        ("max_abs_dl_u8_f32", worst[0]),
+        ("max_abs_da_u8_f32", worst[1]),
+        ("max_abs_db_u8_f32", worst[2]),
+    ]);
+    if !json {
+        println!(
+            "sRGB u8 -> Lab f32 over all 16,777,216 colours: max |dL| {:.2e}, |da| {:.2e}, |db| {:.2e} against the f64 reference",
+            worst[0], worst[1], worst[2]
+        );
+    }
 
     let ns = |f: &mut dyn FnMut()| best_ns_per_call(5, f) / N as f64;
     let ours1 = one_thread(|| ns(&mut || k.u8_to_f32(&src, &mut out32).unwrap()));
@@ -92,6 +109,10 @@ fn main() {
         }
     });
     report("sRGB u8 -> Lab f32, one thread", ours1, Some(theirs));
+    figures.extend([
+        ("srgb8_lab_f32_1t", ours1),
+        ("palette_srgb8_lab_table", theirs),
+    ]);
     let theirs_format = ns(&mut || {
         for (p, o) in src.iter().zip(out32.iter_mut()) {
             let lab: PLab<D65, f32> = Srgb::new(p[0], p[1], p[2])
@@ -107,6 +128,7 @@ fn main() {
         Some(theirs_format),
     );
     report("sRGB u8 -> Lab f32, all threads", ours_all, Some(theirs));
+    figures.push(("srgb8_lab_f32_all", ours_all));
 
     let src64: Vec<[f64; 3]> = src
         .iter()
@@ -123,6 +145,15 @@ fn main() {
         }
     });
     report("sRGB f64 -> Lab f64, one thread", ours1, Some(theirs));
+    figures.extend([("srgb_f64_lab_1t", ours1), ("palette_srgb_f64_lab", theirs)]);
+    let decode = tristimulus::models::bulk::RgbTransform::to_xyz(&srgb, true);
+    let ours_decode = one_thread(|| ns(&mut || decode.f64_to_f64(&src64, &mut out64).unwrap()));
+    report(
+        "sRGB f64 -> XYZ f64 (decoding), one thread",
+        ours_decode,
+        None,
+    );
+    figures.push(("srgb_f64_xyz_1t", ours_decode));
 
     let xyz: Vec<[f64; 3]> = src64
         .iter()
@@ -137,6 +168,7 @@ fn main() {
         }
     });
     report("XYZ f64 -> Lab f64, one thread", ours1, Some(theirs));
+    figures.extend([("xyz_lab_f64_1t", ours1), ("palette_xyz_lab_f64", theirs)]);
 
     let labs: Vec<Lab> = out64.iter().map(|l| Lab::new(l[0], l[1], l[2])).collect();
     let mut others = labs.clone();
@@ -160,6 +192,18 @@ fn main() {
     });
     report("CIEDE2000 per pair, one thread", ours1, Some(theirs));
     report("CIEDE2000 per pair, all threads", ours_all, Some(theirs));
+    figures.extend([
+        ("ciede2000_1t", ours1),
+        ("ciede2000_all", ours_all),
+        ("palette_ciede2000", theirs),
+    ]);
+    if json {
+        let body: Vec<String> = figures
+            .iter()
+            .map(|(k, v)| format!("\"{k}\": {v}"))
+            .collect();
+        println!("{{{}}}", body.join(", "));
+    }
     let _ = delta_e_2000;
     let _ = (LinSrgb::<f64>::new(0.0, 0.0, 0.0), Xyz::default());
 }

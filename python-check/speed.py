@@ -82,7 +82,60 @@ def main() -> int:
     print(f"{'operation':<36} {'colour-science':>16} {'tristimulus':>14} {'ratio':>10}")
     for key, t in theirs.items():
         print(f"{key:<36} {t / 1e3:>13.2f} µs {ours[key]:>11.1f} ns {t / ours[key]:>9.0f}×")
+    models()
     return 0
+
+
+def models():
+    """Bulk colour conversions on 1,000,000 items: colour-science (numpy,
+    one thread) against examples/bulk_speed.rs (one thread, and all)."""
+    bulk = json.loads(subprocess.run(
+        ["cargo", "run", "--release", "--quiet", "--example", "bulk_speed", "--", "--json"],
+        cwd=ROOT, check=True, capture_output=True, text=True).stdout)
+    n = 1_000_000
+    rng = np.random.default_rng(2)
+    rgb8 = rng.integers(0, 256, (n, 3)).astype(np.uint8)
+    rgb = rgb8 / 255.0
+    d65 = np.array([0.3127, 0.329])
+    xyz = colour.RGB_to_XYZ(rgb, "sRGB", apply_cctf_decoding=True)
+    lab = colour.XYZ_to_Lab(xyz, d65)
+    lab2 = np.roll(lab, 1, axis=0)
+    per = lambda f: best(f, number=1) / n  # noqa: E731
+    theirs = {
+        "srgb8_lab": per(lambda: colour.XYZ_to_Lab(
+            colour.RGB_to_XYZ(rgb8 / 255.0, "sRGB", apply_cctf_decoding=True), d65)),
+        "srgb_xyz": per(lambda: colour.RGB_to_XYZ(rgb, "sRGB", apply_cctf_decoding=True)),
+        "xyz_lab": per(lambda: colour.XYZ_to_Lab(xyz, d65)),
+        "ciede2000": per(lambda: colour.delta_E(lab, lab2, method="CIE 2000")),
+    }
+    rows = [
+        ("sRGB u8 -> Lab (f32 ours)", theirs["srgb8_lab"], bulk["srgb8_lab_f32_1t"],
+         bulk["srgb8_lab_f32_all"], bulk["palette_srgb8_lab_table"]),
+        ("  palette via into_format::<f32>()", None, bulk["srgb8_lab_f32_1t"], None,
+         bulk["palette_srgb8_lab_into_format"]),
+        ("sRGB f64 -> XYZ (decoding)", theirs["srgb_xyz"], bulk["srgb_f64_xyz_1t"], None, None),
+        ("sRGB f64 -> Lab f64", None, bulk["srgb_f64_lab_1t"], None, bulk["palette_srgb_f64_lab"]),
+        ("XYZ f64 -> Lab f64", theirs["xyz_lab"], bulk["xyz_lab_f64_1t"], None,
+         bulk["palette_xyz_lab_f64"]),
+        ("CIEDE2000", theirs["ciede2000"], bulk["ciede2000_1t"], bulk["ciede2000_all"],
+         bulk["palette_ciede2000"]),
+    ]
+    print()
+    print("ns per item, 1,000,000 items; ratios are the peer's time over ours on one thread "
+          "(all threads in brackets)")
+    print(f"{'operation':<36} {'colour':>9} {'palette':>9} {'ours 1t':>9} {'ours all':>9} "
+          f"{'vs colour':>14} {'vs palette':>14}")
+    for name, c, one, every, p in rows:
+        def ratio(peer):
+            if peer is None:
+                return ""
+            text = f"{peer / one:.1f}×"
+            return text + (f" ({peer / every:.0f}×)" if every else "")
+        fmt = lambda v: f"{v:9.1f}" if v is not None else " " * 9  # noqa: E731
+        print(f"{name:<36} {fmt(c)} {fmt(p)} {fmt(one)} {fmt(every)} {ratio(c):>14} {ratio(p):>14}")
+    print(f"sRGB u8 -> Lab f32 max |error| against the f64 path over all 2^24 colours: "
+          f"L* {bulk['max_abs_dl_u8_f32']:.2e}, a* {bulk['max_abs_da_u8_f32']:.2e}, "
+          f"b* {bulk['max_abs_db_u8_f32']:.2e}")
 
 
 if __name__ == "__main__":

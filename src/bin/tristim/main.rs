@@ -7,6 +7,7 @@
 
 mod convert;
 mod eval;
+mod image;
 mod input;
 mod spectrum;
 
@@ -38,6 +39,9 @@ enum Command {
     /// (one request per stdin line, one answer per stdout line); the
     /// colour-science harness drives this.
     Eval,
+    /// OpenEXR images: convert whole images between RGB spaces and XYZ.
+    #[command(subcommand)]
+    Image(image::ImageCommand),
 }
 
 /// An error of the CLI: the library's, an I/O failure, or a usage mistake.
@@ -55,13 +59,18 @@ impl std::fmt::Display for CliError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             CliError::Library(e) => {
-                write!(f, "{e}")?;
+                // The chain of causes, each once: a message that already
+                // quotes its cause (as the I/O errors do) is not repeated.
+                let mut text = e.to_string();
                 let mut source = std::error::Error::source(e);
                 while let Some(s) = source {
-                    write!(f, ": {s}")?;
+                    let cause = s.to_string();
+                    if !text.contains(&cause) {
+                        text = format!("{text}: {cause}");
+                    }
                     source = s.source();
                 }
-                Ok(())
+                write!(f, "{text}")
             }
             CliError::Io(e) => write!(f, "{e}"),
             CliError::Usage(m) => write!(f, "{m}"),
@@ -90,6 +99,7 @@ fn main() -> ExitCode {
         Command::Eval => eval::run(io::stdin().lock(), &mut out),
         Command::Convert(args) => convert::run_convert(args, io::stdin().lock(), &mut out),
         Command::DeltaE(args) => convert::run_delta_e(args, io::stdin().lock(), &mut out),
+        Command::Image(command) => image::run(command),
     };
     let result = result.and_then(|()| out.flush().map_err(CliError::Io));
     match result {

@@ -1,0 +1,620 @@
+//! `tristim image convert`: whole OpenEXR images between RGB spaces and XYZ
+//! through the library's bulk path ([`RgbTransform`]).
+//!
+//! - Every layer (part) of the file and every group of channels named `R`,
+//!   `G`, `B` (or `PREFIX.R`, `PREFIX.G`, `PREFIX.B`, as in `diffuse.R`) is
+//!   converted, at every resolution level; all other channels (alpha, depth,
+//!   ...) and attributes are carried through unchanged, except the
+//!   `chromaticities` attribute, which is set to the destination's.
+//! - Samples are read as f32 and converted in f32. Each R, G, B channel keeps
+//!   its sample type: half stays half (rounded once, at the end; a value
+//!   beyond ±65504 becomes ±inf, as in any half image), float stays float,
+//!   and a u32 channel (which cannot hold the result) becomes float.
+//! - EXR holds linear light, so the default is linear in and out; `--decode`
+//!   and `--encode` apply the RGB spaces' transfer functions.
+//! - `xyz` is CIE XYZ relative to the working white of `tristim convert`,
+//!   D65 (Y = 1 for the white): an RGB space with another white (ACES,
+//!   ProPhoto's D50, DCI-P3, C, E) is adapted to and from D65 with
+//!   `--adaptation`, so that `image convert` and `convert` agree colour for
+//!   colour.
+//! - The output is written to `.NAME.tmp-PID` beside it and renamed over
+//!   `OUT` when complete, so `OUT` is never half-written; on an error the
+//!   temporary file is removed. `IN` and `OUT` may be the same file.
+
+use std::collections::BTreeMap;
+use std::fs::{self, File};
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+
+use clap::{Args, Subcommand};
+use exr::image::read::image::ReadLayers;
+use exr::image::read::layers::ReadChannels;
+use exr::image::write::WritableImage;
+use exr::image::{AnyChannel, AnyImage, FlatSamples, Levels};
+use exr::math::Vec2;
+use exr::meta::MetaData;
+use exr::meta::attribute::Chromaticities;
+use exr::prelude::f16;
+use indicatif::{ProgressBar, ProgressStyle};
+use tristimulus::adaptation::Cat;
+use tristimulus::models::bulk::RgbTransform;
+use tristimulus::models::convert::Options;
+use tristimulus::models::rgb::{RgbSpace, Transfer};
+use tristimulus::xyz::Xy;
+
+use crate::CliError;
+
+/// Pixels converted per step, in whole rows: large enough for the bulk path
+/// to run on all cores, small enough that the progress bar moves.
+const CHUNK_PIXELS: usize = 1 << 18;
+
+/// Images with more pixels than this get a progress bar (on a terminal).
+const PROGRESS_PIXELS: usize = 1 << 20;
+
+/// Steps of the bar while reading and writing (exr reports a fraction).
+const IO_STEPS: u64 = 1000;
+
+/// Chromaticities attributes within this of a space's (in x and y; the
+/// attribute is f32 and published primaries have 4 decimals) name that space.
+const CHROMATICITY_MATCH: f32 = 1e-4;
+
+/// `tristim image` subcommands.
+#[derive(Debug, Subcommand)]
+pub enum ImageCommand {
+    /// Convert an OpenEXR image's R, G, B channels from one colour space to
+    /// another (linear light in and out unless --decode/--encode).
+    #[command(after_help = convert_help())]
+    Convert(ConvertArgs),
+}
+
+/// `tristim image convert` arguments.
+#[derive(Debug, Args)]
+pub struct ConvertArgs {
+    /// The OpenEXR image to read.
+    input: PathBuf,
+    /// The OpenEXR image to write (replaced whole when complete; may be the
+    /// input).
+    output: PathBuf,
+    /// The space of the input's R, G, B channels: an RGB space (see below)
+    /// or xyz.
+    #[arg(long)]
+    from: String,
+    /// The space to convert to.
+    #[arg(long)]
+    to: String,
+    /// Chromatic adaptation between different whites: cat02 (default, as
+    /// colour-science), cat16, bradford, von-kries, xyz-scaling, ..., or
+    /// none.
+    #[arg(long, default_value = "cat02")]
+    adaptation: String,
+    /// The input is encoded with --from's transfer function; decode it first.
+    #[arg(long)]
+    decode: bool,
+    /// Encode the output with --to's transfer function.
+    #[arg(long)]
+    encode: bool,
+}
+
+fn convert_help() -> String {
+    format!(
+        "Spaces: {} xyz\n\nRGB is linear light (as OpenEXR holds it) unless --decode/--encode. \
+         xyz is CIE XYZ with Y = 1 for the D65 white, as in `tristim convert`; RGB spaces with \
+         another white are adapted to it with --adaptation. Other channels (alpha, depth) are \
+         copied unchanged; half channels stay half, float stays float.",
+        RgbSpace::names().join(" ")
+    )
+}
+
+/// Runs `tristim image ...`.
+pub fn run(command: ImageCommand) -> Result<(), CliError> {
+    match command {
+        ImageCommand::Convert(args) => run_convert(&args),
+    }
+}
+
+/// One side of a conversion.
+#[derive(Debug, Clone)]
+enum Side {
+    Rgb(Box<RgbSpace>),
+    Xyz,
+}
+
+impl Side {
+    fn named(name: &str, flag: &str) -> Result<Side, CliError> {
+        if name.trim().eq_ignore_ascii_case("xyz") {
+            return Ok(Side::Xyz);
+        }
+        RgbSpace::named(name)
+            .map(|s| Side::Rgb(Box::new(s)))
+            .map_err(|e| CliError::Usage(format!("{flag}: {e}, or xyz")))
+    }
+
+    /// The OpenEXR chromaticities of the side's values: the RGB space's
+    /// primaries and white, or for XYZ the convention of OpenEXR's
+    /// `ImfChromaticities` (X, Y, Z as primaries, white E).
+    fn chromaticities(&self) -> Chromaticities {
+        match self {
+            Side::Rgb(s) => rgb_chromaticities(s),
+            Side::Xyz => Chromaticities {
+                red: Vec2(1.0, 0.0),
+                green: Vec2(0.0, 1.0),
+                blue: Vec2(0.0, 0.0),
+                white: Vec2(1.0 / 3.0, 1.0 / 3.0),
+            },
+        }
+    }
+}
+
+/// An RGB space's primaries and white as an OpenEXR attribute.
+fn rgb_chromaticities(space: &RgbSpace) -> Chromaticities {
+    let v = |p: Xy| Vec2(p.x as f32, p.y as f32);
+    let [r, g, b] = space.primaries();
+    Chromaticities {
+        red: v(r),
+        green: v(g),
+        blue: v(b),
+        white: v(space.white()),
+    }
+}
+
+/// The bulk transforms that take `from` to `to`, applied in order.
+///
+/// XYZ is relative to the working white D65; an RGB space with another
+/// white goes through linear RGB of a D65 space whose matrices are derived
+/// (inverse to rounding) so that the adaptation is one matrix away.
+fn plan(
+    from: &Side,
+    to: &Side,
+    cat: Option<Cat>,
+    decode: bool,
+    encode: bool,
+) -> Result<Vec<RgbTransform>, CliError> {
+    let white = Options::default().white;
+    let pivot = || {
+        RgbSpace::from_primaries(
+            "D65 pivot",
+            RgbSpace::srgb().primaries(),
+            white,
+            "D65",
+            Transfer::Linear,
+        )
+    };
+    let direct = |s: &RgbSpace| cat.is_none() || s.white() == white;
+    Ok(match (from, to) {
+        (Side::Rgb(s), Side::Rgb(d)) => vec![RgbTransform::between(s, d, cat, decode, encode)],
+        (Side::Rgb(s), Side::Xyz) if direct(s) => vec![RgbTransform::to_xyz(s, decode)],
+        (Side::Rgb(s), Side::Xyz) => {
+            let p = pivot()?;
+            vec![
+                RgbTransform::between(s, &p, cat, decode, false),
+                RgbTransform::to_xyz(&p, false),
+            ]
+        }
+        (Side::Xyz, Side::Rgb(d)) if direct(d) => vec![RgbTransform::from_xyz(d, encode)],
+        (Side::Xyz, Side::Rgb(d)) => {
+            let p = pivot()?;
+            vec![
+                RgbTransform::from_xyz(&p, false),
+                RgbTransform::between(&p, d, cat, false, encode),
+            ]
+        }
+        (Side::Xyz, Side::Xyz) => Vec::new(),
+    })
+}
+
+/// Runs `tristim image convert`.
+fn run_convert(a: &ConvertArgs) -> Result<(), CliError> {
+    let from = Side::named(&a.from, "--from")?;
+    let to = Side::named(&a.to, "--to")?;
+    if a.decode && matches!(from, Side::Xyz) {
+        return Err(CliError::Usage(
+            "--decode: --from xyz has no transfer function to decode".into(),
+        ));
+    }
+    if a.encode && matches!(to, Side::Xyz) {
+        return Err(CliError::Usage(
+            "--encode: --to xyz has no transfer function to encode".into(),
+        ));
+    }
+    let cat = if a.adaptation.trim().eq_ignore_ascii_case("none") {
+        None
+    } else {
+        Some(
+            Cat::from_name(&a.adaptation)
+                .map_err(|e| CliError::Usage(format!("--adaptation: {e}, or none")))?,
+        )
+    };
+    let steps = plan(&from, &to, cat, a.decode, a.encode)?;
+    let output = Output::new(&a.output)?;
+
+    // Read the header first: a cheap check that IN is an EXR, and its size.
+    let meta = MetaData::read_from_file(&a.input, false).map_err(|e| read_error(&a.input, e))?;
+    let pixels: usize = meta.headers.iter().map(|h| h.layer_size.area()).sum();
+    let bar = progress_bar(pixels);
+
+    bar.set_message("reading");
+    bar.set_length(IO_STEPS);
+    let on_read = {
+        let bar = bar.clone();
+        move |f: f64| bar.set_position(io_position(f))
+    };
+    let mut image: AnyImage = exr::image::read::read()
+        .no_deep_data()
+        .all_resolution_levels()
+        .all_channels()
+        .all_layers()
+        .all_attributes()
+        .on_progress(on_read)
+        .from_file(&a.input)
+        .map_err(|e| read_error(&a.input, e))?;
+
+    if let (Side::Rgb(space), Some(declared)) = (&from, &image.attributes.chromaticities) {
+        warn_if_other_chromaticities(&a.input, space, declared);
+    }
+    let groups = rgb_groups(&a.input, &image)?;
+    let total: usize = groups.iter().map(|g| g.samples).sum();
+    bar.set_message("converting");
+    bar.set_length(total as u64);
+    bar.set_position(0);
+    for g in &groups {
+        let layer = &mut image.layer_data[g.layer];
+        let width = layer.size.width().max(1);
+        let list = &mut layer.channel_data.list;
+        convert_group(list, &g.prefix, width, &steps, &bar)?;
+    }
+    image.attributes.chromaticities = Some(to.chromaticities());
+
+    bar.set_message("writing");
+    bar.set_length(IO_STEPS);
+    bar.set_position(0);
+    let result = output.write(&image, &bar);
+    bar.finish_and_clear();
+    result
+}
+
+/// A bar on stderr for a large image on a terminal; hidden otherwise.
+fn progress_bar(pixels: usize) -> ProgressBar {
+    if pixels <= PROGRESS_PIXELS || !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let style = ProgressStyle::with_template("{msg:>10} [{bar:40}] {percent:>3}% {elapsed}")
+        .map(|s| s.progress_chars("=> "))
+        .unwrap_or_else(|_| ProgressStyle::default_bar());
+    ProgressBar::new(IO_STEPS).with_style(style)
+}
+
+fn io_position(fraction: f64) -> u64 {
+    (fraction.clamp(0.0, 1.0) * IO_STEPS as f64) as u64
+}
+
+/// An exr error while reading `path`, naming the file.
+fn read_error(path: &Path, e: exr::error::Error) -> CliError {
+    let p = path.display();
+    match e {
+        exr::error::Error::Io(source) => CliError::Usage(format!("cannot read {p}: {source}")),
+        exr::error::Error::Invalid(m) => {
+            CliError::Usage(format!("{p}: not a valid OpenEXR file ({m})"))
+        }
+        exr::error::Error::NotSupported(m) => CliError::Usage(format!(
+            "{p}: an OpenEXR feature the reader does not support ({m})"
+        )),
+        exr::error::Error::Aborted => CliError::Usage(format!("{p}: reading was aborted")),
+    }
+}
+
+/// Warns when the input declares the chromaticities of another space than
+/// `--from`'s (the conversion goes ahead as `--from` says).
+fn warn_if_other_chromaticities(input: &Path, from: &RgbSpace, declared: &Chromaticities) {
+    let near = |a: Vec2<f32>, b: Vec2<f32>| {
+        (a.x() - b.x()).abs() <= CHROMATICITY_MATCH && (a.y() - b.y()).abs() <= CHROMATICITY_MATCH
+    };
+    let same = |c: &Chromaticities| {
+        near(c.red, declared.red)
+            && near(c.green, declared.green)
+            && near(c.blue, declared.blue)
+            && near(c.white, declared.white)
+    };
+    if same(&rgb_chromaticities(from)) {
+        return;
+    }
+    let known = RgbSpace::names()
+        .into_iter()
+        .find(|n| RgbSpace::named(n).is_ok_and(|s| same(&rgb_chromaticities(&s))));
+    let what = match known {
+        Some(n) => format!("the chromaticities of {n}"),
+        None => format!(
+            "chromaticities red {},{} green {},{} blue {},{} white {},{}",
+            declared.red.x(),
+            declared.red.y(),
+            declared.green.x(),
+            declared.green.y(),
+            declared.blue.x(),
+            declared.blue.y(),
+            declared.white.x(),
+            declared.white.y()
+        ),
+    };
+    eprintln!(
+        "tristim: warning: {} declares {what}, not {}'s; converting from {} as --from says",
+        input.display(),
+        from.name(),
+        from.name()
+    );
+}
+
+/// One set of R, G, B channels in one layer.
+struct Group {
+    layer: usize,
+    /// `""` for `R`, `G`, `B`; `"diffuse."` for `diffuse.R`, ...
+    prefix: String,
+    /// Samples per channel over all resolution levels.
+    samples: usize,
+}
+
+/// Which of R, G, B a channel name is, and its prefix.
+fn rgb_part(name: &str) -> Option<(&str, usize)> {
+    let (prefix, base) = match name.rfind('.') {
+        Some(i) => name.split_at(i + 1),
+        None => ("", name),
+    };
+    ["R", "G", "B"]
+        .iter()
+        .position(|c| *c == base)
+        .map(|k| (prefix, k))
+}
+
+/// Every complete R, G, B group of the image; an error names the file and
+/// layer when a group is incomplete or its channels differ in size, or when
+/// there is none.
+fn rgb_groups(input: &Path, image: &AnyImage) -> Result<Vec<Group>, CliError> {
+    let p = input.display();
+    let mut groups = Vec::new();
+    for (index, layer) in image.layer_data.iter().enumerate() {
+        let where_ = match &layer.attributes.layer_name {
+            Some(n) => format!("{p}, layer {n:?}"),
+            None if image.layer_data.len() > 1 => format!("{p}, layer {}", index + 1),
+            None => p.to_string(),
+        };
+        let mut found: BTreeMap<String, [Option<&AnyChannel<Levels<FlatSamples>>>; 3]> =
+            BTreeMap::new();
+        for ch in &layer.channel_data.list {
+            let name = ch.name.to_string();
+            if let Some((prefix, k)) = rgb_part(&name) {
+                found.entry(prefix.to_string()).or_default()[k] = Some(ch);
+            }
+        }
+        for (prefix, chans) in found {
+            let [Some(r), Some(g), Some(b)] = chans else {
+                let (have, missing): (Vec<_>, Vec<_>) = chans
+                    .iter()
+                    .zip(["R", "G", "B"])
+                    .partition(|(c, _)| c.is_some());
+                let names = |v: Vec<(_, &str)>| {
+                    v.iter()
+                        .map(|(_, n)| format!("{prefix}{n}"))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                };
+                return Err(CliError::Usage(format!(
+                    "{where_}: channels {} but no {}; a colour needs {prefix}R, {prefix}G \
+                     and {prefix}B",
+                    names(have),
+                    names(missing)
+                )));
+            };
+            let sizes = |c: &AnyChannel<Levels<FlatSamples>>| -> Vec<usize> {
+                c.sample_data
+                    .levels_as_slice()
+                    .iter()
+                    .map(FlatSamples::len)
+                    .collect()
+            };
+            if sizes(r) != sizes(g) || sizes(r) != sizes(b) {
+                return Err(CliError::Usage(format!(
+                    "{where_}: channels {prefix}R, {prefix}G, {prefix}B are sampled \
+                     differently (sampling {:?}, {:?}, {:?}); cannot convert",
+                    r.sampling, g.sampling, b.sampling
+                )));
+            }
+            groups.push(Group {
+                layer: index,
+                prefix,
+                samples: sizes(r).iter().sum(),
+            });
+        }
+    }
+    if groups.is_empty() {
+        let names: Vec<String> = image
+            .layer_data
+            .iter()
+            .flat_map(|l| l.channel_data.list.iter().map(|c| c.name.to_string()))
+            .collect();
+        return Err(CliError::Usage(format!(
+            "{p}: no R, G, B channels to convert (the channels are: {})",
+            names.join(", ")
+        )));
+    }
+    Ok(groups)
+}
+
+/// The samples of one channel at one level, as a type the result fits in.
+enum Plane<'a> {
+    F16(&'a mut [f16]),
+    F32(&'a mut [f32]),
+}
+
+impl Plane<'_> {
+    fn load(&self, start: usize, dst: &mut [[f32; 3]], c: usize) {
+        let n = dst.len();
+        match self {
+            Plane::F16(v) => {
+                for (d, s) in dst.iter_mut().zip(&v[start..start + n]) {
+                    d[c] = s.to_f32();
+                }
+            }
+            Plane::F32(v) => {
+                for (d, s) in dst.iter_mut().zip(&v[start..start + n]) {
+                    d[c] = *s;
+                }
+            }
+        }
+    }
+
+    fn store(&mut self, start: usize, src: &[[f32; 3]], c: usize) {
+        let n = src.len();
+        match self {
+            Plane::F16(v) => {
+                for (d, s) in v[start..start + n].iter_mut().zip(src) {
+                    *d = f16::from_f32(s[c]);
+                }
+            }
+            Plane::F32(v) => {
+                for (d, s) in v[start..start + n].iter_mut().zip(src) {
+                    *d = s[c];
+                }
+            }
+        }
+    }
+}
+
+/// The plane of `samples`, turning u32 samples into f32 ones first.
+fn plane(samples: &mut FlatSamples) -> Plane<'_> {
+    if let FlatSamples::U32(v) = samples {
+        *samples = FlatSamples::F32(v.iter().map(|&u| u as f32).collect());
+    }
+    match samples {
+        FlatSamples::F16(v) => Plane::F16(v),
+        FlatSamples::F32(v) => Plane::F32(v),
+        FlatSamples::U32(_) => unreachable!("u32 samples were just replaced by f32 ones"),
+    }
+}
+
+/// Converts the channels `{prefix}R`, `{prefix}G`, `{prefix}B` of `list`
+/// (present and of equal sizes, as [`rgb_groups`] found them) at every
+/// level, in chunks of whole rows of `width` pixels.
+fn convert_group(
+    list: &mut [AnyChannel<Levels<FlatSamples>>],
+    prefix: &str,
+    width: usize,
+    steps: &[RgbTransform],
+    bar: &ProgressBar,
+) -> Result<(), CliError> {
+    let mut rgb: [Option<&mut Levels<FlatSamples>>; 3] = [None, None, None];
+    for ch in list.iter_mut() {
+        let name = ch.name.to_string();
+        match rgb_part(&name) {
+            Some((p, k)) if p == prefix => rgb[k] = Some(&mut ch.sample_data),
+            _ => {}
+        }
+    }
+    let [Some(r), Some(g), Some(b)] = rgb else {
+        // rgb_groups found all three in this list.
+        unreachable!("channels {prefix}R, {prefix}G, {prefix}B went missing");
+    };
+    let chunk = (CHUNK_PIXELS / width).max(1) * width;
+    let mut a = vec![[0f32; 3]; chunk];
+    let mut b_buf = vec![[0f32; 3]; chunk];
+    let levels = r
+        .levels_as_slice_mut()
+        .iter_mut()
+        .zip(g.levels_as_slice_mut())
+        .zip(b.levels_as_slice_mut());
+    for ((r, g), b) in levels {
+        let len = r.len();
+        let mut planes = [plane(r), plane(g), plane(b)];
+        let mut start = 0;
+        while start < len {
+            let n = chunk.min(len - start);
+            let (src, dst) = (&mut a[..n], &mut b_buf[..n]);
+            for (c, p) in planes.iter().enumerate() {
+                p.load(start, src, c);
+            }
+            let mut converted: &mut [[f32; 3]] = src;
+            let mut spare: &mut [[f32; 3]] = dst;
+            for step in steps {
+                step.f32_to_f32(converted, spare)?;
+                std::mem::swap(&mut converted, &mut spare);
+            }
+            for (c, p) in planes.iter_mut().enumerate() {
+                p.store(start, converted, c);
+            }
+            start += n;
+            bar.inc(n as u64);
+        }
+    }
+    Ok(())
+}
+
+/// The destination: `OUT` and the temporary file beside it.
+struct Output {
+    path: PathBuf,
+    temp: PathBuf,
+}
+
+impl Output {
+    /// Checks that `OUT`'s directory exists and names the temporary file.
+    fn new(path: &Path) -> Result<Output, CliError> {
+        let name = path.file_name().ok_or_else(|| {
+            CliError::Usage(format!("output {}: not a file name", path.display()))
+        })?;
+        let dir = match path.parent() {
+            Some(d) if !d.as_os_str().is_empty() => d,
+            _ => Path::new("."),
+        };
+        if !dir.is_dir() {
+            return Err(CliError::Usage(format!(
+                "output directory {} does not exist (for {})",
+                dir.display(),
+                path.display()
+            )));
+        }
+        let mut temp_name = std::ffi::OsString::from(".");
+        temp_name.push(name);
+        temp_name.push(format!(".tmp-{}", std::process::id()));
+        Ok(Output {
+            path: path.to_path_buf(),
+            temp: dir.join(temp_name),
+        })
+    }
+
+    /// Writes `image` to the temporary file, flushes it to disk and renames
+    /// it over `OUT`; on any error removes the temporary file.
+    fn write(&self, image: &AnyImage, bar: &ProgressBar) -> Result<(), CliError> {
+        let io = |e: std::io::Error| {
+            CliError::Usage(format!(
+                "cannot write {} (temporary file {}): {e}",
+                self.path.display(),
+                self.temp.display()
+            ))
+        };
+        let mut file = File::create_new(&self.temp).map_err(io)?;
+        let guard = TempFile(&self.temp);
+        let on_write = {
+            let bar = bar.clone();
+            move |f: f64| bar.set_position(io_position(f))
+        };
+        image
+            .write()
+            .on_progress(on_write)
+            .to_unbuffered(&mut file)
+            .map_err(|e| match e {
+                exr::error::Error::Io(e) => io(e),
+                e => CliError::Usage(format!("cannot write {}: {e}", self.path.display())),
+            })?;
+        file.sync_all().map_err(io)?;
+        drop(file);
+        fs::rename(&self.temp, &self.path).map_err(io)?;
+        std::mem::forget(guard);
+        Ok(())
+    }
+}
+
+/// Removes the temporary file when dropped (on an error or a panic);
+/// forgotten once it has been renamed.
+struct TempFile<'a>(&'a Path);
+
+impl Drop for TempFile<'_> {
+    fn drop(&mut self) {
+        let _ = fs::remove_file(self.0);
+    }
+}
