@@ -3,6 +3,11 @@
 //!
 //! CMY = 1 − RGB. CMYK takes K = min(C, M, Y) (capped at 1) and scales what
 //! is left, (C − K)/(1 − K); pure black (K = 1) has C = M = Y = 0.
+//!
+//! CMYK is meaningful for CMY in [0, 1] (RGB in [0, 1]). For an RGB below 0
+//! in every channel (CMY all above 1), K saturates at 1 and the colour
+//! becomes black, as in colour-science: the CMYK → CMY trip cannot recover
+//! such a colour. CMY itself round-trips any value.
 
 /// CMY of `rgb`: 1 − each channel.
 pub fn rgb_to_cmy(rgb: [f64; 3]) -> [f64; 3] {

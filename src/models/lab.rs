@@ -103,8 +103,12 @@ impl Lab {
 }
 
 /// Chroma and hue in [0, 2π) of the Cartesian pair (a, b); hue 0 at the
-/// origin. A hue that rounds up to 2π is 0.
+/// origin, including (−0, −0) (where colour-science's `arctan2` gives
+/// −180° and so a hue of 180°). A hue that rounds up to 2π is 0.
 pub(crate) fn polar(a: f64, b: f64) -> (f64, f64) {
+    if a == 0.0 && b == 0.0 {
+        return (0.0, 0.0);
+    }
     let h = b.atan2(a).rem_euclid(TAU);
     (a.hypot(b), if h >= TAU { 0.0 } else { h })
 }
