@@ -131,11 +131,10 @@ proptest! {
         }
     }
 
-    /// Linear RGB → XYZ → linear RGB, and encoded with signal channels from
-    /// 0.05 up: a pure power law's slope is infinite at 0, so a rounding
-    /// error of 1e-17 in linear light near 0 encodes to 1e-8 (1e-17^(1/2.2)),
-    /// and NTSC's γ = 2.8 maps the signal 1e-3 to 4e-9 of linear light,
-    /// where the matrices' rounding is 2.5e-8 of the value.
+    /// Linear RGB → XYZ → linear RGB, and encoded signals of linear values
+    /// from 0.05 up: a pure power law's slope is infinite at 0, so a
+    /// rounding error of 1e-17 in linear light near 0 encodes to 1e-8
+    /// (1e-17^(1/2.2)).
     #[test]
     fn rgb_spaces_with_derived_matrices_round_trip(rgb in rgb_strategy()) {
         for name in RgbSpace::names() {
@@ -143,7 +142,10 @@ proptest! {
             let back = s.xyz_to_rgb(s.rgb_to_xyz(rgb, false), false);
             close(&back, &rgb, ROUND_TRIP)
                 .map_err(|e| TestCaseError::fail(format!("{name} linear: {e}")))?;
-            let signal = rgb.map(|v| v.max(0.05));
+            // Signals that encoding produces: BT.709's and BT.2020's pieces
+            // jump at 0.018 (see Transfer::Bt709), so a signal in the jump
+            // (0.081, 0.08124) cannot come back.
+            let signal = s.encode(rgb.map(|v| v.max(0.05)));
             let back = s.xyz_to_rgb(s.rgb_to_xyz(signal, true), true);
             close(&back, &signal, ROUND_TRIP)
                 .map_err(|e| TestCaseError::fail(format!("{name} encoded: {e}")))?;

@@ -41,6 +41,11 @@ pub enum Transfer {
     },
     /// ITU-R BT.709 (= BT.601) camera OETF: 4.5 L below 0.018, else
     /// 1.099 L^0.45 − 0.099; colour-science's `oetf_BT709` and its inverse.
+    /// The published constants make the pieces meet with a small jump: at
+    /// L = 0.018 the line gives 0.081 and the power law 0.0812427, so a
+    /// signal between the two decodes (by the line, as colour-science) to
+    /// a linear value above 0.018 that encodes back by the power law. The
+    /// same holds for [`Transfer::Bt2020`].
     Bt709,
     /// ITU-R BT.2020 OETF: as BT.709 with α = 1.099, β = 0.018 (10-bit) or
     /// α = 1.0993, β = 0.0181 (12-bit); colour-science's `oetf_BT2020`.
