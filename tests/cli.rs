@@ -471,3 +471,202 @@ fn spectrum_xyz_lab_of_a_perfect_white_at_5_nm_is_100_0_0_under_fl11() {
         );
     }
 }
+
+// --------------------------------------------------------------------------
+// convert and delta-e
+
+#[test]
+fn convert_one_colour_from_arguments_and_from_hex() {
+    let out = assert_success(&run(&[
+        "convert", "--from", "srgb", "--to", "lab", "1", "0", "0",
+    ]));
+    let v: Vec<f64> = out.trim().split(',').map(|s| s.parse().unwrap()).collect();
+    assert_eq!(v.len(), 3);
+    assert!((v[0] - 53.2329).abs() < 5e-5, "{out}");
+    let hex = assert_success(&run(&[
+        "convert", "--from", "hex", "--to", "lab", "#ff0000",
+    ]));
+    assert_eq!(hex, out);
+    let back = assert_success(&run(&[
+        "convert", "--from", "lab", "--to", "hex", "53.2329", "80.1112", "67.2237",
+    ]));
+    assert_eq!(back.trim(), "#ff0000");
+}
+
+#[test]
+fn convert_batch_keeps_order_and_skips_blank_lines() {
+    let out = assert_success(&run_with_stdin(
+        &["convert", "--from", "srgb", "--to", "hsv"],
+        "1,0,0\n\n0,1,0\r\n0.5,0.5,0.5\n",
+    ));
+    let rows: Vec<Vec<f64>> = out
+        .lines()
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    // Green's hue is colour-science's 1/3 + Δ_R − Δ_B turns, which rounds
+    // to 120.00000000000001° (colour-science prints the same).
+    let want = [[0.0, 1.0, 1.0], [120.0, 1.0, 1.0], [0.0, 0.0, 0.5]];
+    assert_eq!(rows.len(), 3, "{out}");
+    for (row, want) in rows.iter().zip(want) {
+        for (a, b) in row.iter().zip(want) {
+            assert!((a - b).abs() <= 1e-12 * b.abs().max(1.0), "{out}");
+        }
+    }
+}
+
+#[test]
+fn convert_batch_error_names_the_line_and_field() {
+    let err = assert_clean_failure_allowing_output(&run_with_stdin(
+        &["convert", "--from", "srgb", "--to", "lab"],
+        "1,0,0\n0,1,0\n0,abc,0\n",
+    ));
+    assert!(
+        err.contains("line 3") && err.contains("field 2") && err.contains("abc"),
+        "{err}"
+    );
+    let err = assert_clean_failure_allowing_output(&run_with_stdin(
+        &["convert", "--from", "srgb", "--to", "lab"],
+        "1,0\n",
+    ));
+    assert!(
+        err.contains("line 1") && err.contains("expected 3 values"),
+        "{err}"
+    );
+    let err = assert_clean_failure_allowing_output(&run_with_stdin(
+        &["convert", "--from", "lab", "--to", "srgb"],
+        "50,nan,0\n",
+    ));
+    assert!(err.contains("not a finite number"), "{err}");
+}
+
+/// Lines before a bad one are written (in order) before the error.
+fn assert_clean_failure_allowing_output(out: &Output) -> String {
+    let err = stderr(out);
+    assert!(!err.contains("panicked"), "panic: {err}");
+    assert_eq!(out.status.code(), Some(2), "stderr: {err}");
+    assert!(err.starts_with("tristim: error: "), "stderr: {err}");
+    err
+}
+
+#[test]
+fn convert_unknown_space_lists_the_valid_ones() {
+    let err = assert_clean_failure(&run(&[
+        "convert", "--from", "srbg", "--to", "lab", "1", "0", "0",
+    ]));
+    for name in ["srgb", "display-p3", "lchuv", "cmyk", "hex"] {
+        assert!(err.contains(name), "{name} missing: {err}");
+    }
+    let err = assert_clean_failure(&run(&[
+        "convert",
+        "--from",
+        "srgb",
+        "--to",
+        "lab",
+        "--adaptation",
+        "bradfrod",
+        "1",
+        "0",
+        "0",
+    ]));
+    assert!(err.contains("bradford"), "{err}");
+    let err = assert_clean_failure(&run(&[
+        "convert",
+        "--from",
+        "srgb",
+        "--to",
+        "lab",
+        "--illuminant",
+        "D66",
+        "1",
+        "0",
+        "0",
+    ]));
+    assert!(err.contains("D65"), "{err}");
+}
+
+#[test]
+fn convert_illuminant_and_adaptation_change_the_white() {
+    // sRGB white in Lab under D50 with CAT02: adapted to (100, 0, 0) up to the
+    // published matrix's rounding; without adaptation it is off-white.
+    let adapted = assert_success(&run(&[
+        "convert",
+        "--from",
+        "srgb",
+        "--to",
+        "lab",
+        "--illuminant",
+        "D50",
+        "1",
+        "1",
+        "1",
+    ]));
+    let v: Vec<f64> = adapted
+        .trim()
+        .split(',')
+        .map(|s| s.parse().unwrap())
+        .collect();
+    assert!(
+        (v[0] - 100.0).abs() < 1e-3 && v[1].abs() < 0.02 && v[2].abs() < 0.02,
+        "{adapted}"
+    );
+    let raw = assert_success(&run(&[
+        "convert",
+        "--from",
+        "srgb",
+        "--to",
+        "lab",
+        "--illuminant",
+        "D50",
+        "--adaptation",
+        "none",
+        "1",
+        "1",
+        "1",
+    ]));
+    let w: Vec<f64> = raw.trim().split(',').map(|s| s.parse().unwrap()).collect();
+    assert!(w[2] < -10.0, "D65 white seen under D50 is bluish: {raw}");
+    let xy = assert_success(&run(&[
+        "convert",
+        "--from",
+        "srgb",
+        "--to",
+        "lab",
+        "--illuminant",
+        "0.3127,0.329",
+        "1",
+        "1",
+        "1",
+    ]));
+    let d65 = assert_success(&run(&[
+        "convert", "--from", "srgb", "--to", "lab", "1", "1", "1",
+    ]));
+    assert_eq!(xy, d65);
+}
+
+#[test]
+fn delta_e_from_arguments_and_stdin() {
+    // Sharma, Wu & Dalal (2005), pairs 1 and 14.
+    let out = assert_success(&run(&[
+        "delta-e", "50", "2.6772", "-79.7751", "50", "0", "-82.7485",
+    ]));
+    assert!(
+        (out.trim().parse::<f64>().unwrap() - 2.0425).abs() < 5e-5,
+        "{out}"
+    );
+    let out = assert_success(&run_with_stdin(
+        &["delta-e", "--method", "ciede2000"],
+        "50,-0.001,2.49,50,0.001,-2.49\n50,0,0,50,0,0\n",
+    ));
+    let v: Vec<f64> = out.lines().map(|l| l.parse().unwrap()).collect();
+    assert!((v[0] - 4.8045).abs() < 5e-5 && v[1] == 0.0, "{out}");
+    let out = assert_success(&run(&[
+        "delta-e", "--method", "cie1976", "50", "0", "0", "53", "4", "0",
+    ]));
+    assert_eq!(out.trim(), "5");
+    let err = assert_clean_failure(&run(&[
+        "delta-e", "--method", "cie2001", "1", "2", "3", "4", "5", "6",
+    ]));
+    assert!(err.contains("ciede2000"), "{err}");
+    let err = assert_clean_failure_allowing_output(&run_with_stdin(&["delta-e"], "1,2,3,4,5\n"));
+    assert!(err.contains("line 1") && err.contains("6 values"), "{err}");
+}

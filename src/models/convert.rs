@@ -377,12 +377,12 @@ impl Converter {
             Space::YCbCr => ycbcr_to_rgb(t, o.ycbcr_weights, o.ycbcr_range)
                 .expect("range validated in Converter::new"),
             Space::Hsv => hsv_to_rgb(Hsv {
-                h: v[0].to_radians(),
+                h: radians(v[0]),
                 s: v[1],
                 v: v[2],
             }),
             Space::Hsl => hsl_to_rgb(Hsl {
-                h: v[0].to_radians(),
+                h: radians(v[0]),
                 s: v[1],
                 l: v[2],
             }),
@@ -432,11 +432,9 @@ impl Converter {
                     Space::Xyz => Xyz::from_array(t),
                     Space::XyY => XyY::new(t[0], t[1], t[2]).to_xyz(),
                     Space::Lab => lab_to_xyz(Lab::new(t[0], t[1], t[2]), w),
-                    Space::Lch => lab_to_xyz(Lch::new(t[0], t[1], t[2].to_radians()).to_lab(), w),
+                    Space::Lch => lab_to_xyz(Lch::new(t[0], t[1], radians(t[2])).to_lab(), w),
                     Space::Luv => luv_to_xyz(Luv::new(t[0], t[1], t[2]), w),
-                    Space::LchUv => {
-                        luv_to_xyz(LchUv::new(t[0], t[1], t[2].to_radians()).to_luv(), w)
-                    }
+                    Space::LchUv => luv_to_xyz(LchUv::new(t[0], t[1], radians(t[2])).to_luv(), w),
                     Space::Uv => uvl_1976_to_xyz(t, w),
                     Space::Uv1960 => uvy_1960_to_xyz(t),
                     _ => unreachable!("RGB spaces and signal models have their own sides"),
@@ -489,8 +487,15 @@ impl Converter {
     }
 }
 
-/// Radians in [0, 2π) to degrees in [0, 360).
+/// Radians in [0, 2π) to degrees in [0, 360), through turns (h / 2π · 360
+/// gives round degrees back from hues that were turns times 2π, as HSV's
+/// are, more often than `to_degrees`).
 fn degrees(h: f64) -> f64 {
-    let d = h.to_degrees();
+    let d = h / std::f64::consts::TAU * 360.0;
     if d >= 360.0 { 0.0 } else { d }
+}
+
+/// Degrees to radians, the inverse of [`degrees`].
+fn radians(d: f64) -> f64 {
+    d / 360.0 * std::f64::consts::TAU
 }
