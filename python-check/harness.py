@@ -1152,9 +1152,14 @@ def colorimetry_rows():
                             RNG.uniform(-100, 100, 500)])
     lab2 = lab1 + RNG.normal(0, 5, (500, 3))
     # Edge cases: greys, grey against chromatic, zero chroma with -0.0, hues
-    # exactly 180° apart (Sharma et al. 2005's pair-14 situation), identical.
+    # 180° apart, identical. Exactly opposite hues (Sharma et al. 2005's pair
+    # 14 situation) are left to the Sharma row: there colour-science's branch
+    # depends on how arctan2 rounds the two hues (on [75, -20, 20] against
+    # [70, 20, -20] it computes h'2 - h'1 = 180.00000000000003 and takes the
+    # shifted mean hue, 45.66, where the paper's rule for exactly 180° gives
+    # 35.33). The pairs below are opposite along axes, where arctan2 is exact.
     edges1 = np.array([[50, 0, 0], [50, 0, 0], [60, -0.0, 0.0], [50, 10, 0], [50, 0, 10],
-                       [40, 3, 4], [75, -20, 20]])
+                       [40, 3, 4], [75, -20, 20.5]])
     edges2 = np.array([[60, 0, 0], [50, 5, 5], [60, 0.0, -0.0], [50, -10, 0], [50, 0, -10],
                        [40, 3, 4], [70, 20, -20]])
     lab1 = np.concatenate([lab1, edges1])
@@ -1275,8 +1280,12 @@ def main() -> int:
     rows += multi_rows()
     rows += csv_rows()
     rows += colorimetry_rows()
+    from models_rows import model_cli_rows, model_rows  # colour models (issue 4)
+
+    rows += model_rows(Row)
     run_rows(rows, binary)
     rows += cli_rows(binary)
+    rows += model_cli_rows(Row, binary, SIGNIFICANT)
     rows.append(regeneration_row())
 
     header = ["function", "reference", "cases", "max abs err", "max rel err", "max err/scale",

@@ -266,14 +266,14 @@ impl SrgbToLab {
 #[inline(always)]
 fn decode_f32(transfer: Transfer, v: f32) -> f32 {
     match transfer {
+        // As Transfer::Srgb: the line for everything up to the threshold,
+        // negatives included (spow only mirrors the power branch).
         Transfer::Srgb => {
-            let a = v.abs();
-            let l = if a <= 0.040_449_936 {
-                a / 12.92
+            if v <= 0.040_449_936 {
+                v / 12.92
             } else {
-                ((a + 0.055) / 1.055).powf(2.4)
-            };
-            if v < 0.0 { -l } else { l }
+                ((v + 0.055) / 1.055).powf(2.4)
+            }
         }
         t => t.decode(f64::from(v)) as f32,
     }

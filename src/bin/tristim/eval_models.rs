@@ -435,7 +435,16 @@ fn bulk_request(request: &Value) -> Answer {
     let widen = |v: Vec<[f32; 3]>| json!(v.iter().map(|p| p.map(f64::from)).collect::<Vec<_>>());
     match kind {
         "srgb8_lab" => {
-            let bytes: Vec<[u8; 3]> = as64.iter().map(|p| p.map(|v| v as u8)).collect();
+            let bytes = as64
+                .iter()
+                .map(|p| {
+                    let ok = p
+                        .iter()
+                        .all(|v| v.fract() == 0.0 && (0.0..=255.0).contains(v));
+                    ok.then(|| p.map(|v| v as u8))
+                        .ok_or_else(|| format!("srgb8_lab: {p:?} is not three integers 0-255"))
+                })
+                .collect::<Result<Vec<[u8; 3]>, String>>()?;
             let mut out = vec![[0f32; 3]; bytes.len()];
             lib(SrgbToLab::new(white()?).u8_to_f32(&bytes, &mut out))?;
             Ok(widen(out))

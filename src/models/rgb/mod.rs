@@ -7,7 +7,8 @@
 //! and white point, except where colour-science uses a standard's published
 //! matrix (sRGB: IEC 61966-2-1's 4-decimal matrices; Adobe RGB (1998);
 //! ProPhoto RGB: ROMM's 4-decimal matrices; ACES2065-1: SMPTE ST 2065-1's
-//! 10-decimal matrices). For those four, [`RgbSpace::with_derived_matrices`]
+//! 10-decimal matrices; CIE RGB: the CIE's normalised 1931 matrix, with its
+//! inverse computed). For those five, [`RgbSpace::with_derived_matrices`]
 //! gives the form derived from the primaries; published matrix and its
 //! published inverse are not exact inverses of each other (sRGB's round trip
 //! is off by up to 1.4e-4), and we keep both as published, as colour-science
@@ -319,9 +320,20 @@ impl RgbSpace {
     }
 
     /// CIE RGB (1931; primaries 700, 546.1, 435.8 nm as colour-science
-    /// gives their chromaticities, white E, gamma 2.2). Its matrix is the
-    /// CIE's normalised one (rows summing to 1).
+    /// gives their chromaticities, white E, gamma 2.2), with the CIE's
+    /// published 4-decimal matrix, rows normalised to sum to 1 (CIE 1931;
+    /// colour-science's `MATRIX_CIE_RGB_TO_XYZ`), and its computed inverse
+    /// (colour-science's is numpy's inverse of it). The matrix derived from
+    /// these primaries differs from it by 1.3e-15.
     pub fn cie_rgb() -> RgbSpace {
+        let forward = [
+            [0.49, 0.31, 0.2],
+            [0.1769, 0.8124, 0.0107],
+            [0.0, 0.0099, 0.9901],
+        ];
+        let inverse = matrix(forward)
+            .try_inverse()
+            .expect("the CIE RGB matrix is invertible");
         RgbSpace::derived(
             "cie-rgb",
             [
@@ -332,6 +344,10 @@ impl RgbSpace {
             Xy::new(1.0 / 3.0, 1.0 / 3.0),
             "E",
             Transfer::Gamma(2.2),
+        )
+        .published(
+            forward,
+            std::array::from_fn(|r| std::array::from_fn(|c| inverse[(r, c)])),
         )
     }
 
