@@ -127,6 +127,7 @@ fn main() {
         ours1,
         Some(theirs_format),
     );
+    figures.push(("palette_srgb8_lab_into_format", theirs_format));
     report("sRGB u8 -> Lab f32, all threads", ours_all, Some(theirs));
     figures.push(("srgb8_lab_f32_all", ours_all));
 

@@ -254,11 +254,53 @@ impl SrgbToLab {
     pub fn f64_to_f64(&self, src: &[[f64; 3]], dst: &mut [[f64; 3]]) -> Result<()> {
         check_lengths(src.len(), dst.len())?;
         let transfer = self.transfer;
-        drive(src, dst, |s, d| {
-            float_lab(s, d, &self.rows, |v: f64| transfer.decode(v))
-        });
+        // One closure per case, so the decoding loop has no branch on the
+        // transfer function inside it.
+        if transfer == Transfer::Srgb {
+            drive(src, dst, |s, d| {
+                float_lab(s, d, &self.rows, |v: f64| decode_f64(Transfer::Srgb, v))
+            });
+        } else {
+            drive(src, dst, |s, d| {
+                float_lab(s, d, &self.rows, |v: f64| transfer.decode(v))
+            });
+        }
         Ok(())
     }
+}
+
+/// Decoding in the f64 bulk paths: sRGB's power branch by [`srgb_power`]
+/// (a few ulps from `powf`, and a third of its time), any other transfer
+/// function as [`Transfer::decode`].
+#[inline(always)]
+fn decode_f64(transfer: Transfer, v: f64) -> f64 {
+    match transfer {
+        Transfer::Srgb => {
+            let line = v / 12.92;
+            let power = srgb_power((v + 0.055) / 1.055);
+            if v <= 0.040_449_936 { line } else { power }
+        }
+        t => t.decode(v),
+    }
+}
+
+/// b^2.4 = b² · (b²)^(1/5) for b > 0, the fifth root by Halley's iteration
+/// y ← y (4y⁵ + 6a) / (6y⁵ + 4a) from a bit-level guess (within 7 %; cubic
+/// convergence: 7e-4, 7e-10, below rounding after three steps). Branch-free
+/// so a block vectorises; b ≤ 0 gives a finite value that the caller does
+/// not select.
+#[inline(always)]
+fn srgb_power(b: f64) -> f64 {
+    const FIFTH_ROOT_BIAS: u64 = (1023u64 << 52) / 5 * 4;
+    let b = if b > 0.0 { b } else { 1.0 };
+    let a = b * b;
+    let mut y = f64::from_bits(a.to_bits() / 5 + FIFTH_ROOT_BIAS);
+    for _ in 0..3 {
+        let y2 = y * y;
+        let y5 = y2 * y2 * y;
+        y = y * (4.0 * y5 + 6.0 * a) / (6.0 * y5 + 4.0 * a);
+    }
+    a * y
 }
 
 /// Decoding in f32; sRGB's curve directly in f32 arithmetic, other transfer
@@ -424,9 +466,15 @@ fn float_lab_body<T: Lane>(
     decode: &impl Fn(T) -> T,
 ) {
     for (s, d) in src.chunks(BLOCK).zip(dst.chunks_mut(BLOCK)) {
+        // Decode the block as one flat run of values (so it vectorises),
+        // then the matrix, then f.
+        let mut linear = [[T::default(); 3]; BLOCK];
+        linear[..s.len()].copy_from_slice(s);
+        for v in linear.as_flattened_mut() {
+            *v = decode(*v);
+        }
         let mut t = [[T::default(); BLOCK]; 3];
-        for (i, p) in s.iter().enumerate() {
-            let (r, g, b) = (decode(p[0]), decode(p[1]), decode(p[2]));
+        for (i, &[r, g, b]) in linear.iter().enumerate().take(s.len()) {
             for c in 0..3 {
                 t[c][i] = rows[c][0] * r + rows[c][1] * g + rows[c][2] * b;
             }
@@ -578,18 +626,68 @@ fn linear_pass<T: Lane + Into<f64>>(
     decode: Option<Transfer>,
     encode: Option<Transfer>,
 ) {
-    let m = rows.map(|r| r.map(&of));
-    let dec = |v: T| match decode {
-        Some(t) => of(t.decode(v.into())),
-        None => v,
-    };
-    let enc = |v: T| match encode {
-        Some(t) => of(t.encode(v.into())),
-        None => v,
-    };
-    for (s, d) in src.iter().zip(dst.iter_mut()) {
-        let (r, g, b) = (dec(s[0]), dec(s[1]), dec(s[2]));
-        *d = std::array::from_fn(|c| enc(m[c][0] * r + m[c][1] * g + m[c][2] * b));
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+        // SAFETY: the CPU has just been found to support AVX2 and FMA.
+        unsafe { linear_pass_avx2(src, dst, rows, &of, decode, encode) };
+        return;
+    }
+    linear_pass_body(src, dst, rows, &of, decode, encode);
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn linear_pass_avx2<T: Lane + Into<f64>>(
+    src: &[[T; 3]],
+    dst: &mut [[T; 3]],
+    rows: &[[f64; 3]; 3],
+    of: &impl Fn(f64) -> T,
+    decode: Option<Transfer>,
+    encode: Option<Transfer>,
+) {
+    linear_pass_body(src, dst, rows, of, decode, encode)
+}
+
+/// Decode, matrix, encode, a block at a time; each transfer step runs over
+/// the block's values as one flat array, so it vectorises where the
+/// function is branch-free (sRGB's decoding here).
+#[inline(always)]
+fn linear_pass_body<T: Lane + Into<f64>>(
+    src: &[[T; 3]],
+    dst: &mut [[T; 3]],
+    rows: &[[f64; 3]; 3],
+    of: &impl Fn(f64) -> T,
+    decode: Option<Transfer>,
+    encode: Option<Transfer>,
+) {
+    let m = rows.map(|r| r.map(of));
+    for (s, d) in src.chunks(BLOCK).zip(dst.chunks_mut(BLOCK)) {
+        let n = s.len();
+        let mut block = [[T::default(); 3]; BLOCK];
+        block[..n].copy_from_slice(s);
+        match decode {
+            Some(Transfer::Srgb) => {
+                for v in block.as_flattened_mut() {
+                    *v = of(decode_f64(Transfer::Srgb, (*v).into()));
+                }
+            }
+            Some(t) => {
+                for v in block.as_flattened_mut() {
+                    *v = of(t.decode((*v).into()));
+                }
+            }
+            None => {}
+        }
+        for p in block.iter_mut() {
+            let [r, g, b] = *p;
+            *p = std::array::from_fn(|c| m[c][0] * r + m[c][1] * g + m[c][2] * b);
+        }
+        if let Some(t) = encode {
+            for v in block.as_flattened_mut() {
+                *v = of(t.encode((*v).into()));
+            }
+        }
+        d.copy_from_slice(&block[..n]);
     }
 }
 
@@ -695,6 +793,20 @@ mod tests {
         let mut serial = vec![[0f32; 3]; src.len()];
         k.u8_task(&src, &mut serial);
         assert_eq!(parallel, serial);
+    }
+
+    #[test]
+    fn fast_srgb_decoding_is_within_ulps_of_powf() {
+        let mut worst = 0f64;
+        for i in 0..=200_000 {
+            let v = 0.0404 + i as f64 / 200_000.0 * 1.5;
+            let (fast, exact) = (decode_f64(Transfer::Srgb, v), Transfer::Srgb.decode(v));
+            worst = worst.max((fast - exact).abs() / exact.abs().max(1e-300));
+        }
+        // b² · y with y the fifth root of b² to about an ulp: a few
+        // roundings, so some ulps.
+        assert!(worst < 8.0 * f64::EPSILON, "worst relative error {worst:e}");
+        assert_eq!(decode_f64(Transfer::Srgb, -0.5), -0.5 / 12.92);
     }
 
     #[test]
