@@ -1,9 +1,9 @@
 //! # tristimulus
 //!
 //! Colorimetry and radiometry numerics: spectral power distributions, CIE
-//! colour-matching functions and illuminants, and (as the library grows)
-//! colour-matching integration, colour models, chromaticity geometry,
-//! radiometric quantities and BRDFs. Results are checked against
+//! colour-matching functions and illuminants, colour-matching integration,
+//! colour models, chromatic adaptation and colour difference, and (as the
+//! library grows) chromaticity geometry, radiometric quantities and BRDFs. Results are checked against
 //! colour-science by the harness in `python-check/`.
 //!
 //! ## Where to start
@@ -17,6 +17,13 @@
 //!   [`spectrum::Spectrum::extrapolate`], [`spectrum::Spectrum::align`],
 //!   [`spectrum::Spectrum::trim`].
 //! - What data there is: [`datasets::all`].
+//! - Spectrum → XYZ: [`colorimetry::sd_to_xyz`].
+//! - Colour spaces: [`models::convert::Converter`] between any two of
+//!   [`models::convert::SPACES`]; the pieces in [`models`] (CIELAB, CIELUV,
+//!   the RGB spaces of [`models::rgb`], HSV, Y′CbCr, …); slices of pixels in
+//!   [`models::bulk`].
+//! - Chromatic adaptation: [`adaptation::dst_from_src`]; colour difference:
+//!   [`difference::delta_e`].
 //!
 //! ```
 //! use tristimulus::spectrum::{SpectralShape, Spectrum};
@@ -33,7 +40,8 @@
 //! - Wavelengths in nanometres, temperatures in kelvin, angles in radians.
 //! - Spectral radiance from Planck's law in W·sr⁻¹·m⁻²·nm⁻¹
 //!   ([`spectrum::blackbody`]), or per metre where a function says so.
-//! - XYZ relative with Y = 1 for the reference white ([`xyz`]).
+//! - XYZ relative with Y = 1 for the reference white ([`xyz`]); L* 0–100;
+//!   RGB 0–1; hue angles in radians in the library (the CLI prints degrees).
 //!
 //! ## Errors
 //! Every fallible function returns [`Result`] with the one [`Error`] type;
