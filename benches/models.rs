@@ -16,20 +16,11 @@ use tristimulus::models::lab::Lab;
 use tristimulus::models::rgb::RgbSpace;
 use tristimulus::xyz::Xy;
 
-const N: usize = 1_000_000;
+#[path = "../examples/support/mod.rs"]
+mod support;
+use support::pixels_u8;
 
-fn pixels_u8() -> Vec<[u8; 3]> {
-    let mut state = 0x9e37_79b9_7f4a_7c15u64;
-    (0..N)
-        .map(|_| {
-            state = state
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            let v = state >> 40;
-            [v as u8, (v >> 8) as u8, (v >> 16) as u8]
-        })
-        .collect()
-}
+const N: usize = 1_000_000;
 
 fn one_thread() -> rayon::ThreadPool {
     rayon::ThreadPoolBuilder::new()
@@ -40,7 +31,7 @@ fn one_thread() -> rayon::ThreadPool {
 
 fn bulk(c: &mut Criterion) {
     let white = Xy::new(0.3127, 0.329).to_xyz();
-    let src = pixels_u8();
+    let src = pixels_u8(N);
     let src64: Vec<[f64; 3]> = src
         .iter()
         .map(|p| p.map(|v| f64::from(v) / 255.0))

@@ -19,24 +19,11 @@ use tristimulus::xyz::{Xy, Xyz};
 
 #[path = "support/mod.rs"]
 mod support;
-use support::best_ns_per_call;
+use support::{best_ns_per_call, pixels_u8};
 
 const N: usize = 1_000_000;
 
 static JSON: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
-
-fn pixels_u8() -> Vec<[u8; 3]> {
-    let mut state = 0x9e37_79b9_7f4a_7c15u64;
-    (0..N)
-        .map(|_| {
-            state = state
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            let v = state >> 40;
-            [v as u8, (v >> 8) as u8, (v >> 16) as u8]
-        })
-        .collect()
-}
 
 fn one_thread<T: Send>(f: impl FnOnce() -> T + Send) -> T {
     rayon::ThreadPoolBuilder::new()
@@ -64,7 +51,7 @@ fn main() {
     JSON.store(json, std::sync::atomic::Ordering::Relaxed);
     let mut figures: Vec<(&str, f64)> = Vec::new();
     let white = Xy::new(0.3127, 0.329).to_xyz();
-    let src = pixels_u8();
+    let src = pixels_u8(N);
     let k = SrgbToLab::new(white);
     let mut out32 = vec![[0f32; 3]; N];
 

@@ -48,3 +48,17 @@ pub fn reflectances(n: usize, len: usize) -> Vec<Vec<f64>> {
         })
         .collect()
 }
+
+/// `n` deterministic pseudo-random 8-bit RGB pixels (the same LCG).
+pub fn pixels_u8(n: usize) -> Vec<[u8; 3]> {
+    let mut state = 0x9e37_79b9_7f4a_7c15u64;
+    (0..n)
+        .map(|_| {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            let v = state >> 40;
+            [v as u8, (v >> 8) as u8, (v >> 16) as u8]
+        })
+        .collect()
+}

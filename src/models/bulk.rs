@@ -524,11 +524,16 @@ impl XyzToLab {
         }
     }
 
+    /// The diagonal matrix dividing by the white.
+    fn rows(&self) -> [[f64; 3]; 3] {
+        let w = self.inverse_white;
+        [[w[0], 0.0, 0.0], [0.0, w[1], 0.0], [0.0, 0.0, w[2]]]
+    }
+
     /// f64 XYZ to f64 Lab.
     pub fn f64_to_f64(&self, src: &[[f64; 3]], dst: &mut [[f64; 3]]) -> Result<()> {
         check_lengths(src.len(), dst.len())?;
-        let w = self.inverse_white;
-        let rows = [[w[0], 0.0, 0.0], [0.0, w[1], 0.0], [0.0, 0.0, w[2]]];
+        let rows = self.rows();
         drive(src, dst, |s, d| float_lab(s, d, &rows, |v: f64| v));
         Ok(())
     }
@@ -536,8 +541,7 @@ impl XyzToLab {
     /// f32 XYZ to f32 Lab.
     pub fn f32_to_f32(&self, src: &[[f32; 3]], dst: &mut [[f32; 3]]) -> Result<()> {
         check_lengths(src.len(), dst.len())?;
-        let w = self.inverse_white;
-        let rows = [[w[0], 0.0, 0.0], [0.0, w[1], 0.0], [0.0, 0.0, w[2]]];
+        let rows = self.rows();
         drive(src, dst, |s, d| float_lab(s, d, &rows, |v: f32| v));
         Ok(())
     }

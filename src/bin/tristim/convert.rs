@@ -143,6 +143,16 @@ fn write_values(out: &mut impl Write, values: &[f64]) -> std::io::Result<()> {
     out.write_all(b"\n")
 }
 
+/// The fields of values given as arguments: each argument split at commas
+/// (`1 0 0` and `1,0,0` alike), empty pieces dropped.
+fn argument_fields(values: &[String]) -> Vec<&str> {
+    values
+        .iter()
+        .flat_map(|v| v.split(','))
+        .filter(|v| !v.trim().is_empty())
+        .collect()
+}
+
 /// Parses the fields of one colour: numbers, or one hex string.
 fn parse_fields(
     fields: &[&str],
@@ -220,12 +230,7 @@ pub fn run_convert(
     let converter = Converter::new(from, to, &options(&a)?)?;
     let n = from.components();
     if !a.values.is_empty() {
-        let fields: Vec<&str> = a
-            .values
-            .iter()
-            .flat_map(|v| v.split(','))
-            .filter(|v| !v.trim().is_empty())
-            .collect();
+        let fields = argument_fields(&a.values);
         let values = parse_fields(&fields, hex_input, n, "arguments")?;
         return emit(out, &converter, &values, hex_output, "arguments");
     }
@@ -301,12 +306,7 @@ pub fn run_delta_e(
         Ok(())
     };
     if !a.values.is_empty() {
-        let fields: Vec<&str> = a
-            .values
-            .iter()
-            .flat_map(|v| v.split(','))
-            .filter(|v| !v.trim().is_empty())
-            .collect();
+        let fields = argument_fields(&a.values);
         let v = parse_fields(&fields, false, 6, "arguments")?;
         return one(out, &v);
     }

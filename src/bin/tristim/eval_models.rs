@@ -156,6 +156,11 @@ fn rows(request: &Value, key: &str, n: usize) -> Result<Vec<Vec<f64>>, String> {
         .collect()
 }
 
+/// A boolean argument, false when absent.
+fn flag(request: &Value, key: &str) -> bool {
+    request.get(key).and_then(Value::as_bool).unwrap_or(false)
+}
+
 fn triple(request: &Value, key: &str) -> Result<[f64; 3], String> {
     <[f64; 3]>::try_from(numbers(request, key)?).map_err(|_| format!("{key:?} must be 3 numbers"))
 }
@@ -251,14 +256,7 @@ pub fn dispatch(name: &str, request: &Value) -> Option<Answer> {
             let src = space_named(request, "from")?;
             let dst = space_named(request, "to")?;
             let c = cat(request)?;
-            let decode = request
-                .get("decode")
-                .and_then(Value::as_bool)
-                .unwrap_or(false);
-            let encode = request
-                .get("encode")
-                .and_then(Value::as_bool)
-                .unwrap_or(false);
+            let (decode, encode) = (flag(request, "decode"), flag(request, "encode"));
             let out: Vec<[f64; 3]> = rows(request, "rgb", 3)?
                 .iter()
                 .map(|v| src.convert_to(&dst, [v[0], v[1], v[2]], c, decode, encode))
@@ -471,14 +469,7 @@ fn bulk_request(request: &Value) -> Answer {
             Ok(widen(out))
         }
         "rgb_transform_f64" | "rgb_transform_f32" => {
-            let decode = request
-                .get("decode")
-                .and_then(Value::as_bool)
-                .unwrap_or(false);
-            let encode = request
-                .get("encode")
-                .and_then(Value::as_bool)
-                .unwrap_or(false);
+            let (decode, encode) = (flag(request, "decode"), flag(request, "encode"));
             let t = match (
                 request.get("from").and_then(Value::as_str),
                 request.get("to").and_then(Value::as_str),
