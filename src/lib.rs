@@ -89,6 +89,7 @@ macro_rules! impl_approx {
 }
 
 pub mod adaptation;
+pub mod chromaticity;
 pub mod colorimetry;
 pub mod datasets;
 pub mod difference;

@@ -1,0 +1,377 @@
+//! Chromaticity geometry: the spectral locus and the line of purples,
+//! gamut polygons, dominant and complementary wavelength, excitation and
+//! colorimetric purity.
+//!
+//! # Dominant wavelength: exact and snapped
+//! The dominant wavelength of a colour P seen against a white W is where the
+//! ray from W through P meets the spectral locus (CIE 015:2018 §9.1). The
+//! locus is the polyline through the observer's samples (1 nm for the CIE
+//! tables) closed by the line of purples. [`SpectralLocus::dominant`]
+//! returns the wavelength of that intersection *interpolated along the
+//! segment it falls on* — the exact answer for the polyline — and also
+//! the wavelength of the sample nearest the intersection point, which is what
+//! colour-science's `dominant_wavelength` returns (snapped to the samples:
+//! up to half a nm off at 1 nm, and much more past 700 nm, where the CIE
+//! 1931 locus folds back on itself so that the nearest sample can be tens of
+//! nm from the segment hit). When the ray meets the line of purples first,
+//! the colour has no dominant wavelength; the answer is then the negative of
+//! the complementary wavelength (where the opposite ray meets the locus), as
+//! CIE 015 and colour-science give it.
+//!
+//! Defined behaviour at the edges: at the white point itself (P = W) there
+//! is no direction and the functions return an error (colour-science returns
+//! 360 nm and NaN points); on the locus the answer is that point (purity 1);
+//! outside the locus the ray still meets the locus once, between W and P
+//! (purity above 1); a NaN coordinate is an error.
+//!
+//! # References
+//! - CIE 015:2018 *Colorimetry*, 4th ed., §9.1–9.2 (dominant and
+//!   complementary wavelength, excitation and colorimetric purity).
+//!   doi:10.25039/TR.015.2018
+
+pub mod polygon;
+
+use crate::colorimetry::Observer;
+use crate::error::{Error, Result};
+use crate::xyz::Xy;
+
+pub use polygon::{Containment, Polygon};
+
+/// The spectral locus of an observer: the chromaticity of each sampled
+/// wavelength, in order, and the polygon it makes with the line of purples.
+#[derive(Debug, Clone)]
+pub struct SpectralLocus {
+    wavelengths: Vec<f64>,
+    points: Vec<Xy>,
+    polygon: Polygon,
+}
+
+/// Where a ray from the white point leaves the locus polygon.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Hit {
+    /// Index of the segment: `k` for samples k → k+1; `n − 1` for the line
+    /// of purples (last sample → first).
+    segment: usize,
+    /// Position along the segment, 0 to 1.
+    u: f64,
+    /// The point.
+    point: Xy,
+}
+
+/// The answer of [`SpectralLocus::dominant`] and
+/// [`SpectralLocus::complementary`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Dominant {
+    /// The wavelength in nm, interpolated along the locus segment the ray
+    /// meets; negative when the ray meets the line of purples (then it is
+    /// minus the wavelength in the opposite direction).
+    pub wavelength: f64,
+    /// The same, snapped to the sample nearest the intersection point, as
+    /// colour-science's `dominant_wavelength` returns it.
+    pub snapped: f64,
+    /// Where the ray from the white through the colour meets the locus or
+    /// the line of purples (colour-science's second return value).
+    pub point: Xy,
+    /// Where the answer's wavelength lies on the locus: `point` itself,
+    /// or, for a negative wavelength, the opposite ray's hit (colour-science's
+    /// third return value).
+    pub locus_point: Xy,
+}
+
+impl SpectralLocus {
+    /// The locus of `observer`, one point per CMF sample (x = x̄/(x̄+ȳ+z̄), …).
+    /// Samples whose x̄ + ȳ + z̄ is 0 are skipped (they have no chromaticity).
+    pub fn new(observer: &Observer) -> Result<SpectralLocus> {
+        let mut wavelengths = Vec::new();
+        let mut points = Vec::new();
+        for (w, xyz) in observer.spectral_locus() {
+            if let Some(xy) = xyz.try_xy() {
+                wavelengths.push(w);
+                points.push(xy);
+            }
+        }
+        let polygon = Polygon::new(points.clone()).ok_or_else(|| {
+            Error::unsuitable(
+                "spectral locus",
+                "fewer than three samples with a chromaticity",
+            )
+        })?;
+        Ok(SpectralLocus {
+            wavelengths,
+            points,
+            polygon,
+        })
+    }
+
+    /// The sampled wavelengths, nm.
+    pub fn wavelengths(&self) -> &[f64] {
+        &self.wavelengths
+    }
+
+    /// The chromaticity of each sample.
+    pub fn points(&self) -> &[Xy] {
+        &self.points
+    }
+
+    /// The polygon of the locus closed by the line of purples.
+    pub fn polygon(&self) -> &Polygon {
+        &self.polygon
+    }
+
+    /// The two ends of the line of purples (the first and last samples).
+    pub fn line_of_purples(&self) -> (Xy, Xy) {
+        (self.points[0], self.points[self.points.len() - 1])
+    }
+
+    /// Whether `xy` is inside the locus polygon, on its boundary, or
+    /// outside (not a real colour).
+    pub fn contains(&self, xy: Xy) -> Containment {
+        self.polygon.contains(xy)
+    }
+
+    /// The first point where the ray from `from` in direction `d` leaves the
+    /// polygon (smallest positive ray parameter).
+    fn hit(&self, from: Xy, d: Xy) -> Option<Hit> {
+        let n = self.points.len();
+        let mut best: Option<(f64, Hit)> = None;
+        for k in 0..n {
+            let (a, b) = (self.points[k], self.points[(k + 1) % n]);
+            let e = Xy::new(b.x - a.x, b.y - a.y);
+            let denominator = d.x * e.y - d.y * e.x;
+            if denominator == 0.0 {
+                continue;
+            }
+            let w = Xy::new(a.x - from.x, a.y - from.y);
+            let t = (w.x * e.y - w.y * e.x) / denominator;
+            let u = (w.x * d.y - w.y * d.x) / denominator;
+            if t > 0.0 && (0.0..=1.0).contains(&u) && best.is_none_or(|(bt, _)| t < bt) {
+                let point = Xy::new(a.x + u * e.x, a.y + u * e.y);
+                best = Some((
+                    t,
+                    Hit {
+                        segment: k,
+                        u,
+                        point,
+                    },
+                ));
+            }
+        }
+        best.map(|(_, h)| h)
+    }
+
+    fn is_purple(&self, h: &Hit) -> bool {
+        h.segment == self.points.len() - 1
+    }
+
+    /// The wavelength along a locus segment.
+    fn wavelength_of(&self, h: &Hit) -> f64 {
+        let (a, b) = (self.wavelengths[h.segment], self.wavelengths[h.segment + 1]);
+        a + h.u * (b - a)
+    }
+
+    /// The sample nearest `p` (the first of equals), as colour-science's
+    /// `closest_spectral_locus_wavelength`.
+    fn nearest_sample(&self, p: Xy) -> f64 {
+        let mut best = (f64::INFINITY, self.wavelengths[0]);
+        for (w, q) in self.wavelengths.iter().zip(&self.points) {
+            let d = (p.x - q.x).hypot(p.y - q.y);
+            if d < best.0 {
+                best = (d, *w);
+            }
+        }
+        best.1
+    }
+
+    fn direction(xy: Xy, white: Xy) -> Result<Xy> {
+        for (what, p) in [("colour", xy), ("white", white)] {
+            if !(p.x.is_finite() && p.y.is_finite()) {
+                return Err(Error::invalid(
+                    "chromaticity",
+                    format!("the {what} ({}, {}) is not finite", p.x, p.y),
+                ));
+            }
+        }
+        let d = Xy::new(xy.x - white.x, xy.y - white.y);
+        if d.x == 0.0 && d.y == 0.0 {
+            return Err(Error::invalid(
+                "chromaticity",
+                format!(
+                    "({}, {}) is the white point itself, which has no dominant wavelength",
+                    xy.x, xy.y
+                ),
+            ));
+        }
+        Ok(d)
+    }
+
+    fn answer(&self, white: Xy, d: Xy) -> Result<Dominant> {
+        let outside = || {
+            Error::invalid(
+                "white",
+                format!(
+                    "the white ({}, {}) is not inside the spectral locus",
+                    white.x, white.y
+                ),
+            )
+        };
+        if self.contains(white) != Containment::Inside {
+            return Err(outside());
+        }
+        let forward = self.hit(white, d).ok_or_else(outside)?;
+        if !self.is_purple(&forward) {
+            return Ok(Dominant {
+                wavelength: self.wavelength_of(&forward),
+                snapped: self.nearest_sample(forward.point),
+                point: forward.point,
+                locus_point: forward.point,
+            });
+        }
+        let back = self.hit(white, Xy::new(-d.x, -d.y)).ok_or_else(outside)?;
+        if self.is_purple(&back) {
+            return Err(outside());
+        }
+        Ok(Dominant {
+            wavelength: -self.wavelength_of(&back),
+            snapped: -self.nearest_sample(back.point),
+            point: forward.point,
+            locus_point: back.point,
+        })
+    }
+
+    /// The dominant wavelength of `xy` against `white` (negative: the
+    /// complementary wavelength, for purples). colour-science's
+    /// `dominant_wavelength(xy, white, cmfs)`, with the exact wavelength
+    /// beside its snapped one. Errors at the white point, for non-finite
+    /// input, or if `white` is not inside the locus.
+    pub fn dominant(&self, xy: Xy, white: Xy) -> Result<Dominant> {
+        let d = Self::direction(xy, white)?;
+        self.answer(white, d)
+    }
+
+    /// The complementary wavelength of `xy` against `white`: where the ray
+    /// from the colour through the white meets the locus (negative: the
+    /// dominant wavelength, when that ray meets the line of purples).
+    /// colour-science's `complementary_wavelength`.
+    pub fn complementary(&self, xy: Xy, white: Xy) -> Result<Dominant> {
+        let d = Self::direction(xy, white)?;
+        self.answer(white, Xy::new(-d.x, -d.y))
+    }
+
+    /// Excitation purity |W − P| / |W − B|, B the boundary point in P's
+    /// direction (on the line of purples for purples); 1 on the locus,
+    /// above 1 outside it. colour-science's `excitation_purity`.
+    pub fn excitation_purity(&self, xy: Xy, white: Xy) -> Result<f64> {
+        let b = self.dominant(xy, white)?.point;
+        let to_colour = (xy.x - white.x).hypot(xy.y - white.y);
+        let to_boundary = (b.x - white.x).hypot(b.y - white.y);
+        Ok(to_colour / to_boundary)
+    }
+
+    /// Colorimetric purity p_e · y_B / y_P (CIE 015 §9.2); colour-science's
+    /// `colorimetric_purity`. Errors as [`SpectralLocus::dominant`], and for
+    /// y = 0.
+    pub fn colorimetric_purity(&self, xy: Xy, white: Xy) -> Result<f64> {
+        if xy.y == 0.0 {
+            return Err(Error::invalid(
+                "chromaticity",
+                "colorimetric purity divides by y, and y is 0",
+            ));
+        }
+        let b = self.dominant(xy, white)?.point;
+        Ok(self.excitation_purity(xy, white)? * b.y / xy.y)
+    }
+}
+
+/// The point where the segment from `white` to `xy` leaves `gamut`: `xy`
+/// itself when it is inside or on the boundary; otherwise the colour of the
+/// same hue (against that white) on the gamut's edge. Errors if `white` is
+/// not inside `gamut` or a coordinate is not finite.
+pub fn clip_to_gamut(xy: Xy, white: Xy, gamut: &Polygon) -> Result<Xy> {
+    if !(xy.x.is_finite() && xy.y.is_finite()) {
+        return Err(Error::invalid(
+            "chromaticity",
+            format!("({}, {}) is not finite", xy.x, xy.y),
+        ));
+    }
+    if gamut.contains(white) != Containment::Inside {
+        return Err(Error::invalid(
+            "white",
+            format!(
+                "the white ({}, {}) is not inside the gamut",
+                white.x, white.y
+            ),
+        ));
+    }
+    if gamut.contains(xy) != Containment::Outside {
+        return Ok(xy);
+    }
+    let v = gamut.vertices();
+    let n = v.len();
+    let d = Xy::new(xy.x - white.x, xy.y - white.y);
+    let mut best: Option<(f64, Xy)> = None;
+    for k in 0..n {
+        let (a, b) = (v[k], v[(k + 1) % n]);
+        let e = Xy::new(b.x - a.x, b.y - a.y);
+        let den = d.x * e.y - d.y * e.x;
+        if den == 0.0 {
+            continue;
+        }
+        let w = Xy::new(a.x - white.x, a.y - white.y);
+        let t = (w.x * e.y - w.y * e.x) / den;
+        let u = (w.x * d.y - w.y * d.x) / den;
+        if t > 0.0 && (0.0..=1.0).contains(&u) && best.is_none_or(|(bt, _)| t < bt) {
+            best = Some((t, Xy::new(white.x + t * d.x, white.y + t * d.y)));
+        }
+    }
+    best.map(|(_, p)| p)
+        .ok_or_else(|| Error::unsuitable("gamut clipping", "the ray from the white meets no edge"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn locus() -> SpectralLocus {
+        SpectralLocus::new(&Observer::cie1931_2()).unwrap()
+    }
+
+    const D65: Xy = Xy::new(0.3127, 0.329);
+
+    #[test]
+    fn a_locus_point_is_its_own_dominant_wavelength() {
+        let l = locus();
+        let i = l.wavelengths().iter().position(|&w| w == 520.0).unwrap();
+        let p = l.points()[i];
+        let d = l.dominant(p, D65).unwrap();
+        assert!((d.wavelength - 520.0).abs() < 1e-9, "{d:?}");
+        assert_eq!(d.snapped, 520.0);
+        assert!((l.excitation_purity(p, D65).unwrap() - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn purples_have_negative_wavelengths_and_the_white_is_an_error() {
+        let l = locus();
+        let d = l.dominant(Xy::new(0.35, 0.2), D65).unwrap();
+        assert!(d.wavelength < 0.0 && d.snapped < 0.0, "{d:?}");
+        let c = l.complementary(Xy::new(0.35, 0.2), D65).unwrap();
+        assert!(c.wavelength > 0.0, "{c:?}");
+        assert!(l.dominant(D65, D65).is_err());
+        assert!(l.dominant(Xy::new(f64::NAN, 0.3), D65).is_err());
+        assert!(l.dominant(Xy::new(0.3, 0.3), Xy::new(0.9, 0.9)).is_err());
+    }
+
+    #[test]
+    fn clipping_moves_an_outside_point_onto_the_edge() {
+        let srgb = Polygon::new(vec![
+            Xy::new(0.64, 0.33),
+            Xy::new(0.3, 0.6),
+            Xy::new(0.15, 0.06),
+        ])
+        .unwrap();
+        let p = clip_to_gamut(Xy::new(0.7, 0.3), D65, &srgb).unwrap();
+        assert_eq!(srgb.contains(p), Containment::OnBoundary, "{p:?}");
+        let inside = Xy::new(0.3, 0.3);
+        assert_eq!(clip_to_gamut(inside, D65, &srgb).unwrap(), inside);
+    }
+}
