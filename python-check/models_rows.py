@@ -282,16 +282,24 @@ def base_rgb(space, o):
 
 
 def direct(src, dst, o):
-    """Both sides stand on the same RGB signal: tristimulus converts without XYZ."""
+    """Both sides stand on the same RGB space (encoded or linear): tristimulus
+    converts without XYZ, decoding or encoding where the two differ."""
     a, b = base_rgb(src, o), base_rgb(dst, o)
-    return a is not None and a == b
+    return a is not None and b is not None and RGB[a][0] == RGB[b][0]
 
 
 def convert_reference(src, dst, v, o, xyz=None):
     if src == dst:
         return np.array(v, dtype=float)
     if direct(src, dst, o):
-        return signal_from_rgb(dst, rgb_from_signal(src, v, o), o)
+        a, b = base_rgb(src, o), base_rgb(dst, o)
+        cs = MIRRORED[RGB[a][0]]
+        rgb = rgb_from_signal(src, v, o) if src in SIGNAL else np.array(v, dtype=float)
+        if RGB[a][1] and not RGB[b][1]:
+            rgb = cs.cctf_decoding(rgb)
+        elif RGB[b][1] and not RGB[a][1]:
+            rgb = cs.cctf_encoding(rgb)
+        return signal_from_rgb(dst, rgb, o) if dst in SIGNAL else rgb
     return from_xyz(dst, to_xyz(src, v, o) if xyz is None else xyz, o)
 
 

@@ -83,7 +83,7 @@ impl Xy {
     }
 
     /// The XYZ of this chromaticity with Y = 1 (a white point's XYZ);
-    /// black where y = 0, as colour-science's `xy_to_XYZ`.
+    /// (0, 1, 0) where y = 0, as colour-science's `xy_to_XYZ`.
     pub fn to_xyz(self) -> Xyz {
         XyY::new(self.x, self.y, 1.0).to_xyz()
     }
@@ -107,11 +107,11 @@ impl XyY {
         XyY { x, y, big_y }
     }
 
-    /// XYZ: X = xY/y, Z = (1 − x − y)Y/y; black where y = 0 (colour-science's
-    /// `xyY_to_XYZ`, whose division by zero gives 0).
+    /// XYZ: X = xY/y, Z = (1 − x − y)Y/y; where y = 0, X = Z = 0 and Y is
+    /// kept (colour-science's `xyY_to_XYZ`, whose division by zero gives 0).
     pub fn to_xyz(self) -> Xyz {
         if self.y == 0.0 {
-            return Xyz::new(0.0, 0.0, 0.0);
+            return Xyz::new(0.0, self.big_y, 0.0);
         }
         let ratio = self.big_y / self.y;
         Xyz::new(self.x * ratio, self.big_y, (1.0 - self.x - self.y) * ratio)

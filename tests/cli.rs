@@ -670,3 +670,73 @@ fn delta_e_from_arguments_and_stdin() {
     let err = assert_clean_failure_allowing_output(&run_with_stdin(&["delta-e"], "1,2,3,4,5\n"));
     assert!(err.contains("line 1") && err.contains("6 values"), "{err}");
 }
+
+#[test]
+fn delta_e_weights_are_checked_per_method_and_results_must_be_finite() {
+    let err = assert_clean_failure(&run(&[
+        "delta-e", "--k", "0,1,1", "50", "1", "0", "50", "0", "0",
+    ]));
+    assert!(err.contains("positive"), "{err}");
+    let err = assert_clean_failure(&run(&[
+        "delta-e", "--method", "cie1976", "--k", "1,1,1", "50", "1", "0", "50", "0", "0",
+    ]));
+    assert!(err.contains("takes no weights"), "{err}");
+    let cmc11 = assert_success(&run(&[
+        "delta-e", "--method", "cmc", "--k", "1,1", "50", "1", "0", "50", "0", "0",
+    ]));
+    let named = assert_success(&run(&[
+        "delta-e", "--method", "cmc-1:1", "50", "1", "0", "50", "0", "0",
+    ]));
+    assert_eq!(cmc11, named);
+    let err = assert_clean_failure(&run(&["delta-e", "50", "1e45", "0", "50", "0", "0"]));
+    assert!(err.contains("not finite"), "{err}");
+}
+
+/// A reviewer's pair: hues one ulp from exactly opposite, where the sum of
+/// the unit vectors cancels (the mean hue came out NaN before).
+#[test]
+fn delta_e_of_nearly_opposite_hues_is_finite() {
+    let out = assert_success(&run(&[
+        "delta-e",
+        "56.043635630268874",
+        "-39.76204022747779",
+        "6.678360813308451",
+        "56.043635630268874",
+        "39.76204022747779",
+        "-6.678360813308452",
+    ]));
+    // colour-science 0.4.7 gives 49.7499797193 for this pair.
+    let d: f64 = out.trim().parse().unwrap();
+    assert!((d - 49.7499797193).abs() < 1e-9, "{out}");
+}
+
+#[test]
+fn convert_reduces_hues_in_degrees_and_keeps_y_for_y_zero() {
+    // 1e20° is 280° exactly (1e20 mod 360).
+    let out = assert_success(&run(&[
+        "convert", "--from", "hsv", "--to", "srgb", "1e20", "1", "1",
+    ]));
+    let v: Vec<f64> = out.trim().split(',').map(|s| s.parse().unwrap()).collect();
+    assert!(
+        (v[0] - 2.0 / 3.0).abs() < 1e-12 && v[1] == 0.0 && v[2] == 1.0,
+        "{out}"
+    );
+    // xyY with y = 0 keeps Y (X = Z = 0), as colour-science's xyY_to_XYZ.
+    let out = assert_success(&run(&[
+        "convert", "--from", "xyy", "--to", "xyz", "0.3", "0", "0.5",
+    ]));
+    assert_eq!(out.trim(), "0,0.5,0");
+    // Linear and encoded sRGB are one space: only the transfer function.
+    let out = assert_success(&run(&[
+        "convert",
+        "--from",
+        "linear-srgb",
+        "--to",
+        "srgb",
+        "0.5",
+        "0.5",
+        "0.5",
+    ]));
+    let v: Vec<&str> = out.trim().split(',').collect();
+    assert!(v[0] == v[1] && v[1] == v[2], "a grey stays grey: {out}");
+}

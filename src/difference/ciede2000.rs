@@ -67,7 +67,10 @@ pub fn delta_e_2000(lab1: Lab, lab2: Lab) -> f64 {
 /// vectors (the bisector of the shorter arc, which is what the paper's
 /// three-way rule selects), and T's four cosines follow from cos h̄′ and
 /// sin h̄′ by the multiple-angle formulas. The test module keeps the paper's
-/// form with angles and checks the two agree to 1e-12 relative.
+/// form with angles and checks the two agree to 2e-12 relative, on random
+/// pairs and on nearly opposite hues down to 1e-11 rad from 180° (closer
+/// than that, which of its branches the paper's form takes is decided by
+/// the rounding of its two `atan2`s).
 pub fn delta_e_2000_weighted(lab1: Lab, lab2: Lab, k: Weights) -> f64 {
     formula([lab1.l, lab1.a, lab1.b], [lab2.l, lab2.a, lab2.b], k)
 }
@@ -189,11 +192,22 @@ fn formula<T: Real>(lab1: [T; 3], lab2: [T; 3], k: Weights) -> T {
         T::select(upper1, c1p, c2p),
     );
     let (anti_c, anti_s) = (-ub / uc, ua / uc);
-    // Otherwise the bisector of the shorter arc.
-    let (sa, sb) = (a1 / c1p + a2 / c2p, b1 / c1p + b2 / c2p);
-    let norm = (sa * sa + sb * sb).sqrt();
-    let hc = T::select(grey, grey_c, T::select(antipodal, anti_c, sa / norm));
-    let hs = T::select(grey, grey_s, T::select(antipodal, anti_s, sb / norm));
+    // Otherwise the bisector of the shorter arc: the sum of the unit vectors
+    // where they are less than 90° apart, and beyond that (where the sum
+    // cancels) their difference turned a quarter towards the arc: −90° when
+    // colour 2 lies counter-clockwise of colour 1 (cross > 0), +90° if not.
+    let (u1a, u1b, u2a, u2b) = (a1 / c1p, b1 / c1p, a2 / c2p, b2 / c2p);
+    let (sa, sb) = (u1a + u2a, u1b + u2b);
+    let (da, db) = (u2a - u1a, u2b - u1b);
+    let ccw = cross.gt(zero);
+    let near = dot.ge(zero);
+    let (ba, bb) = (
+        T::select(near, sa, T::select(ccw, db, -db)),
+        T::select(near, sb, T::select(ccw, -da, da)),
+    );
+    let norm = (ba * ba + bb * bb).sqrt();
+    let hc = T::select(grey, grey_c, T::select(antipodal, anti_c, ba / norm));
+    let hs = T::select(grey, grey_s, T::select(antipodal, anti_s, bb / norm));
 
     let (c2h, s2h) = (hc * hc - hs * hs, n(2.0) * hs * hc);
     let (c3h, s3h) = (
@@ -412,6 +426,20 @@ mod tests {
                 let (fast, paper) = (delta_e_2000_weighted(p, q, k), paper_form(p, q, k));
                 worst = worst.max((fast - paper).abs() / paper.max(1e-300));
             }
+        }
+        // Nearly opposite hues, 1e-11 to 1e-3 rad from 180° (closer, the
+        // paper's form itself takes its branch by atan2's rounding), where a
+        // bisector from the sum of the unit vectors would cancel.
+        for i in 0..20_000 {
+            let theta = std::f64::consts::TAU * next();
+            let offset = 10f64.powf(-11.0 + 8.0 * next()) * if i % 2 == 0 { 1.0 } else { -1.0 };
+            let (c1, c2) = (0.5 + 60.0 * next(), 0.5 + 60.0 * next());
+            let phi = theta + std::f64::consts::PI + offset;
+            let p = Lab::new(100.0 * next(), c1 * theta.cos(), c1 * theta.sin());
+            let q = Lab::new(100.0 * next(), c2 * phi.cos(), c2 * phi.sin());
+            let (fast, paper) = (delta_e_2000(p, q), paper_form(p, q, Weights::default()));
+            assert!(fast.is_finite(), "{p:?} {q:?}");
+            worst = worst.max((fast - paper).abs() / paper);
         }
         // Same formula, other algebra. The paper's form carries atan2's
         // rounding of each hue, about 1e-14 degrees, which is 1e-12 of a hue

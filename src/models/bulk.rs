@@ -10,10 +10,12 @@
 //!
 //! # Accuracy
 //! The f64 paths agree with the per-colour reference functions
-//! ([`crate::models::lab::xyz_to_lab`] and friends) to a few ulps: the only
-//! difference is the cube root, computed here by a bit-level first guess and
-//! three Halley steps (cubic convergence: 3.5e-2 → 4e-5 → 6e-14 → below
-//! rounding) instead of libm's `cbrt`. The f32 paths compute in f32 after an
+//! ([`crate::models::lab::xyz_to_lab`] and friends) to a few ulps. They
+//! differ in three places: the cube root, computed by a bit-level first
+//! guess and three Halley steps (cubic convergence: 3.5e-2 → 4e-5 → 6e-14 →
+//! below rounding) instead of libm's `cbrt`; sRGB's decoding, b^2.4 by a
+//! fifth root (within 3.4 ulps of `powf`); and the matrix rows divided by
+//! the white beforehand rather than the result after. The f32 paths compute in f32 after an
 //! exact f64 decoding table for u8 input, and are within the
 //! rounding of f32: f ≈ 1 carries an ulp of 1.2e-7, and
 //! a* = 500 (f_x − f_y) multiplies it by 500, so a* and b* are off by up to
@@ -113,7 +115,8 @@ fn cbrt_halley<T: Lane>(t: T, steps: usize) -> T {
     let mut y = t.cbrt_seed();
     for _ in 0..steps {
         let y3 = y * y * y;
-        y = y * (y3 + two * t) / (two * y3 + t);
+        // The quotient first: y·(y³ + 2t) would overflow for t past 1e231.
+        y = y * ((y3 + two * t) / (two * y3 + t));
     }
     y
 }
@@ -284,23 +287,26 @@ fn decode_f64(transfer: Transfer, v: f64) -> f64 {
     }
 }
 
-/// b^2.4 = b² · (b²)^(1/5) for b > 0, the fifth root by Halley's iteration
-/// y ← y (4y⁵ + 6a) / (6y⁵ + 4a) from a bit-level guess (within 7 %; cubic
-/// convergence: 7e-4, 7e-10, below rounding after three steps). Branch-free
-/// so a block vectorises; b ≤ 0 gives a finite value that the caller does
-/// not select.
+/// b^2.4 = b² · (b²)^(1/5) for 0 < b < 1e150, the fifth root by Halley's
+/// iteration y ← y (4y⁵ + 6a) / (6y⁵ + 4a) from a bit-level guess (within
+/// 7 %; cubic convergence: 7e-4, 7e-10, below rounding after three steps).
+/// Other b (0, negatives, NaN, infinity, past 1e150) go to `powf`, as the
+/// reference decoding does (the caller selects the line for b ≤ 0.0404).
 #[inline(always)]
 fn srgb_power(b: f64) -> f64 {
     const FIFTH_ROOT_BIAS: u64 = (1023u64 << 52) / 5 * 4;
-    let b = if b > 0.0 { b } else { 1.0 };
-    let a = b * b;
+    // NaN stays NaN; infinity and values whose square overflows are passed
+    // to powf (a select, so finite work is done either way).
+    let finite = b > 0.0 && b < 1e150;
+    let x = if finite { b } else { 1.0 };
+    let a = x * x;
     let mut y = f64::from_bits(a.to_bits() / 5 + FIFTH_ROOT_BIAS);
     for _ in 0..3 {
         let y2 = y * y;
         let y5 = y2 * y2 * y;
-        y = y * (4.0 * y5 + 6.0 * a) / (6.0 * y5 + 4.0 * a);
+        y *= (4.0 * y5 + 6.0 * a) / (6.0 * y5 + 4.0 * a);
     }
-    a * y
+    if finite { a * y } else { b.powf(2.4) }
 }
 
 /// Decoding in f32; sRGB's curve directly in f32 arithmetic, other transfer
@@ -366,7 +372,7 @@ unsafe fn u8_lab_avx2(k: &SrgbToLab, src: &[[u8; 3]], dst: &mut [[f32; 3]]) {
                 let y3 = _mm256_mul_ps(_mm256_mul_ps(y, y), y);
                 let num = _mm256_fmadd_ps(two, x, y3);
                 let den = _mm256_fmadd_ps(two, y3, x);
-                y = _mm256_div_ps(_mm256_mul_ps(y, num), den);
+                y = _mm256_mul_ps(y, _mm256_div_ps(num, den));
             }
             let line = _mm256_mul_ps(
                 _mm256_fmadd_ps(_mm256_set1_ps(KAPPA as f32), t, _mm256_set1_ps(16.0)),
@@ -432,7 +438,7 @@ unsafe fn u8_lab_avx2(k: &SrgbToLab, src: &[[u8; 3]], dst: &mut [[f32; 3]]) {
         }
     }
 
-    debug_assert_eq!(src.len(), dst.len());
+    assert_eq!(src.len(), dst.len(), "u8_lab_avx2: slices of equal length");
     let n = src.len();
     let out = dst.as_mut_ptr() as *mut f32;
     let mut i = 0;
@@ -811,6 +817,32 @@ mod tests {
         // roundings, so some ulps.
         assert!(worst < 8.0 * f64::EPSILON, "worst relative error {worst:e}");
         assert_eq!(decode_f64(Transfer::Srgb, -0.5), -0.5 / 12.92);
+        assert!(decode_f64(Transfer::Srgb, f64::NAN).is_nan());
+        assert_eq!(decode_f64(Transfer::Srgb, f64::INFINITY), f64::INFINITY);
+        let big = 1e200;
+        assert_eq!(decode_f64(Transfer::Srgb, big), Transfer::Srgb.decode(big));
+    }
+
+    #[test]
+    fn nan_and_huge_pixels_stay_nan_and_finite() {
+        let white = Xy::new(0.3127, 0.329).to_xyz();
+        let k = SrgbToLab::new(white);
+        let mut out = [[0f64; 3]; 2];
+        k.f64_to_f64(&[[f64::NAN, 0.0, 0.0], [0.5, 0.5, 0.5]], &mut out)
+            .unwrap();
+        assert!(out[0].iter().all(|v| v.is_nan()), "{out:?}");
+        let kx = XyzToLab::new(white);
+        kx.f64_to_f64(&[[1e300, 1e300, 1e300], [1e250, 0.5, 0.5]], &mut out)
+            .unwrap();
+        let r = xyz_to_lab(Xyz::new(1e300, 1e300, 1e300), white);
+        assert!(
+            (out[0][0] - r.l).abs() <= 1e-12 * r.l.abs(),
+            "{out:?} vs {r:?}"
+        );
+        assert!(out[1].iter().all(|v| v.is_finite()), "{out:?}");
+        let mut out32 = [[0f32; 3]; 1];
+        kx.f32_to_f32(&[[1e30, 1e30, 1e30]], &mut out32).unwrap();
+        assert!(out32[0][0].is_finite(), "{out32:?}");
     }
 
     #[test]

@@ -250,10 +250,20 @@ pub struct Converter {
     destination: Side,
     white: Xyz,
     options: Options,
-    /// Both sides stand on the same RGB signal: convert without XYZ (so
-    /// sRGB → HSV is exactly colour-science's `RGB_to_HSV`, untouched by
-    /// sRGB's published matrices not being exact inverses).
-    direct: bool,
+    /// Both sides stand on the same RGB space: convert without XYZ,
+    /// decoding or encoding where one side is linear and the other encoded
+    /// (so sRGB → HSV is exactly colour-science's `RGB_to_HSV`, and
+    /// linear-srgb → srgb only encodes, untouched by sRGB's published
+    /// matrices not being exact inverses).
+    direct: Option<Direct>,
+}
+
+/// The transfer step between two sides on one RGB space.
+#[derive(Debug, Clone, Copy)]
+enum Direct {
+    Same,
+    Decode(crate::models::rgb::Transfer),
+    Encode(crate::models::rgb::Transfer),
 }
 
 /// The RGB signal a space stands on, if any.
@@ -299,6 +309,15 @@ impl Converter {
         // Validate the range once here so convert() cannot fail on it.
         rgb_to_ycbcr([0.0; 3], options.ycbcr_weights, options.ycbcr_range)?;
         let white = w.to_xyz();
+        if !(white.x.is_finite() && white.z.is_finite()) {
+            return Err(Error::invalid(
+                "white",
+                format!(
+                    "the working white ({:?}, {:?}) has no finite XYZ (y is too small)",
+                    w.x, w.y
+                ),
+            ));
+        }
         let side = |space: Space, to_xyz: bool| -> Side {
             let rgb = |s: Space| match s.rgb_space() {
                 Some((rgb, encoded)) => rgb_side(&rgb, encoded, w, options.cat, to_xyz),
@@ -315,10 +334,14 @@ impl Converter {
                 Side::Cie(space)
             }
         };
-        let direct = matches!(
-            (base_rgb(from, options), base_rgb(to, options)),
-            (Some(a), Some(b)) if a == b
-        );
+        let direct = match (base_rgb(from, options), base_rgb(to, options)) {
+            (Some((a, ea)), Some((b, eb))) if a == b => Some(match (ea, eb) {
+                (true, false) => Direct::Decode(a.transfer()),
+                (false, true) => Direct::Encode(a.transfer()),
+                _ => Direct::Same,
+            }),
+            _ => None,
+        };
         Ok(Converter {
             direct,
             from,
@@ -359,8 +382,13 @@ impl Converter {
         if self.from == self.to {
             return Ok(values.to_vec());
         }
-        if self.direct {
+        if let Some(step) = self.direct {
             let rgb = self.signal_to_rgb(self.from, values);
+            let rgb = match step {
+                Direct::Same => rgb,
+                Direct::Decode(t) => rgb.map(|v| t.decode(v)),
+                Direct::Encode(t) => rgb.map(|v| t.encode(v)),
+            };
             return Ok(self.rgb_to_signal(self.to, rgb));
         }
         let xyz = self.side_to_xyz(&self.source, values);
@@ -495,7 +523,8 @@ fn degrees(h: f64) -> f64 {
     if d >= 360.0 { 0.0 } else { d }
 }
 
-/// Degrees to radians, the inverse of [`degrees`].
+/// Degrees to radians, the inverse of [`degrees`], after reducing the
+/// degrees modulo 360 (exactly, so a hue of 1e20° is 280°).
 fn radians(d: f64) -> f64 {
-    d / 360.0 * std::f64::consts::TAU
+    d.rem_euclid(360.0) / 360.0 * std::f64::consts::TAU
 }

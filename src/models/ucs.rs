@@ -16,7 +16,7 @@
 //! - CIE 015:2018 *Colorimetry*, 4th ed., §8.1. doi:10.25039/TR.015.2018
 
 use crate::models::luv::{Luv, luv_to_xyz, xyz_to_luv};
-use crate::xyz::{Xy, XyY, Xyz};
+use crate::xyz::{Xy, Xyz};
 
 /// CIE 1960 UCS chromaticity (u, v).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -121,15 +121,14 @@ pub fn xyz_to_uvy_1960(xyz: Xyz) -> [f64; 3] {
     [uv.u, uv.v, xyz.y]
 }
 
-/// The inverse of [`xyz_to_uvy_1960`] (colour-science's
-/// `CIE1960UCS_to_XYZ`), through xyY.
+/// The inverse of [`xyz_to_uvy_1960`], as colour-science's
+/// `CIE1960UCS_to_XYZ`: U = Y u/v, W = −Y (u + v − 1)/v (0 where v = 0),
+/// then X = 1.5 U, Z = 1.5 U − 3Y + 2W.
 pub fn uvy_1960_to_xyz(uvy: [f64; 3]) -> Xyz {
-    let xy = Uv1960 {
-        u: uvy[0],
-        v: uvy[1],
-    }
-    .to_xy();
-    XyY::new(xy.x, xy.y, uvy[2]).to_xyz()
+    let [u, v, y] = uvy;
+    let big_u = y * ratio(u, v);
+    let big_w = -y * ratio(u + v - 1.0, v);
+    Xyz::new(1.5 * big_u, y, 1.5 * big_u - 3.0 * y + 2.0 * big_w)
 }
 
 /// colour-science's `XYZ_to_CIE1976UCS`: (u′, v′, L*) relative to `white`.

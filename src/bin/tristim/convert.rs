@@ -153,6 +153,14 @@ fn argument_fields(values: &[String]) -> Vec<&str> {
         .collect()
 }
 
+/// `text`, or its first 40 characters and an ellipsis, for error messages.
+fn shortened(text: &str) -> String {
+    match text.char_indices().nth(40) {
+        Some((i, _)) => format!("{}…", &text[..i]),
+        None => text.to_string(),
+    }
+}
+
 /// Parses the fields of one colour: numbers, or one hex string.
 fn parse_fields(
     fields: &[&str],
@@ -187,8 +195,9 @@ fn parse_fields(
                 .filter(|v| v.is_finite())
                 .ok_or_else(|| {
                     CliError::Usage(format!(
-                        "{at}, field {}: {t:?} is not a finite number",
-                        i + 1
+                        "{at}, field {}: {:?} is not a finite number",
+                        i + 1,
+                        shortened(t)
                     ))
                 })
         })
@@ -273,9 +282,10 @@ pub struct DeltaEArgs {
     /// cie1976, cie1994, cie1994-textiles, cmc (2:1), cmc-1:1, ciede2000.
     #[arg(long, default_value = "ciede2000")]
     method: String,
-    /// CIEDE2000's parametric factors kL,kC,kH.
-    #[arg(long, default_value = "1,1,1")]
-    k: String,
+    /// The method's weights: kL,kC,kH for ciede2000 (default 1,1,1), l,c for
+    /// cmc (default 2,1); the other methods take none.
+    #[arg(long)]
+    k: Option<String>,
     /// One pair: L1 a1 b1 L2 a2 b2 (the first is the reference for 1994 and
     /// CMC). With none, pairs are read from stdin, six values a line.
     #[arg(allow_hyphen_values = true)]
@@ -289,29 +299,55 @@ pub fn run_delta_e(
     out: &mut impl Write,
 ) -> Result<(), CliError> {
     let mut method = Method::named(&a.method)?;
-    if let Method::Ciede2000 { .. } = method {
-        let k = numbers(&a.k, "--k")?;
-        match k[..] {
-            [k_l, k_c, k_h] => method = Method::Ciede2000 { k_l, k_c, k_h },
-            _ => return Err(CliError::Usage(format!("--k {:?}: expected kL,kC,kH", a.k))),
+    if let Some(text) = &a.k {
+        let k = numbers(text, "--k")?;
+        if k.iter().any(|&v| v <= 0.0) {
+            return Err(CliError::Usage(format!(
+                "--k {text:?}: weights must be positive"
+            )));
         }
+        method = match (method, &k[..]) {
+            (Method::Ciede2000 { .. }, &[k_l, k_c, k_h]) => Method::Ciede2000 { k_l, k_c, k_h },
+            (Method::Cmc { .. }, &[l, c]) => Method::Cmc { l, c },
+            (Method::Ciede2000 { .. }, _) => {
+                return Err(CliError::Usage(format!(
+                    "--k {text:?}: ciede2000 takes kL,kC,kH"
+                )));
+            }
+            (Method::Cmc { .. }, _) => {
+                return Err(CliError::Usage(format!("--k {text:?}: cmc takes l,c")));
+            }
+            _ => {
+                return Err(CliError::Usage(format!(
+                    "--k: {} takes no weights (ciede2000 and cmc do)",
+                    a.method
+                )));
+            }
+        };
     }
-    let one = |out: &mut dyn Write, v: &[f64]| -> Result<(), CliError> {
+    let one = |out: &mut dyn Write, v: &[f64], at: &str| -> Result<(), CliError> {
         let d = difference::delta_e(
             Lab::new(v[0], v[1], v[2]),
             Lab::new(v[3], v[4], v[5]),
             method,
         );
+        if !d.is_finite() {
+            return Err(CliError::Usage(format!(
+                "{at}: the colour difference is not finite ({d}); the Lab values are \
+                 too large for the formula"
+            )));
+        }
         writeln!(out, "{d}")?;
         Ok(())
     };
     if !a.values.is_empty() {
         let fields = argument_fields(&a.values);
         let v = parse_fields(&fields, false, 6, "arguments")?;
-        return one(out, &v);
+        return one(out, &v, "arguments");
     }
     for_each_line(input, |line_no, fields| {
-        let v = parse_fields(fields, false, 6, &format!("stdin line {line_no}"))?;
-        one(out, &v)
+        let at = format!("stdin line {line_no}");
+        let v = parse_fields(fields, false, 6, &at)?;
+        one(out, &v, &at)
     })
 }

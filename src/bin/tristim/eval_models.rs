@@ -205,9 +205,12 @@ fn options(request: &Value) -> Result<Options, String> {
         o.ycbcr_weights = lib(LumaWeights::named(w))?;
     }
     if let Some(r) = request.get("ycbcr_range") {
-        o.ycbcr_range = match r.as_u64() {
-            Some(bits) => Range::Legal { bits: bits as u32 },
-            None => Range::Full,
+        o.ycbcr_range = match r {
+            Value::Null => Range::Full,
+            v => match v.as_u64().and_then(|b| u32::try_from(b).ok()) {
+                Some(bits) => Range::Legal { bits },
+                None => return Err("\"ycbcr_range\" must be a bit depth or null (full)".into()),
+            },
         };
     }
     Ok(o)
@@ -316,8 +319,8 @@ pub fn dispatch(name: &str, request: &Value) -> Option<Answer> {
                     .as_array()
                     .ok_or("\"k\" must be an array")?
                     .iter()
-                    .filter_map(Value::as_f64)
-                    .collect();
+                    .map(|v| v.as_f64().ok_or("\"k\" must hold numbers"))
+                    .collect::<Result<_, _>>()?;
                 method = match (method, &k[..]) {
                     (Method::Ciede2000 { .. }, [k_l, k_c, k_h]) => Method::Ciede2000 {
                         k_l: *k_l,
