@@ -96,6 +96,7 @@ pub mod difference;
 pub mod error;
 pub mod models;
 pub mod spectrum;
+pub mod temperature;
 pub mod xyz;
 
 pub use error::{Error, Result};

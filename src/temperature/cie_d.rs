@@ -1,0 +1,36 @@
+//! The CIE daylight locus: xy of the D-series illuminant at a CCT (CIE 015,
+//! 4,000–25,000 K; [`crate::spectrum::daylight::daylight_xy_from_cct`]) and
+//! its inverse by minimising the xy distance (colour-science's
+//! `xy_to_CCT_CIE_D` minimises with Nelder–Mead from 6,500 K).
+//!
+//! # References
+//! - CIE 015:2018 *Colorimetry*, 4th ed., §4.1.2. doi:10.25039/TR.015.2018
+
+use crate::error::{Error, Result};
+use crate::spectrum::daylight::{DAYLIGHT_CCT_DOMAIN, daylight_xy_from_cct};
+use crate::temperature::formulas::minimise;
+use crate::xyz::Xy;
+
+/// xy of daylight at `cct` (errors outside 4,000–25,000 K).
+pub fn xy(cct: f64) -> Result<Xy> {
+    daylight_xy_from_cct(cct)
+}
+
+/// The CCT whose daylight xy is nearest `xy`, within 4,000–25,000 K.
+pub fn cct(xy: Xy) -> Result<f64> {
+    if !(xy.x.is_finite() && xy.y.is_finite()) {
+        return Err(Error::invalid(
+            "xy",
+            format!("({}, {}) is not finite", xy.x, xy.y),
+        ));
+    }
+    let (lo, hi) = DAYLIGHT_CCT_DOMAIN;
+    Ok(minimise(
+        |t| match daylight_xy_from_cct(t) {
+            Ok(p) => (p.x - xy.x).hypot(p.y - xy.y),
+            Err(_) => f64::INFINITY,
+        },
+        lo,
+        hi,
+    ))
+}
