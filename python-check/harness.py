@@ -1281,8 +1281,10 @@ def main() -> int:
     rows += csv_rows()
     rows += colorimetry_rows()
     from models_rows import model_cli_rows, model_rows  # colour models (issue 4)
+    from chromaticity_rows import chromaticity_rows  # chromaticity, temperature (issue 5)
 
     rows += model_rows(Row)
+    rows += chromaticity_rows(Row)
     run_rows(rows, binary)
     rows += cli_rows(binary)
     rows += model_cli_rows(Row, binary, SIGNIFICANT)

@@ -31,6 +31,9 @@ use crate::CliError;
 #[path = "eval_models.rs"]
 mod models;
 
+#[path = "eval_chromaticity.rs"]
+mod chromaticity;
+
 /// The functions this endpoint serves, with the library items each reaches.
 /// The harness reads this list (`{"fn": "functions"}`) for its coverage line.
 pub const FUNCTIONS: &[(&str, &[&str])] = &[
@@ -358,6 +361,7 @@ fn dispatch(request: &Value) -> Answer {
             FUNCTIONS
                 .iter()
                 .chain(models::FUNCTIONS)
+                .chain(chromaticity::FUNCTIONS)
                 .map(|(f, items)| json!({"fn": f, "covers": items}))
                 .collect::<Vec<_>>()
         )),
@@ -815,7 +819,9 @@ fn dispatch(request: &Value) -> Answer {
             let columns: Vec<&[f64]> = (0..m.n_columns()).filter_map(|j| m.values(j)).collect();
             Ok(json!({"wavelengths": m.wavelengths(), "columns": columns}))
         }
-        other => models::dispatch(other, request).unwrap_or_else(|| {
+        other => models::dispatch(other, request)
+            .or_else(|| chromaticity::dispatch(other, request))
+            .unwrap_or_else(|| {
             Err(format!(
                 "unknown function {other:?}; {{\"fn\": \"functions\"}} lists them"
             ))
