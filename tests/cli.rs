@@ -740,3 +740,41 @@ fn convert_reduces_hues_in_degrees_and_keeps_y_for_y_zero() {
     let v: Vec<&str> = out.trim().split(',').collect();
     assert!(v[0] == v[1] && v[1] == v[2], "a grey stays grey: {out}");
 }
+
+#[test]
+fn dominant_wavelength_and_cct_read_stdin_lines() {
+    let out = assert_success(&run_with_stdin(
+        &["dominant-wavelength"],
+        "0.3,0.5\n0.35,0.2\n",
+    ));
+    let rows: Vec<Vec<f64>> = out
+        .lines()
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 2, "{out}");
+    assert!(rows[0][0] > 547.0 && rows[0][0] < 548.0, "{out}");
+    assert!(rows[1][0] < 0.0, "a purple's wavelength is negative: {out}");
+    let snapped = assert_success(&run_with_stdin(
+        &["dominant-wavelength", "--snapped"],
+        "0.3,0.5\n",
+    ));
+    assert!(snapped.starts_with("548,"), "{snapped}");
+    let err = assert_clean_failure_allowing_output(&run_with_stdin(
+        &["dominant-wavelength"],
+        "0.3,0.5\n0.3127,0.329\n",
+    ));
+    assert!(
+        err.contains("line 2") && err.contains("white point"),
+        "{err}"
+    );
+
+    // D65's CCT and Duv on the CIE 1931 Planckian locus (360–780 nm).
+    let out = assert_success(&run_with_stdin(&["cct"], "0.3127,0.329\n"));
+    let v: Vec<f64> = out.trim().split(',').map(|s| s.parse().unwrap()).collect();
+    assert!(
+        (v[0] - 6504.3).abs() < 0.1 && (v[1] - 0.0032).abs() < 1e-4,
+        "{out}"
+    );
+    let err = assert_clean_failure(&run_with_stdin(&["cct", "--method", "mccamy"], "0.3,0.3\n"));
+    assert!(err.contains("mccamy1992"), "{err}");
+}

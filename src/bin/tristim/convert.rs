@@ -162,7 +162,7 @@ fn shortened(text: &str) -> String {
 }
 
 /// Parses the fields of one colour: numbers, or one hex string.
-fn parse_fields(
+pub fn parse_fields(
     fields: &[&str],
     hex_input: bool,
     n: usize,
@@ -251,7 +251,7 @@ pub fn run_convert(
 }
 
 /// Calls `f` with each non-empty stdin line's comma-separated fields.
-fn for_each_line(
+pub fn for_each_line(
     mut input: impl BufRead,
     mut f: impl FnMut(u64, &[&str]) -> Result<(), CliError>,
 ) -> Result<(), CliError> {

@@ -822,9 +822,9 @@ fn dispatch(request: &Value) -> Answer {
         other => models::dispatch(other, request)
             .or_else(|| chromaticity::dispatch(other, request))
             .unwrap_or_else(|| {
-            Err(format!(
-                "unknown function {other:?}; {{\"fn\": \"functions\"}} lists them"
-            ))
-        }),
+                Err(format!(
+                    "unknown function {other:?}; {{\"fn\": \"functions\"}} lists them"
+                ))
+            }),
     }
 }

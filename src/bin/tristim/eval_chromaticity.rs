@@ -27,7 +27,11 @@ pub const FUNCTIONS: &[(&str, &[&str])] = &[
     ),
     (
         "locus_contains",
-        &["SpectralLocus::contains", "SpectralLocus::polygon", "Polygon::contains"],
+        &[
+            "SpectralLocus::contains",
+            "SpectralLocus::polygon",
+            "Polygon::contains",
+        ],
     ),
     (
         "polygon",
@@ -117,10 +121,12 @@ fn containment(c: Containment) -> &'static str {
 /// Per item: the answer or `{"error": ...}`, so one bad point does not hide
 /// the others.
 fn each<T>(items: &[T], f: impl Fn(&T) -> Result<Value, String>) -> Value {
-    json!(items
-        .iter()
-        .map(|i| f(i).unwrap_or_else(|e| json!({"error": e})))
-        .collect::<Vec<_>>())
+    json!(
+        items
+            .iter()
+            .map(|i| f(i).unwrap_or_else(|e| json!({"error": e})))
+            .collect::<Vec<_>>()
+    )
 }
 
 /// Answers `name` if it is one of [`FUNCTIONS`].
@@ -153,10 +159,11 @@ pub fn dispatch(name: &str, request: &Value) -> Option<Answer> {
         "locus_contains" => (|| {
             let locus = lib(SpectralLocus::new(&observer(request)?))?;
             let xy = pairs(request, "xy")?;
-            Ok(json!(xy
-                .iter()
-                .map(|p| containment(locus.contains(xy_of(*p))))
-                .collect::<Vec<_>>()))
+            Ok(json!(
+                xy.iter()
+                    .map(|p| containment(locus.contains(xy_of(*p))))
+                    .collect::<Vec<_>>()
+            ))
         })(),
         "polygon" => (|| {
             let vertices = pairs(request, "vertices")?;
@@ -165,10 +172,12 @@ pub fn dispatch(name: &str, request: &Value) -> Option<Answer> {
             match text(request, "op")? {
                 "area" => Ok(json!({"area": poly.area(), "signed": poly.signed_area(),
                                     "convex": poly.is_convex()})),
-                "contains" => Ok(json!(pairs(request, "xy")?
-                    .iter()
-                    .map(|p| containment(poly.contains(xy_of(*p))))
-                    .collect::<Vec<_>>())),
+                "contains" => Ok(json!(
+                    pairs(request, "xy")?
+                        .iter()
+                        .map(|p| containment(poly.contains(xy_of(*p))))
+                        .collect::<Vec<_>>()
+                )),
                 "coverage" => {
                     let other = pairs(request, "other")?;
                     let clip = Polygon::new(other.iter().copied().map(xy_of).collect())
@@ -198,13 +207,14 @@ pub fn dispatch(name: &str, request: &Value) -> Option<Answer> {
         "planck_uv" => (|| {
             let locus = planckian(request)?;
             let t = numbers(request, "cct")?;
-            Ok(json!(t
-                .iter()
-                .map(|&t| {
-                    let (uv, d) = locus.exact_with_derivative(t);
-                    json!({"uv": uv, "d_uv_dt": d})
-                })
-                .collect::<Vec<_>>()))
+            Ok(json!(
+                t.iter()
+                    .map(|&t| {
+                        let (uv, d) = locus.exact_with_derivative(t);
+                        json!({"uv": uv, "d_uv_dt": d})
+                    })
+                    .collect::<Vec<_>>()
+            ))
         })(),
         _ => return None,
     })
@@ -224,7 +234,11 @@ fn planckian(request: &Value) -> Result<PlanckianLocus, String> {
                 }
                 None => lib(SpectralShape::new(360.0, 780.0, 1.0))?,
             };
-            lib(PlanckianLocus::new(&observer(request)?, range, PlanckConstants::CIE_015))
+            lib(PlanckianLocus::new(
+                &observer(request)?,
+                range,
+                PlanckConstants::CIE_015,
+            ))
         }
     }
 }
@@ -241,7 +255,9 @@ fn cct(request: &Value) -> Answer {
         }
         "ohno2013-refined" | "true" => {
             let locus = planckian(request)?;
-            each(&points, |p| Ok(pair(lib(ohno2013::cct_duv_refined(*p, &locus))?)))
+            each(&points, |p| {
+                Ok(pair(lib(ohno2013::cct_duv_refined(*p, &locus))?))
+            })
         }
         "robertson1968" => each(&points, |p| Ok(pair(lib(robertson1968::cct_duv(*p))?))),
         "krystek1985" => each(&points, |p| Ok(json!(lib(krystek1985::cct(*p))?))),
@@ -259,11 +275,13 @@ fn cct_inverse(request: &Value) -> Answer {
     Ok(match method {
         "ohno2013" => {
             let locus = planckian(request)?;
-            each(&values, |v| Ok(json!(lib(ohno2013::uv_from_cct_duv(v[0], v[1], &locus))?)))
+            each(&values, |v| {
+                Ok(json!(lib(ohno2013::uv_from_cct_duv(v[0], v[1], &locus))?))
+            })
         }
-        "robertson1968" => {
-            each(&values, |v| Ok(json!(lib(robertson1968::uv_from_cct_duv(v[0], v[1]))?)))
-        }
+        "robertson1968" => each(&values, |v| {
+            Ok(json!(lib(robertson1968::uv_from_cct_duv(v[0], v[1]))?))
+        }),
         "krystek1985" => each(&values, |v| Ok(json!(lib(krystek1985::uv(v[0]))?))),
         "kang2002" => each(&values, |v| {
             let p = lib(kang2002::xy(v[0]))?;

@@ -5,6 +5,7 @@
 //! `tristim: error: ...` with exit code 2; a closed pipe on stdout (as in
 //! `tristim ... | head`) ends the program quietly with success.
 
+mod chromaticity;
 mod convert;
 mod eval;
 mod image;
@@ -32,6 +33,11 @@ enum Command {
     /// Convert colours between spaces: one from the arguments, or one per
     /// CSV line from stdin.
     Convert(convert::ConvertArgs),
+    /// Dominant (or complementary) wavelength of stdin lines `x,y`:
+    /// prints `wavelength,x,y` (negative wavelength: complementary).
+    DominantWavelength(chromaticity::DominantArgs),
+    /// Correlated colour temperature of stdin lines `x,y`: prints `CCT,Duv`.
+    Cct(chromaticity::CctArgs),
     /// Colour difference of Lab pairs: one from the arguments, or six values
     /// per stdin line.
     DeltaE(convert::DeltaEArgs),
@@ -99,6 +105,10 @@ fn main() -> ExitCode {
         Command::Eval => eval::run(io::stdin().lock(), &mut out),
         Command::Convert(args) => convert::run_convert(args, io::stdin().lock(), &mut out),
         Command::DeltaE(args) => convert::run_delta_e(args, io::stdin().lock(), &mut out),
+        Command::DominantWavelength(args) => {
+            chromaticity::run_dominant(args, io::stdin().lock(), &mut out)
+        }
+        Command::Cct(args) => chromaticity::run_cct(args, io::stdin().lock(), &mut out),
         Command::Image(command) => image::run(command),
     };
     let result = result.and_then(|()| out.flush().map_err(CliError::Io));
