@@ -83,7 +83,42 @@ def main() -> int:
     for key, t in theirs.items():
         print(f"{key:<36} {t / 1e3:>13.2f} µs {ours[key]:>11.1f} ns {t / ours[key]:>9.0f}×")
     models()
+    temperature()
     return 0
+
+
+def temperature():
+    """CCT and dominant wavelength per point: colour-science (one point a
+    call, caching off, as a user converting one colour) against
+    examples/chart_cct_methods.rs --json."""
+    ours = json.loads(subprocess.run(
+        ["cargo", "run", "--release", "--quiet", "--example", "chart_cct_methods", "--", "--json"],
+        cwd=ROOT, check=True, capture_output=True, text=True).stdout)
+    cmfs = colour.MSDS_CMFS["CIE 1931 2 Degree Standard Observer"]
+    cmfs_ohno = cmfs.copy().trim(SpectralShape(360, 780, 1))
+    uv = np.array([0.1978, 0.3122])
+    xy = colour.UCS_uv_to_xy(uv)
+    d65 = np.array([0.3127, 0.329])
+    theirs = {
+        "Ohno 2013 refined (nearest locus point)": best(
+            lambda: colour.temperature.uv_to_CCT_Ohno2013(uv, cmfs_ohno)),
+        "Ohno 2013 (colour-science's table)": best(
+            lambda: colour.temperature.uv_to_CCT_Ohno2013(uv, cmfs_ohno)),
+        "Robertson 1968": best(lambda: colour.temperature.uv_to_CCT_Robertson1968(uv)),
+        "McCamy 1992": best(lambda: colour.temperature.xy_to_CCT_McCamy1992(xy)),
+        "Hernández-Andrés 1999": best(lambda: colour.temperature.xy_to_CCT_Hernandez1999(xy)),
+        "Kang 2002": best(lambda: colour.temperature.xy_to_CCT_Kang2002(xy)),
+        "Krystek 1985": best(lambda: colour.temperature.uv_to_CCT_Krystek1985(uv)),
+        "CIE daylight": best(lambda: colour.temperature.xy_to_CCT_CIE_D(xy)),
+        "dominant wavelength": best(
+            lambda: colour.dominant_wavelength(np.array([0.3, 0.5]), d65, cmfs)),
+    }
+    print()
+    print("per point (colour-science: one point a call; its Ohno 2013 is the reference for "
+          "both Ohno rows)")
+    print(f"{'operation':<42} {'colour-science':>16} {'tristimulus':>14} {'ratio':>10}")
+    for key, t in theirs.items():
+        print(f"{key:<42} {t / 1e3:>13.2f} µs {ours[key]:>11.1f} ns {t / ours[key]:>9.0f}×")
 
 
 def models():

@@ -130,34 +130,63 @@ impl SpectralLocus {
         self.polygon.contains(xy)
     }
 
-    /// The first point where the ray from `from` in direction `d` leaves the
-    /// polygon (smallest positive ray parameter).
-    fn hit(&self, from: Xy, d: Xy) -> Option<Hit> {
+    /// The first point where the ray from `from` in direction `d` crosses
+    /// the polygon's boundary (smallest positive ray parameter), and how many
+    /// boundary crossings the ray makes (odd when `from` is inside).
+    fn hit(&self, from: Xy, d: Xy) -> (Option<Hit>, usize) {
         let n = self.points.len();
-        let mut best: Option<(f64, Hit)> = None;
+        let mut best: Option<(f64, usize, f64)> = None;
+        let mut crossings = 0;
+        // Which side of the ray's line each vertex is on: only a segment
+        // whose ends are not strictly on one side can be crossed, so the
+        // full test runs for a handful of segments.
+        let side = |p: Xy| (p.x - from.x) * d.y - (p.y - from.y) * d.x;
+        let first = side(self.points[0]);
+        let mut here = first;
         for k in 0..n {
+            let there = if k + 1 < n {
+                side(self.points[k + 1])
+            } else {
+                first
+            };
+            let skip = (here > 0.0 && there > 0.0) || (here < 0.0 && there < 0.0);
+            here = there;
+            if skip {
+                continue;
+            }
             let (a, b) = (self.points[k], self.points[(k + 1) % n]);
             let e = Xy::new(b.x - a.x, b.y - a.y);
-            let denominator = d.x * e.y - d.y * e.x;
-            if denominator == 0.0 {
+            let den = d.x * e.y - d.y * e.x;
+            if den == 0.0 {
                 continue;
             }
             let w = Xy::new(a.x - from.x, a.y - from.y);
-            let t = (w.x * e.y - w.y * e.x) / denominator;
-            let u = (w.x * d.y - w.y * d.x) / denominator;
-            if t > 0.0 && (0.0..=1.0).contains(&u) && best.is_none_or(|(bt, _)| t < bt) {
-                let point = Xy::new(a.x + u * e.x, a.y + u * e.y);
-                best = Some((
-                    t,
-                    Hit {
-                        segment: k,
-                        u,
-                        point,
-                    },
-                ));
+            // t = tn / den > 0 and 0 ≤ u = un / den ≤ 1, tested without
+            // dividing (the division is done for crossings only).
+            let tn = w.x * e.y - w.y * e.x;
+            let un = w.x * d.y - w.y * d.x;
+            let (tn, un, den) = if den < 0.0 {
+                (-tn, -un, -den)
+            } else {
+                (tn, un, den)
+            };
+            if tn > 0.0 && un >= 0.0 && un <= den {
+                crossings += 1;
+                let t = tn / den;
+                if best.is_none_or(|(bt, _, _)| t < bt) {
+                    best = Some((t, k, un / den));
+                }
             }
         }
-        best.map(|(_, h)| h)
+        let hit = best.map(|(_, k, u)| {
+            let (a, b) = (self.points[k], self.points[(k + 1) % n]);
+            Hit {
+                segment: k,
+                u,
+                point: Xy::new(a.x + u * (b.x - a.x), a.y + u * (b.y - a.y)),
+            }
+        });
+        (hit, crossings)
     }
 
     fn is_purple(&self, h: &Hit) -> bool {
@@ -175,7 +204,8 @@ impl SpectralLocus {
     fn nearest_sample(&self, p: Xy) -> f64 {
         let mut best = (f64::INFINITY, self.wavelengths[0]);
         for (w, q) in self.wavelengths.iter().zip(&self.points) {
-            let d = (p.x - q.x).hypot(p.y - q.y);
+            let (dx, dy) = (p.x - q.x, p.y - q.y);
+            let d = dx * dx + dy * dy;
             if d < best.0 {
                 best = (d, *w);
             }
@@ -205,6 +235,27 @@ impl SpectralLocus {
         Ok(d)
     }
 
+    /// This locus seen from the white point `white`, checked once for many
+    /// colours: errors if `white` is not finite or not inside the locus.
+    pub fn against(&self, white: Xy) -> Result<AgainstWhite<'_>> {
+        if !(white.x.is_finite() && white.y.is_finite()) {
+            return Err(Error::invalid(
+                "chromaticity",
+                format!("the white ({}, {}) is not finite", white.x, white.y),
+            ));
+        }
+        if !self.polygon.inside_by_crossings(white) {
+            return Err(Error::invalid(
+                "white",
+                format!(
+                    "the white ({}, {}) is not inside the spectral locus",
+                    white.x, white.y
+                ),
+            ));
+        }
+        Ok(AgainstWhite { locus: self, white })
+    }
+
     fn answer(&self, white: Xy, d: Xy) -> Result<Dominant> {
         let outside = || {
             Error::invalid(
@@ -215,10 +266,7 @@ impl SpectralLocus {
                 ),
             )
         };
-        if self.contains(white) != Containment::Inside {
-            return Err(outside());
-        }
-        let forward = self.hit(white, d).ok_or_else(outside)?;
+        let forward = self.hit(white, d).0.ok_or_else(outside)?;
         if !self.is_purple(&forward) {
             return Ok(Dominant {
                 wavelength: self.wavelength_of(&forward),
@@ -227,7 +275,7 @@ impl SpectralLocus {
                 locus_point: forward.point,
             });
         }
-        let back = self.hit(white, Xy::new(-d.x, -d.y)).ok_or_else(outside)?;
+        let back = self.hit(white, Xy::new(-d.x, -d.y)).0.ok_or_else(outside)?;
         if self.is_purple(&back) {
             return Err(outside());
         }
@@ -245,8 +293,7 @@ impl SpectralLocus {
     /// beside its snapped one. Errors at the white point, for non-finite
     /// input, or if `white` is not inside the locus.
     pub fn dominant(&self, xy: Xy, white: Xy) -> Result<Dominant> {
-        let d = Self::direction(xy, white)?;
-        self.answer(white, d)
+        self.against(white)?.dominant(xy)
     }
 
     /// The complementary wavelength of `xy` against `white`: where the ray
@@ -254,32 +301,67 @@ impl SpectralLocus {
     /// dominant wavelength, when that ray meets the line of purples).
     /// colour-science's `complementary_wavelength`.
     pub fn complementary(&self, xy: Xy, white: Xy) -> Result<Dominant> {
-        let d = Self::direction(xy, white)?;
-        self.answer(white, Xy::new(-d.x, -d.y))
+        self.against(white)?.complementary(xy)
     }
 
     /// Excitation purity |W − P| / |W − B|, B the boundary point in P's
     /// direction (on the line of purples for purples); 1 on the locus,
     /// above 1 outside it. colour-science's `excitation_purity`.
     pub fn excitation_purity(&self, xy: Xy, white: Xy) -> Result<f64> {
-        let b = self.dominant(xy, white)?.point;
-        let to_colour = (xy.x - white.x).hypot(xy.y - white.y);
-        let to_boundary = (b.x - white.x).hypot(b.y - white.y);
-        Ok(to_colour / to_boundary)
+        self.against(white)?.excitation_purity(xy)
     }
 
     /// Colorimetric purity p_e · y_B / y_P (CIE 015 §9.2); colour-science's
     /// `colorimetric_purity`. Errors as [`SpectralLocus::dominant`], and for
     /// y = 0.
     pub fn colorimetric_purity(&self, xy: Xy, white: Xy) -> Result<f64> {
+        self.against(white)?.colorimetric_purity(xy)
+    }
+}
+
+/// A [`SpectralLocus`] with a white point checked to be inside it, for
+/// answering many colours against the same white (what the CLI does).
+#[derive(Debug, Clone, Copy)]
+pub struct AgainstWhite<'a> {
+    locus: &'a SpectralLocus,
+    white: Xy,
+}
+
+impl AgainstWhite<'_> {
+    /// The white.
+    pub fn white(&self) -> Xy {
+        self.white
+    }
+
+    /// As [`SpectralLocus::dominant`].
+    pub fn dominant(&self, xy: Xy) -> Result<Dominant> {
+        let d = SpectralLocus::direction(xy, self.white)?;
+        self.locus.answer(self.white, d)
+    }
+
+    /// As [`SpectralLocus::complementary`].
+    pub fn complementary(&self, xy: Xy) -> Result<Dominant> {
+        let d = SpectralLocus::direction(xy, self.white)?;
+        self.locus.answer(self.white, Xy::new(-d.x, -d.y))
+    }
+
+    /// As [`SpectralLocus::excitation_purity`].
+    pub fn excitation_purity(&self, xy: Xy) -> Result<f64> {
+        let b = self.dominant(xy)?.point;
+        let w = self.white;
+        Ok((xy.x - w.x).hypot(xy.y - w.y) / (b.x - w.x).hypot(b.y - w.y))
+    }
+
+    /// As [`SpectralLocus::colorimetric_purity`].
+    pub fn colorimetric_purity(&self, xy: Xy) -> Result<f64> {
         if xy.y == 0.0 {
             return Err(Error::invalid(
                 "chromaticity",
                 "colorimetric purity divides by y, and y is 0",
             ));
         }
-        let b = self.dominant(xy, white)?.point;
-        Ok(self.excitation_purity(xy, white)? * b.y / xy.y)
+        let b = self.dominant(xy)?.point;
+        Ok(self.excitation_purity(xy)? * b.y / xy.y)
     }
 }
 

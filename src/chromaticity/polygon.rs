@@ -105,6 +105,24 @@ impl Polygon {
         }
     }
 
+    /// Whether `p` is inside by the crossing number alone (half-open in y,
+    /// so a vertex is counted once; no boundary band): the cheap test for
+    /// a point known not to lie on an edge, such as a white point.
+    pub(crate) fn inside_by_crossings(&self, p: Xy) -> bool {
+        let n = self.vertices.len();
+        let mut inside = false;
+        for i in 0..n {
+            let (a, b) = (self.vertices[i], self.vertices[(i + 1) % n]);
+            if (a.y > p.y) != (b.y > p.y) {
+                let x = a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x);
+                if p.x < x {
+                    inside = !inside;
+                }
+            }
+        }
+        inside
+    }
+
     /// Whether the polygon is convex (every turn the same way, collinear
     /// vertices allowed).
     pub fn is_convex(&self) -> bool {

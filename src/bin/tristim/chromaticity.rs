@@ -48,14 +48,15 @@ pub fn run_dominant(
     let observer = Observer::named(&a.observer)?;
     let locus = SpectralLocus::new(&observer)?;
     let w = white(&a.white, &a.observer)?;
+    let against = locus.against(w)?;
     for_each_line(input, |line_no, fields| {
         let at = format!("stdin line {line_no}");
         let v = parse_fields(fields, false, 2, &at)?;
         let xy = Xy::new(v[0], v[1]);
         let d = if a.complementary {
-            locus.complementary(xy, w)
+            against.complementary(xy)
         } else {
-            locus.dominant(xy, w)
+            against.dominant(xy)
         }
         .map_err(|e| CliError::Usage(format!("{at}: {e}")))?;
         let wl = if a.snapped { d.snapped } else { d.wavelength };

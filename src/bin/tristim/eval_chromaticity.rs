@@ -23,6 +23,11 @@ pub const FUNCTIONS: &[(&str, &[&str])] = &[
             "SpectralLocus::complementary",
             "SpectralLocus::excitation_purity",
             "SpectralLocus::colorimetric_purity",
+            "SpectralLocus::against",
+            "AgainstWhite::dominant",
+            "AgainstWhite::complementary",
+            "AgainstWhite::excitation_purity",
+            "AgainstWhite::colorimetric_purity",
         ],
     ),
     (
@@ -140,15 +145,19 @@ pub fn dispatch(name: &str, request: &Value) -> Option<Answer> {
             );
             let xy = pairs(request, "xy")?;
             let inverse = request.get("inverse").and_then(Value::as_bool) == Some(true);
+            let against = match locus.against(white) {
+                Ok(a) => a,
+                Err(e) => return Ok(each(&xy, |_| Err(e.to_string()))),
+            };
             Ok(each(&xy, |p| {
                 let p = xy_of(*p);
                 let d = if inverse {
-                    lib(locus.complementary(p, white))?
+                    lib(against.complementary(p))?
                 } else {
-                    lib(locus.dominant(p, white))?
+                    lib(against.dominant(p))?
                 };
-                let purity = locus.excitation_purity(p, white).ok();
-                let colorimetric = locus.colorimetric_purity(p, white).ok();
+                let purity = against.excitation_purity(p).ok();
+                let colorimetric = against.colorimetric_purity(p).ok();
                 Ok(json!({
                     "wavelength": d.wavelength, "snapped": d.snapped,
                     "point": [d.point.x, d.point.y], "locus_point": [d.locus_point.x, d.locus_point.y],
