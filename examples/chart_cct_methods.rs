@@ -157,7 +157,7 @@ fn main() {
 /// A log–log scatter: time per point against the largest |ΔT| (filled) and
 /// the median (hollow) of each method.
 fn svg(rows: &[Row], n: usize) -> String {
-    let (w, h) = (900.0, 520.0);
+    let (w, h) = (1000.0, 520.0);
     let (pw, ph, top, left) = (560.0, 380.0, 60.0, 90.0);
     let (x_lo, x_hi) = (0.0f64, 6.0f64); // log10 ns
     let (y_lo, y_hi) = (-10.0f64, 5.0f64); // log10 K

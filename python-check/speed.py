@@ -99,6 +99,11 @@ def temperature():
     uv = np.array([0.1978, 0.3122])
     xy = colour.UCS_uv_to_xy(uv)
     d65 = np.array([0.3127, 0.329])
+    # colour-science rebuilds Ohno's Planckian table (about 4,600 blackbody
+    # integrations) on every call without its cache; a user converting
+    # point after point has the cache on, so it is on here (tristimulus
+    # builds its tables once too).
+    colour.utilities.set_caching_enable(True)
     theirs = {
         "Ohno 2013 refined (nearest locus point)": best(
             lambda: colour.temperature.uv_to_CCT_Ohno2013(uv, cmfs_ohno)),
@@ -113,9 +118,10 @@ def temperature():
         "dominant wavelength": best(
             lambda: colour.dominant_wavelength(np.array([0.3, 0.5]), d65, cmfs)),
     }
+    colour.utilities.set_caching_enable(False)
     print()
-    print("per point (colour-science: one point a call; its Ohno 2013 is the reference for "
-          "both Ohno rows)")
+    print("per point (colour-science: one point a call, caching on; its Ohno 2013 is the "
+          "reference for both Ohno rows)")
     print(f"{'operation':<42} {'colour-science':>16} {'tristimulus':>14} {'ratio':>10}")
     for key, t in theirs.items():
         print(f"{key:<42} {t / 1e3:>13.2f} µs {ours[key]:>11.1f} ns {t / ours[key]:>9.0f}×")
