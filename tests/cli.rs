@@ -38,7 +38,11 @@ fn run_with_bytes(args: &[&str], stdin: &[u8]) -> Output {
         .stderr(Stdio::piped())
         .spawn()
         .expect("spawn tristim");
-    child.stdin.take().unwrap().write_all(stdin).unwrap();
+    // A command that fails before reading (a bad option) closes its stdin:
+    // that broken pipe is not the test's failure.
+    if let Err(e) = child.stdin.take().unwrap().write_all(stdin) {
+        assert_eq!(e.kind(), std::io::ErrorKind::BrokenPipe, "writing stdin: {e}");
+    }
     child.wait_with_output().expect("wait for tristim")
 }
 
@@ -777,4 +781,78 @@ fn dominant_wavelength_and_cct_read_stdin_lines() {
     );
     let err = assert_clean_failure(&run_with_stdin(&["cct", "--method", "mccamy"], "0.3,0.3\n"));
     assert!(err.contains("mccamy1992"), "{err}");
+}
+
+#[test]
+fn plot_chromaticity_writes_svg_and_png_and_refuses_other_extensions() {
+    let dir = TempDir::new("plot");
+    let svg = dir.path().join("d.svg");
+    let out = run(&[
+        "plot",
+        "chromaticity",
+        "--gamut",
+        "srgb,rec2020",
+        "--point",
+        "0.45,0.35",
+        "--point",
+        "0.3,0.2",
+        "-o",
+        svg.to_str().unwrap(),
+    ]);
+    assert_success(&out);
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(
+        text.starts_with("<svg") && text.contains("dominant 599.1 nm"),
+        "{}",
+        &text[..200]
+    );
+    assert!(
+        text.contains("complementary"),
+        "the purple point is drawn with its complement"
+    );
+    let png = dir.path().join("d.png");
+    assert_success(&run(&["plot", "chromaticity", "-o", png.to_str().unwrap()]));
+    let bytes = std::fs::read(&png).unwrap();
+    assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
+    let bad = dir.path().join("d.jpg");
+    let err = assert_clean_failure(&run(&["plot", "chromaticity", "-o", bad.to_str().unwrap()]));
+    assert!(err.contains(".svg or .png"), "{err}");
+    assert!(!bad.exists());
+    let leftovers: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
+    assert_eq!(leftovers.len(), 2, "only d.svg and d.png remain");
+    let err = assert_clean_failure(&run(&[
+        "plot",
+        "chromaticity",
+        "--point",
+        "0.3127,0.329",
+        "-o",
+        svg.to_str().unwrap(),
+    ]));
+    assert!(err.contains("white point"), "{err}");
+}
+
+#[test]
+fn gamut_area_coverage_inside_and_clip() {
+    let out = assert_success(&run(&["gamut", "area", "srgb"]));
+    // The sRGB triangle in xy: 0.112050 by the shoelace formula.
+    let v: Vec<&str> = out.trim().split(',').collect();
+    assert!(
+        (v[1].parse::<f64>().unwrap() - 0.11205).abs() < 1e-12,
+        "{out}"
+    );
+    let out = assert_success(&run(&["gamut", "coverage", "srgb", "rec2020"]));
+    assert_eq!(
+        out.trim().parse::<f64>().unwrap(),
+        1.0,
+        "sRGB lies inside Rec.2020"
+    );
+    let out = assert_success(&run_with_stdin(
+        &["gamut", "inside", "srgb"],
+        "0.3,0.3\n0.7,0.3\n0.64,0.33\n",
+    ));
+    assert_eq!(out, "inside\noutside\nboundary\n");
+    let out = assert_success(&run_with_stdin(&["gamut", "clip", "srgb"], "0.3,0.3\n"));
+    assert_eq!(out, "0.3,0.3\n");
+    let err = assert_clean_failure(&run(&["gamut", "area", "srgbb"]));
+    assert!(err.contains("display-p3"), "{err}");
 }

@@ -10,6 +10,7 @@ mod convert;
 mod eval;
 mod image;
 mod input;
+mod plot;
 mod spectrum;
 
 use std::io::{self, Write};
@@ -33,6 +34,12 @@ enum Command {
     /// Convert colours between spaces: one from the arguments, or one per
     /// CSV line from stdin.
     Convert(convert::ConvertArgs),
+    /// Gamuts in xy: area, coverage of one by another, inside, clip.
+    #[command(subcommand)]
+    Gamut(plot::GamutCommand),
+    /// Diagrams: `tristim plot chromaticity -o FILE.svg|png`.
+    #[command(subcommand)]
+    Plot(plot::PlotCommand),
     /// Dominant (or complementary) wavelength of stdin lines `x,y`:
     /// prints `wavelength,x,y` (negative wavelength: complementary).
     DominantWavelength(chromaticity::DominantArgs),
@@ -109,6 +116,8 @@ fn main() -> ExitCode {
             chromaticity::run_dominant(args, io::stdin().lock(), &mut out)
         }
         Command::Cct(args) => chromaticity::run_cct(args, io::stdin().lock(), &mut out),
+        Command::Plot(command) => plot::run(command),
+        Command::Gamut(command) => plot::run_gamut(command, io::stdin().lock(), &mut out),
         Command::Image(command) => image::run(command),
     };
     let result = result.and_then(|()| out.flush().map_err(CliError::Io));
