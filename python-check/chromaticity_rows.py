@@ -50,7 +50,8 @@ OHNO_PARABOLA = 1e-8
 TRUE_CCT = 1e-7
 #: Monte Carlo coverage of one triangle by another: 10^6 uniform samples
 #: with a fixed seed; the binomial standard error is at most 5e-4, so a
-#: bound of 2.5e-3 is five standard errors.
+#: bound of 2.5e-3 is five standard errors (and more than three of the
+#: 4×10^5-sample estimates of coverage by the locus, error ≤ 7.9e-4).
 MONTE_CARLO_COVERAGE = 2.5e-3
 
 RNG = np.random.default_rng(20261216)
@@ -228,6 +229,20 @@ def distance_to_polygon(p, poly):
     return best
 
 
+def crossing_number_many(pts, poly):
+    """Vectorised crossing number of many points in one polygon."""
+    x, y = pts[:, 0], pts[:, 1]
+    inside = np.zeros(len(pts), dtype=bool)
+    n = len(poly)
+    for i in range(n):
+        (x1, y1), (x2, y2) = poly[i], poly[(i + 1) % n]
+        straddle = (y1 > y) != (y2 > y)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            xc = x1 + (y - y1) / (y2 - y1) * (x2 - x1)
+        inside ^= straddle & (x < xc)
+    return inside
+
+
 def geometry_rows(Row):
     rows = []
     xy_s = locus_xy()
@@ -294,6 +309,21 @@ def geometry_rows(Row):
         frac = float(np.mean(inside_triangle(pts, b)))
         coverage.case({"fn": "polygon", "op": "coverage", "vertices": a.tolist(),
                        "other": b.tolist()}, [frac], lambda r: [r["coverage"]])
+    # Gamuts reaching outside the visible locus (ACES2065-1, ProPhoto RGB)
+    # covered by the (not quite convex) locus polygon, points classified by
+    # the crossing number.
+    for name in ["ACES2065-1", "ProPhoto RGB"]:
+        a = RGB_COLOURSPACES[name].primaries
+        r1, r2 = mc.uniform(size=(2, 400_000))
+        s = np.sqrt(r1)
+        pts = ((1 - s)[:, None] * a[0] + (s * (1 - r2))[:, None] * a[1]
+               + (s * r2)[:, None] * a[2])
+        inside = crossing_number_many(pts, xy_s)
+        coverage.case({"fn": "polygon", "op": "coverage", "vertices": a.tolist(),
+                       "other": xy_s.tolist()}, [float(np.mean(inside))],
+                      lambda r: [r["coverage"]])
+    coverage.note = ("5 gamut pairs (10^6 points) and 2 gamuts by the visible locus "
+                     "(4×10^5 points)")
     rows.append(coverage)
 
     clip = Row("chromaticity::clip_to_gamut (onto the sRGB triangle towards D65)",

@@ -180,15 +180,30 @@ impl Polygon {
         Polygon::new(output)
     }
 
-    /// The area of `self` inside the convex `clip`, over `self`'s area: how
-    /// much of `self` `clip` covers (0 to 1). `None` if `clip` is not convex
-    /// or `self` has no area.
-    pub fn coverage_by(&self, clip: &Polygon) -> Option<f64> {
+    /// The area common to `self` and `other`, when at least one of them is
+    /// convex (the other is clipped to it; the other may be any simple
+    /// polygon, such as the spectral locus, whose part inside the convex one
+    /// is a single piece, as for a gamut triangle and the locus). `None`
+    /// when neither is convex.
+    pub fn intersection_area(&self, other: &Polygon) -> Option<f64> {
+        if other.is_convex() {
+            Some(self.clip_to_convex(other).map_or(0.0, |p| p.area()))
+        } else if self.is_convex() {
+            Some(other.clip_to_convex(self).map_or(0.0, |p| p.area()))
+        } else {
+            None
+        }
+    }
+
+    /// How much of `self`'s area `other` covers (0 to 1), e.g. of Rec.2020
+    /// by Display P3, or of a gamut by the visible locus. `None` if neither
+    /// is convex or `self` has no area.
+    pub fn coverage_by(&self, other: &Polygon) -> Option<f64> {
         let own = self.area();
-        if own == 0.0 || !clip.is_convex() {
+        if own == 0.0 {
             return None;
         }
-        Some(self.clip_to_convex(clip).map_or(0.0, |p| p.area()) / own)
+        Some(self.intersection_area(other)? / own)
     }
 }
 
@@ -251,5 +266,31 @@ mod tests {
         )
         .unwrap();
         assert_eq!(square().coverage_by(&far), Some(0.0));
+    }
+
+    #[test]
+    fn a_convex_gamut_is_covered_by_a_non_convex_polygon() {
+        // An L shape (area 3) against the square [0, 2]²'s lower-left unit.
+        let l = Polygon::new(vec![
+            Xy::new(0.0, 0.0),
+            Xy::new(2.0, 0.0),
+            Xy::new(2.0, 1.0),
+            Xy::new(1.0, 1.0),
+            Xy::new(1.0, 2.0),
+            Xy::new(0.0, 2.0),
+        ])
+        .unwrap();
+        assert!(!l.is_convex());
+        let s = Polygon::new(vec![
+            Xy::new(0.5, 0.5),
+            Xy::new(1.5, 0.5),
+            Xy::new(1.5, 1.5),
+            Xy::new(0.5, 1.5),
+        ])
+        .unwrap();
+        // The square loses its upper-right quarter to the L's notch.
+        assert!((s.coverage_by(&l).unwrap() - 0.75).abs() < 1e-15);
+        assert!((l.intersection_area(&s).unwrap() - 0.75).abs() < 1e-15);
+        assert_eq!(l.coverage_by(&l), None);
     }
 }

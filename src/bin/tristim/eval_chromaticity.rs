@@ -46,6 +46,7 @@ pub const FUNCTIONS: &[(&str, &[&str])] = &[
             "Polygon::signed_area",
             "Polygon::clip_to_convex",
             "Polygon::coverage_by",
+            "Polygon::intersection_area",
             "Polygon::is_convex",
             "chromaticity::clip_to_gamut",
         ],

@@ -547,7 +547,7 @@ pub fn run_gamut(
         GamutCommand::Coverage { a, b } => {
             let (pa, pb) = (gamut_polygon(&a)?, gamut_polygon(&b)?);
             let c = pa.coverage_by(&pb).ok_or_else(|| {
-                CliError::Usage(format!("coverage: {b} is not convex (use an RGB space)"))
+                CliError::Usage(format!("coverage: neither {a} nor {b} is convex"))
             })?;
             writeln!(out, "{c}")?;
             Ok(())
