@@ -41,7 +41,11 @@ fn run_with_bytes(args: &[&str], stdin: &[u8]) -> Output {
     // A command that fails before reading (a bad option) closes its stdin:
     // that broken pipe is not the test's failure.
     if let Err(e) = child.stdin.take().unwrap().write_all(stdin) {
-        assert_eq!(e.kind(), std::io::ErrorKind::BrokenPipe, "writing stdin: {e}");
+        assert_eq!(
+            e.kind(),
+            std::io::ErrorKind::BrokenPipe,
+            "writing stdin: {e}"
+        );
     }
     child.wait_with_output().expect("wait for tristim")
 }
