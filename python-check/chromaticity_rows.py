@@ -102,7 +102,12 @@ def exact_wavelength(xy, white, xy_s, wl, inverse=False):
             t = (w[:, 0] * e[:, 1] - w[:, 1] * e[:, 0]) / den
             u = (w[:, 0] * d[1] - w[:, 1] * d[0]) / den
         ok = (den != 0) & (t > 0) & (u >= 0) & (u <= 1)
-        k = np.where(ok, t, np.inf).argmin()
+        # Crossings within 1e-12 of the nearest are one (a ray through a
+        # vertex, or the fold past 700 nm): the first segment, except that
+        # the line of purples (the last) wins, as tristimulus documents.
+        tt = np.where(ok, t, np.inf)
+        near = np.nonzero(tt <= tt.min() * (1 + 1e-12))[0]
+        k = near[-1] if near[-1] == len(tt) - 1 else near[0]
         return k, u[k]
 
     d = np.asarray(xy) - white

@@ -99,7 +99,7 @@ def temperature():
     uv = np.array([0.1978, 0.3122])
     xy = colour.UCS_uv_to_xy(uv)
     d65 = np.array([0.3127, 0.329])
-    # colour-science rebuilds Ohno's Planckian table (about 4,600 blackbody
+    # colour-science rebuilds Ohno's Planckian table (6,849 blackbody
     # integrations) on every call without its cache; a user converting
     # point after point has the cache on, so it is on here (tristimulus
     # builds its tables once too).

@@ -18,6 +18,10 @@
 //! the complementary wavelength (where the opposite ray meets the locus), as
 //! CIE 015 and colour-science give it.
 //!
+//! The locus's two end samples belong to the line of purples: a colour on
+//! the ray through either end gets the negative (complementary) answer, as
+//! in colour-science.
+//!
 //! Defined behaviour at the edges: at the white point itself (P = W) there
 //! is no direction and the functions return an error (colour-science returns
 //! 360 nm and NaN points); on the locus the answer is that point (purity 1);
@@ -131,62 +135,13 @@ impl SpectralLocus {
     }
 
     /// The first point where the ray from `from` in direction `d` crosses
-    /// the polygon's boundary (smallest positive ray parameter), and how many
-    /// boundary crossings the ray makes (odd when `from` is inside).
-    fn hit(&self, from: Xy, d: Xy) -> (Option<Hit>, usize) {
-        let n = self.points.len();
-        let mut best: Option<(f64, usize, f64)> = None;
-        let mut crossings = 0;
-        // Which side of the ray's line each vertex is on: only a segment
-        // whose ends are not strictly on one side can be crossed, so the
-        // full test runs for a handful of segments.
-        let side = |p: Xy| (p.x - from.x) * d.y - (p.y - from.y) * d.x;
-        let first = side(self.points[0]);
-        let mut here = first;
-        for k in 0..n {
-            let there = if k + 1 < n {
-                side(self.points[k + 1])
-            } else {
-                first
-            };
-            let skip = (here > 0.0 && there > 0.0) || (here < 0.0 && there < 0.0);
-            here = there;
-            if skip {
-                continue;
-            }
-            let (a, b) = (self.points[k], self.points[(k + 1) % n]);
-            let e = Xy::new(b.x - a.x, b.y - a.y);
-            let den = d.x * e.y - d.y * e.x;
-            if den == 0.0 {
-                continue;
-            }
-            let w = Xy::new(a.x - from.x, a.y - from.y);
-            // t = tn / den > 0 and 0 ≤ u = un / den ≤ 1, tested without
-            // dividing (the division is done for crossings only).
-            let tn = w.x * e.y - w.y * e.x;
-            let un = w.x * d.y - w.y * d.x;
-            let (tn, un, den) = if den < 0.0 {
-                (-tn, -un, -den)
-            } else {
-                (tn, un, den)
-            };
-            if tn > 0.0 && un >= 0.0 && un <= den {
-                crossings += 1;
-                let t = tn / den;
-                if best.is_none_or(|(bt, _, _)| t < bt) {
-                    best = Some((t, k, un / den));
-                }
-            }
-        }
-        let hit = best.map(|(_, k, u)| {
-            let (a, b) = (self.points[k], self.points[(k + 1) % n]);
-            Hit {
-                segment: k,
-                u,
-                point: Xy::new(a.x + u * (b.x - a.x), a.y + u * (b.y - a.y)),
-            }
-        });
-        (hit, crossings)
+    /// the polygon's boundary (smallest positive ray parameter).
+    fn hit(&self, from: Xy, d: Xy) -> Option<Hit> {
+        polygon::first_crossing(&self.points, from, d).map(|(segment, u, point)| Hit {
+            segment,
+            u,
+            point,
+        })
     }
 
     fn is_purple(&self, h: &Hit) -> bool {
@@ -244,11 +199,11 @@ impl SpectralLocus {
                 format!("the white ({}, {}) is not finite", white.x, white.y),
             ));
         }
-        if !self.polygon.inside_by_crossings(white) {
+        if self.polygon.contains(white) != Containment::Inside {
             return Err(Error::invalid(
                 "white",
                 format!(
-                    "the white ({}, {}) is not inside the spectral locus",
+                    "the white ({}, {}) is not strictly inside the spectral locus",
                     white.x, white.y
                 ),
             ));
@@ -266,7 +221,7 @@ impl SpectralLocus {
                 ),
             )
         };
-        let forward = self.hit(white, d).0.ok_or_else(outside)?;
+        let forward = self.hit(white, d).ok_or_else(outside)?;
         if !self.is_purple(&forward) {
             return Ok(Dominant {
                 wavelength: self.wavelength_of(&forward),
@@ -275,7 +230,7 @@ impl SpectralLocus {
                 locus_point: forward.point,
             });
         }
-        let back = self.hit(white, Xy::new(-d.x, -d.y)).0.ok_or_else(outside)?;
+        let back = self.hit(white, Xy::new(-d.x, -d.y)).ok_or_else(outside)?;
         if self.is_purple(&back) {
             return Err(outside());
         }
@@ -388,25 +343,9 @@ pub fn clip_to_gamut(xy: Xy, white: Xy, gamut: &Polygon) -> Result<Xy> {
     if gamut.contains(xy) != Containment::Outside {
         return Ok(xy);
     }
-    let v = gamut.vertices();
-    let n = v.len();
     let d = Xy::new(xy.x - white.x, xy.y - white.y);
-    let mut best: Option<(f64, Xy)> = None;
-    for k in 0..n {
-        let (a, b) = (v[k], v[(k + 1) % n]);
-        let e = Xy::new(b.x - a.x, b.y - a.y);
-        let den = d.x * e.y - d.y * e.x;
-        if den == 0.0 {
-            continue;
-        }
-        let w = Xy::new(a.x - white.x, a.y - white.y);
-        let t = (w.x * e.y - w.y * e.x) / den;
-        let u = (w.x * d.y - w.y * d.x) / den;
-        if t > 0.0 && (0.0..=1.0).contains(&u) && best.is_none_or(|(bt, _)| t < bt) {
-            best = Some((t, Xy::new(white.x + t * d.x, white.y + t * d.y)));
-        }
-    }
-    best.map(|(_, p)| p)
+    polygon::first_crossing(gamut.vertices(), white, d)
+        .map(|(_, _, p)| p)
         .ok_or_else(|| Error::unsuitable("gamut clipping", "the ray from the white meets no edge"))
 }
 
@@ -443,6 +382,43 @@ mod tests {
         assert!(l.dominant(Xy::new(0.3, 0.3), Xy::new(0.9, 0.9)).is_err());
     }
 
+    /// A ray through each locus vertex, for both observers and three whites
+    /// (a reviewer found rays through 423 nm missed when the crossing was
+    /// tested by two formulas that rounded differently).
+    #[test]
+    fn rays_through_every_vertex_meet_the_locus() {
+        for observer in [
+            Observer::cie1931_2(),
+            Observer::named("cie1964-10").unwrap(),
+        ] {
+            let l = SpectralLocus::new(&observer).unwrap();
+            for white in [
+                D65,
+                Xy::new(0.44758, 0.40745),
+                Xy::new(1.0 / 3.0, 1.0 / 3.0),
+            ] {
+                let a = l.against(white).unwrap();
+                for (i, p) in l.points().iter().enumerate() {
+                    for scale in [0.5, 1.7] {
+                        let q = Xy::new(
+                            white.x + scale * (p.x - white.x),
+                            white.y + scale * (p.y - white.y),
+                        );
+                        let d = a.dominant(q);
+                        assert!(d.is_ok(), "vertex {i} × {scale}, white {white:?}: {d:?}");
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_white_on_the_locus_is_refused() {
+        let l = locus();
+        let edge = l.points()[200];
+        assert!(l.against(edge).is_err());
+    }
+
     #[test]
     fn clipping_moves_an_outside_point_onto_the_edge() {
         let srgb = Polygon::new(vec![
@@ -455,5 +431,11 @@ mod tests {
         assert_eq!(srgb.contains(p), Containment::OnBoundary, "{p:?}");
         let inside = Xy::new(0.3, 0.3);
         assert_eq!(clip_to_gamut(inside, D65, &srgb).unwrap(), inside);
+        // Through a primary (a reviewer's case).
+        let c = clip_to_gamut(Xy::new(0.748009, 0.33033), D65, &srgb).unwrap();
+        assert!(
+            (c.x - 0.64).abs() < 1e-4 && (c.y - 0.33).abs() < 1e-4,
+            "{c:?}"
+        );
     }
 }

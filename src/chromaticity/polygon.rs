@@ -88,7 +88,13 @@ impl Polygon {
         let mut inside = false;
         for i in 0..n {
             let (a, b) = (self.vertices[i], self.vertices[(i + 1) % n]);
-            if distance_to_segment(p, a, b) <= tolerance {
+            // The exact distance only for edges whose box, grown by the
+            // tolerance, holds the point.
+            let near = p.x >= a.x.min(b.x) - tolerance
+                && p.x <= a.x.max(b.x) + tolerance
+                && p.y >= a.y.min(b.y) - tolerance
+                && p.y <= a.y.max(b.y) + tolerance;
+            if near && distance_to_segment(p, a, b) <= tolerance {
                 return Containment::OnBoundary;
             }
             if (a.y > p.y) != (b.y > p.y) {
@@ -105,49 +111,37 @@ impl Polygon {
         }
     }
 
-    /// Whether `p` is inside by the crossing number alone (half-open in y,
-    /// so a vertex is counted once; no boundary band): the cheap test for
-    /// a point known not to lie on an edge, such as a white point.
-    pub(crate) fn inside_by_crossings(&self, p: Xy) -> bool {
-        let n = self.vertices.len();
-        let mut inside = false;
-        for i in 0..n {
-            let (a, b) = (self.vertices[i], self.vertices[(i + 1) % n]);
-            if (a.y > p.y) != (b.y > p.y) {
-                let x = a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x);
-                if p.x < x {
-                    inside = !inside;
-                }
-            }
-        }
-        inside
-    }
-
-    /// Whether the polygon is convex (every turn the same way, collinear
-    /// vertices allowed).
+    /// Whether the polygon is convex: every turn the same way (collinear
+    /// vertices allowed) and one turn in all, so a self-intersecting star,
+    /// whose turns all go the same way but twice round, is not.
     pub fn is_convex(&self) -> bool {
         let n = self.vertices.len();
         let mut sign = 0.0f64;
+        let mut turning = 0.0f64;
         for i in 0..n {
-            let c = cross(
+            let (a, b, c) = (
                 self.vertices[i],
                 self.vertices[(i + 1) % n],
                 self.vertices[(i + 2) % n],
             );
-            if c != 0.0 {
-                if sign != 0.0 && c.signum() != sign {
+            let x = cross(a, b, c);
+            if x != 0.0 {
+                if sign != 0.0 && x.signum() != sign {
                     return false;
                 }
-                sign = c.signum();
+                sign = x.signum();
             }
+            let (u, v) = (Xy::new(b.x - a.x, b.y - a.y), Xy::new(c.x - b.x, c.y - b.y));
+            turning += (u.x * v.y - u.y * v.x).atan2(u.x * v.x + u.y * v.y);
         }
-        true
+        (turning.abs() - std::f64::consts::TAU).abs() < 1e-6
     }
 
     /// The part of `self` inside the convex polygon `clip`
     /// (Sutherland–Hodgman); `None` when nothing is left or `clip` is not
-    /// convex. `self` may be any simple polygon whose intersection with
-    /// `clip` is one piece (true when both are convex).
+    /// convex. `self` may be any simple polygon; where its part inside
+    /// `clip` is in several pieces they come back joined along `clip`'s
+    /// edges (degenerate edges, no extra area).
     pub fn clip_to_convex(&self, clip: &Polygon) -> Option<Polygon> {
         if !clip.is_convex() {
             return None;
@@ -181,9 +175,10 @@ impl Polygon {
     }
 
     /// The area common to `self` and `other`, when at least one of them is
-    /// convex (the other is clipped to it; the other may be any simple
-    /// polygon, such as the spectral locus, whose part inside the convex one
-    /// is a single piece, as for a gamut triangle and the locus). `None`
+    /// convex (the other, any simple polygon such as the spectral locus, is
+    /// clipped to it; where the clipped part falls into pieces the
+    /// Sutherland–Hodgman polygon joins them by edges along the clip
+    /// boundary, which enclose no area, so the area stays right). `None`
     /// when neither is convex.
     pub fn intersection_area(&self, other: &Polygon) -> Option<f64> {
         if other.is_convex() {
@@ -206,6 +201,60 @@ impl Polygon {
         Some(self.intersection_area(other)? / own)
     }
 }
+
+/// The first crossing of the ray from `from` in direction `d` with the
+/// closed polyline `vertices` (smallest positive ray parameter): the segment
+/// index `k` (vertices k → k+1), the position `u` in [0, 1] along it, and
+/// the point. The crossing is found from the side of the ray's line each
+/// vertex is on, s = (p − from) × d, so a segment crosses where its two
+/// ends' sides differ in sign (or one is 0), at u = s_a / (s_a − s_b); a ray
+/// through a vertex meets it from both neighbouring segments with the same
+/// value, and is never missed by the rounding of two different formulas.
+pub(crate) fn first_crossing(vertices: &[Xy], from: Xy, d: Xy) -> Option<(usize, f64, Xy)> {
+    let n = vertices.len();
+    let side = |p: Xy| (p.x - from.x) * d.y - (p.y - from.y) * d.x;
+    let d2 = d.x * d.x + d.y * d.y;
+    let first = side(vertices[0]);
+    let mut here = first;
+    let mut crossings: Vec<(f64, usize, f64, Xy)> = Vec::new();
+    for k in 0..n {
+        let there = if k + 1 < n {
+            side(vertices[k + 1])
+        } else {
+            first
+        };
+        let (sa, sb) = (here, there);
+        here = there;
+        if (sa > 0.0 && sb > 0.0) || (sa < 0.0 && sb < 0.0) || (sa == 0.0 && sb == 0.0) {
+            continue;
+        }
+        let u = sa / (sa - sb);
+        let (a, b) = (vertices[k], vertices[(k + 1) % n]);
+        let point = Xy::new(a.x + u * (b.x - a.x), a.y + u * (b.y - a.y));
+        let t = ((point.x - from.x) * d.x + (point.y - from.y) * d.y) / d2;
+        if t > 0.0 {
+            crossings.push((t, k, u, point));
+        }
+    }
+    let t_min = crossings.iter().map(|c| c.0).fold(f64::INFINITY, f64::min);
+    // Crossings within rounding of the nearest are the same crossing (a ray
+    // through a vertex, or through the CIE 1931 locus's fold past 700 nm,
+    // where samples lie within 1e-7 of each other): take the first segment
+    // in order, except that the closing segment (for the spectral locus,
+    // the line of purples) wins, so the locus's ends belong to the line of
+    // purples, as colour-science's dominant_wavelength treats them.
+    let near: Vec<_> = crossings
+        .iter()
+        .filter(|c| c.0 <= t_min * (1.0 + TIE))
+        .collect();
+    near.iter()
+        .find(|c| c.1 == n - 1)
+        .or_else(|| near.first())
+        .map(|&&(_, k, u, p)| (k, u, p))
+}
+
+/// Relative difference of ray parameters below which two crossings are one.
+const TIE: f64 = 1e-12;
 
 /// Distance from `p` to the segment `ab`.
 pub(crate) fn distance_to_segment(p: Xy, a: Xy, b: Xy) -> f64 {
@@ -266,6 +315,21 @@ mod tests {
         )
         .unwrap();
         assert_eq!(square().coverage_by(&far), Some(0.0));
+    }
+
+    #[test]
+    fn a_star_is_not_convex() {
+        let star = Polygon::new(
+            (0..5)
+                .map(|i| {
+                    let a = std::f64::consts::TAU * (2 * i) as f64 / 5.0;
+                    Xy::new(a.cos(), a.sin())
+                })
+                .collect(),
+        )
+        .unwrap();
+        assert!(!star.is_convex());
+        assert!(square().is_convex());
     }
 
     #[test]

@@ -8,7 +8,7 @@
 
 use crate::error::{Error, Result};
 use crate::spectrum::daylight::{DAYLIGHT_CCT_DOMAIN, daylight_xy_from_cct};
-use crate::temperature::formulas::minimise;
+use crate::temperature::formulas::minimise_in_domain;
 use crate::xyz::Xy;
 
 /// xy of daylight at `cct` (errors outside 4,000–25,000 K).
@@ -16,7 +16,8 @@ pub fn xy(cct: f64) -> Result<Xy> {
     daylight_xy_from_cct(cct)
 }
 
-/// The CCT whose daylight xy is nearest `xy`, within 4,000–25,000 K.
+/// The CCT whose daylight xy is nearest `xy`, within 4,000–25,000 K; an
+/// error when the nearest point lies beyond that range.
 pub fn cct(xy: Xy) -> Result<f64> {
     if !(xy.x.is_finite() && xy.y.is_finite()) {
         return Err(Error::invalid(
@@ -24,13 +25,12 @@ pub fn cct(xy: Xy) -> Result<f64> {
             format!("({}, {}) is not finite", xy.x, xy.y),
         ));
     }
-    let (lo, hi) = DAYLIGHT_CCT_DOMAIN;
-    Ok(minimise(
+    minimise_in_domain(
         |t| match daylight_xy_from_cct(t) {
             Ok(p) => (p.x - xy.x).hypot(p.y - xy.y),
             Err(_) => f64::INFINITY,
         },
-        lo,
-        hi,
-    ))
+        DAYLIGHT_CCT_DOMAIN,
+        "CIE daylight locus (CIE 015)",
+    )
 }

@@ -30,3 +30,26 @@ pub(crate) fn minimise(f: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 
     }
     if fa <= fb { a } else { b }
 }
+
+/// [`minimise`] over the method's domain, refusing an answer at either end
+/// of it (the nearest point of the curve lies beyond the domain: the method
+/// does not answer there, where colour-science's unbounded Nelder–Mead
+/// extrapolates the formula).
+pub(crate) fn minimise_in_domain(
+    f: impl Fn(f64) -> f64,
+    domain: (f64, f64),
+    method: &'static str,
+) -> crate::Result<f64> {
+    let t = minimise(f, domain.0, domain.1);
+    let edge = 1e-9 * domain.1;
+    if t - domain.0 < edge || domain.1 - t < edge {
+        return Err(crate::Error::OutOfDomain {
+            what: "CCT (K) of the nearest point of the method's curve",
+            value: t,
+            min: domain.0,
+            max: domain.1,
+            method,
+        });
+    }
+    Ok(t)
+}

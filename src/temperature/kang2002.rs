@@ -8,7 +8,7 @@
 //!   41(6), 865–871.
 
 use crate::error::{Error, Result};
-use crate::temperature::formulas::minimise;
+use crate::temperature::formulas::minimise_in_domain;
 use crate::xyz::Xy;
 
 /// The stated domain, K.
@@ -56,12 +56,12 @@ pub fn cct(xy: Xy) -> Result<f64> {
             format!("({}, {}) is not finite", xy.x, xy.y),
         ));
     }
-    Ok(minimise(
+    minimise_in_domain(
         |t| {
             let p = formula(t);
             (p.x - xy.x).hypot(p.y - xy.y)
         },
-        DOMAIN_K.0,
-        DOMAIN_K.1,
-    ))
+        DOMAIN_K,
+        "Kang et al. (2002)",
+    )
 }

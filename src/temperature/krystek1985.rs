@@ -8,7 +8,7 @@
 //!   doi:10.1002/col.5080100109
 
 use crate::error::{Error, Result};
-use crate::temperature::formulas::minimise;
+use crate::temperature::formulas::minimise_in_domain;
 use crate::temperature::planck::Uv;
 
 /// The stated domain, K.
@@ -40,12 +40,12 @@ pub fn cct(uv: Uv) -> Result<f64> {
     if !(uv[0].is_finite() && uv[1].is_finite()) {
         return Err(Error::invalid("uv", format!("{uv:?} is not finite")));
     }
-    Ok(minimise(
+    minimise_in_domain(
         |t| {
             let p = formula(t);
             (p[0] - uv[0]).hypot(p[1] - uv[1])
         },
-        DOMAIN_K.0,
-        DOMAIN_K.1,
-    ))
+        DOMAIN_K,
+        "Krystek (1985)",
+    )
 }

@@ -3,8 +3,10 @@
 //! |Duv| = 0.002.
 //!
 //! [`cct_duv`] is the method as colour-science 0.4.7 computes it
-//! (`uv_to_CCT_Ohno2013`: one table from 1,000 to 100,000 K with ratio 1.001
-//! between rows, its spacing relaxed towards 1.0001 at the top; no cascade),
+//! (`uv_to_CCT_Ohno2013`: one table of 6,849 rows from 1,000 to 100,000 K,
+//! ratio 1.001 between rows relaxed towards 1.0001 at the top; no cascade;
+//! its last two rows are 1 K apart, which makes the parabola ill-conditioned
+//! just below 100,000 K),
 //! so the harness can compare number for number. It is up to 0.15 K off the
 //! true CCT (the nearest point of the same locus). [`cct_duv_refined`] is
 //! the true CCT and Duv ([`PlanckianLocus::nearest`]), which is what a user
@@ -111,16 +113,17 @@ pub fn cct_duv(uv: Uv, rows: &[[f64; 3]]) -> Result<(f64, f64)> {
 }
 
 /// The true CCT and Duv of `uv`: the nearest point of `locus`
-/// ([`PlanckianLocus::nearest`]); the refinement of Ohno 2013 to within
-/// 1e-6 K of the minimum (tests), far inside the 0.01 K asked for.
+/// ([`PlanckianLocus::nearest`]), the refinement of Ohno 2013. Chart two
+/// measures it within 9e-5 K of the true CCT over 1,000–100,000 K at
+/// |Duv| ≤ 0.05 (2.4e-6 K below 20,000 K), far inside 0.01 K.
 pub fn cct_duv_refined(uv: Uv, locus: &PlanckianLocus) -> Result<(f64, f64)> {
     locus.nearest(uv)
 }
 
 /// (u, v) at `cct` and `duv`: the locus point offset along its normal
 /// (colour-science's `CCT_to_uv_Ohno2013`, which takes the normal from the
-/// chord to CCT + 0.01 K; this takes the exact normal, a difference of
-/// about 1e-9 in uv).
+/// chord to CCT + 0.01 K; this takes the exact normal: they differ by up to
+/// 6.7e-8 in uv at |Duv| = 0.05, measured by the harness).
 pub fn uv_from_cct_duv(cct: f64, duv: f64, locus: &PlanckianLocus) -> Result<Uv> {
     if !(cct.is_finite() && cct > 0.0 && duv.is_finite()) {
         return Err(Error::invalid(

@@ -156,7 +156,7 @@ impl PlanckianLocus {
     /// The interpolated locus at `mu` with its first and second derivatives.
     fn interpolated2(&self, mu: f64) -> (Uv, Uv, Uv) {
         let t = &self.table;
-        let f = ((mu - t.mired_start) / t.step).clamp(0.0, (t.rows.len() - 2) as f64);
+        let f = ((mu - t.mired_start) / t.step).clamp(0.0, (t.rows.len() - 1) as f64);
         let i = (f.floor() as usize).min(t.rows.len() - 2);
         let s = f - i as f64;
         let (a, b) = (t.rows[i], t.rows[i + 1]);
@@ -263,8 +263,9 @@ impl PlanckianLocus {
     pub fn uv_from(&self, t_k: f64, duv: f64) -> Uv {
         let (c, d) = self.exact_with_derivative(t_k);
         let h = d[0].hypot(d[1]);
-        // The normal pointing above the locus: the tangent dT turned +90°
-        // with T increasing (u decreases with T, so (−dv, du)/|d| …).
+        // The normal pointing above the locus (towards +v): the tangent
+        // d(uv)/dT turned −90°, (dv, −du)/|d|, as colour-science's
+        // CCT_to_uv_Ohno2013 turns its chord.
         [c[0] + duv * d[1] / h, c[1] - duv * d[0] / h]
     }
 }
@@ -277,8 +278,9 @@ mod tests {
     fn interpolated_locus_matches_the_exact_one() {
         let l = PlanckianLocus::cie1931_ohno();
         let mut worst = 0f64;
-        for i in 0..2000 {
-            let mu = 10.0 + i as f64 * 0.4957;
+        for i in 0..=4000 {
+            // 1 to 2,000 mired, the whole table, its last cell included.
+            let mu = 1.0 + i as f64 * 0.49975;
             let (p, _) = l.interpolated(mu);
             let q = l.exact(1e6 / mu);
             worst = worst.max((p[0] - q[0]).abs().max((p[1] - q[1]).abs()));

@@ -3,9 +3,10 @@
 //! colour-science computes it (`uv_to_CCT_Robertson1968` /
 //! `CCT_to_uv_Robertson1968`).
 //!
-//! Outside 1,667 K to about 100,000 K or far from the locus the lines are
-//! extrapolated and the answer is up to hundreds of kelvin off; the table's
-//! uv are printed to 5 decimals.
+//! Outside the table (above 100,000 K, below 1,667 K) the answer clamps to
+//! its end lines, 100,000 K or 1,666.7 K, as colour-science's does; far from
+//! the locus it is up to hundreds of kelvin off (chart two). The table's uv
+//! are printed to 5 decimals.
 //!
 //! # References
 //! - Robertson, A. R. (1968). Computation of correlated color temperature
@@ -75,12 +76,7 @@ pub fn cct_duv(uv: Uv) -> Result<(f64, f64)> {
         dt_current / (dt_previous + dt_current)
     };
     let mired = LINES[i - 1][0] * f + LINES[i][0] * (1.0 - f);
-    if mired <= 0.0 {
-        return Err(Error::invalid(
-            "uv",
-            format!("{uv:?} lies beyond Robertson's 0-mired line (no finite CCT)"),
-        ));
-    }
+    // i ≥ 1 and f = 0 at i = 1, so mired ≥ 10: the CCT is finite.
     let cct = 1e6 / mired;
     let u_i = LINES[i - 1][1] * f + LINES[i][1] * (1.0 - f);
     let v_i = LINES[i - 1][2] * f + LINES[i][2] * (1.0 - f);

@@ -14,7 +14,7 @@ use tristimulus::temperature::{
 use tristimulus::xyz::Xy;
 
 use crate::CliError;
-use crate::convert::{for_each_line, parse_fields, white};
+use crate::convert::{for_each_line, parse_fields, white_from};
 
 /// `tristim dominant-wavelength` arguments.
 #[derive(Debug, Args)]
@@ -47,7 +47,7 @@ pub fn run_dominant(
 ) -> Result<(), CliError> {
     let observer = Observer::named(&a.observer)?;
     let locus = SpectralLocus::new(&observer)?;
-    let w = white(&a.white, &a.observer)?;
+    let w = white_from("--white", &a.white, &a.observer)?;
     let against = locus.against(w)?;
     for_each_line(input, |line_no, fields| {
         let at = format!("stdin line {line_no}");

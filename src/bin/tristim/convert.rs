@@ -78,18 +78,23 @@ fn space(name: &str) -> Result<(Space, bool), CliError> {
         .map_err(|e| CliError::Usage(format!("{e} hex")))
 }
 
-/// The working white from a name or `x,y`.
+/// The working white from a name or `x,y` (for `--illuminant`).
 pub fn white(illuminant: &str, observer: &str) -> Result<Xy, CliError> {
-    if illuminant.contains(',') {
-        let v = numbers(illuminant, "--illuminant")?;
+    white_from("--illuminant", illuminant, observer)
+}
+
+/// A white from a name or `x,y`, naming the option `flag` in errors.
+pub fn white_from(flag: &str, text: &str, observer: &str) -> Result<Xy, CliError> {
+    if text.contains(',') {
+        let v = numbers(text, flag)?;
         return match v[..] {
             [x, y] if y > 0.0 => Ok(Xy::new(x, y)),
             _ => Err(CliError::Usage(format!(
-                "--illuminant {illuminant:?}: expected x,y with y > 0, or a name such as D65"
+                "{flag} {text:?}: expected x,y with y > 0, or a name such as D65"
             ))),
         };
     }
-    Ok(datasets::illuminant_xy(illuminant, observer)?)
+    Ok(datasets::illuminant_xy(text, observer)?)
 }
 
 fn options(a: &ConvertArgs) -> Result<Options, CliError> {

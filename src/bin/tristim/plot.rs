@@ -13,7 +13,7 @@ use tristimulus::models::rgb::RgbSpace;
 use tristimulus::xyz::{Xy, XyY};
 
 use crate::CliError;
-use crate::convert::white;
+use crate::convert::white_from;
 use crate::input::numbers;
 
 /// `tristim plot` subcommands.
@@ -87,7 +87,7 @@ fn display_colour(xy: Xy) -> String {
 fn chromaticity(a: ChromaticityArgs) -> Result<(), CliError> {
     let observer = Observer::named(&a.observer)?;
     let locus = SpectralLocus::new(&observer)?;
-    let w = white(&a.white, &a.observer)?;
+    let w = white_from("--white", &a.white, &a.observer)?;
     let against = locus.against(w)?;
     let gamuts = a
         .gamut
@@ -118,7 +118,8 @@ fn chromaticity(a: ChromaticityArgs) -> Result<(), CliError> {
     ));
     let write = || -> Result<(), CliError> {
         match ext.as_deref() {
-            Some("svg") => std::fs::write(&tmp, &svg)?,
+            Some("svg") => std::fs::write(&tmp, &svg)
+                .map_err(|e| CliError::Usage(format!("writing {}: {e}", a.output.display())))?,
             Some("png") => png(&svg, &tmp)?,
             _ => {
                 return Err(CliError::Usage(format!(
@@ -127,7 +128,8 @@ fn chromaticity(a: ChromaticityArgs) -> Result<(), CliError> {
                 )));
             }
         }
-        std::fs::rename(&tmp, &a.output)?;
+        std::fs::rename(&tmp, &a.output)
+            .map_err(|e| CliError::Usage(format!("writing {}: {e}", a.output.display())))?;
         Ok(())
     };
     let result = write();
@@ -572,7 +574,7 @@ pub fn run_gamut(
         }
         GamutCommand::Clip { name, white: w } => {
             let p = gamut_polygon(&name)?;
-            let white_xy = white(&w, "cie1931-2")?;
+            let white_xy = white_from("--white", &w, "cie1931-2")?;
             crate::convert::for_each_line(input, |line_no, fields| {
                 let at = format!("stdin line {line_no}");
                 let v = crate::convert::parse_fields(fields, false, 2, &at)?;
