@@ -290,13 +290,12 @@ fn decode_f64(transfer: Transfer, v: f64) -> f64 {
 /// b^2.4 = b² · (b²)^(1/5) for 0 < b < 1e150, the fifth root by Halley's
 /// iteration y ← y (4y⁵ + 6a) / (6y⁵ + 4a) from a bit-level guess (within
 /// 7 %; cubic convergence: 7e-4, 7e-10, below rounding after three steps).
-/// Other b (0, negatives, NaN, infinity, past 1e150) go to `powf`, as the
-/// reference decoding does (the caller selects the line for b ≤ 0.0404).
+/// Past 1e150 (b^2.4 overflows from 2.7e128 on) the answer is +infinity,
+/// and NaN stays NaN, as `powf` gives; no `powf` is called, so the loop
+/// stays vectorised (the caller selects the line for b ≤ 0.0904).
 #[inline(always)]
 fn srgb_power(b: f64) -> f64 {
     const FIFTH_ROOT_BIAS: u64 = (1023u64 << 52) / 5 * 4;
-    // NaN stays NaN; infinity and values whose square overflows are passed
-    // to powf (a select, so finite work is done either way).
     let finite = b > 0.0 && b < 1e150;
     let x = if finite { b } else { 1.0 };
     let a = x * x;
@@ -306,7 +305,8 @@ fn srgb_power(b: f64) -> f64 {
         let y5 = y2 * y2 * y;
         y *= (4.0 * y5 + 6.0 * a) / (6.0 * y5 + 4.0 * a);
     }
-    if finite { a * y } else { b.powf(2.4) }
+    let special = if b.is_nan() { b } else { f64::INFINITY };
+    if finite { a * y } else { special }
 }
 
 /// Decoding in f32; sRGB's curve directly in f32 arithmetic, other transfer
