@@ -148,7 +148,8 @@ def dominant_rows(Row):
         fn = colour.complementary_wavelength if inverse else colour.dominant_wavelength
         snapped = Row(f"SpectralLocus::{name} snapped (colour-science's answer)",
                       f"colour.{name}_wavelength(xy, D65, CIE 1931 2°)", EXACT,
-                      [f"SpectralLocus::{name}", "SpectralLocus::new"])
+                      [f"SpectralLocus::{name}", "SpectralLocus::new", "SpectralLocus::against",
+                       f"AgainstWhite::{name}"])
         points = Row(f"SpectralLocus::{name} intersection points",
                      f"colour.{name}_wavelength's xy_wl and xy_cwl", INTERSECTION,
                      [f"SpectralLocus::{name}"])
@@ -189,7 +190,8 @@ def dominant_rows(Row):
         rows += [snapped, points, exact]
     purity = Row("SpectralLocus::excitation_purity and colorimetric_purity",
                  "colour.excitation_purity, colour.colorimetric_purity", SAME_ALGORITHM,
-                 ["SpectralLocus::excitation_purity", "SpectralLocus::colorimetric_purity"])
+                 ["SpectralLocus::excitation_purity", "SpectralLocus::colorimetric_purity",
+                  "AgainstWhite::excitation_purity", "AgainstWhite::colorimetric_purity"])
     _, xy_wl, _ = colour.dominant_wavelength(np.array(pts), D65, CMFS)
     good = [p for p, a in zip(pts, xy_wl) if p[1] > 1e-3 and np.all(np.isfinite(a))
             and hits(p, D65, xy_s) == 1]
@@ -291,7 +293,8 @@ def geometry_rows(Row):
 
     coverage = Row("Polygon::coverage_by (e.g. Display P3 by Rec.2020)",
                    "Monte Carlo in numpy, 10^6 points, fixed seed", MONTE_CARLO_COVERAGE,
-                   ["Polygon::coverage_by", "Polygon::clip_to_convex"])
+                   ["Polygon::coverage_by", "Polygon::clip_to_convex",
+                    "Polygon::intersection_area", "Polygon::is_convex"])
     coverage.scaled_only = True
     mc = np.random.default_rng(7)
     for a_name, b_name in [("Display P3", "ITU-R BT.2020"), ("ITU-R BT.2020", "Display P3"),
@@ -375,7 +378,8 @@ def temperature_rows(Row):
     xy = colour.UCS_uv_to_xy(uv)
     ohno = Row("ohno2013::cct_duv (colour-science's table and solution)",
                "colour.temperature.uv_to_CCT_Ohno2013 (CIE 1931 2°, 360–780 nm)",
-               OHNO_PARABOLA, ["ohno2013::cct_duv", "ohno2013::table"])
+               OHNO_PARABOLA, ["ohno2013::cct_duv", "ohno2013::table",
+                               "ohno2013::table_temperatures"])
     ohno.case({"fn": "cct", "method": "ohno2013", "points": uv.tolist()},
               colour.temperature.uv_to_CCT_Ohno2013(uv, CMFS_OHNO).tolist())
     ohno.note = "1,000–100,000 K, |Duv| ≤ 0.05, both solutions (triangular below 0.002)"

@@ -56,6 +56,7 @@ pub const FUNCTIONS: &[(&str, &[&str])] = &[
         &[
             "ohno2013::cct_duv",
             "ohno2013::table",
+            "ohno2013::table_temperatures",
             "ohno2013::cct_duv_refined",
             "PlanckianLocus::nearest",
             "robertson1968::cct_duv",
