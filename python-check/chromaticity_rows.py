@@ -490,5 +490,62 @@ def temperature_rows(Row):
     return rows
 
 
+#: scipy's dblquad (epsabs 1e-13, epsrel 1e-12 asked) on a smooth integrand
+#: over a finite domain: it meets the request to about 1e-12 relative.
+QUADRATURE = 1e-11
+
+
+def radiometry_rows(Row):
+    """Solid angles and closed-form irradiances against scipy quadrature
+    (no colour-science counterpart: independent references)."""
+    import scipy.integrate
+    rows = []
+    row = Row("solid_angle::cone, triangle, polygon, rectangle",
+              "scipy dblquad of sin θ dθ dφ and of d·dA/r³ (independent)", QUADRATURE,
+              ["solid_angle::cone", "solid_angle::triangle", "solid_angle::polygon",
+               "solid_angle::rectangle"])
+    opts = dict(epsabs=1e-13, epsrel=1e-12)
+    for theta in [1e-3, 0.3, 1.0, np.pi / 2, 2.5, np.pi]:
+        want, _ = scipy.integrate.dblquad(lambda t, p: np.sin(t), 0, 2 * np.pi, 0, theta, **opts)
+        row.case({"fn": "solid_angle", "kind": "cone", "args": [theta]}, [want], lambda a: [a])
+    for w, h, d in [(1.0, 1.0, 1.0), (2.0, 0.5, 0.3), (0.1, 0.2, 5.0), (4.0, 4.0, 0.2)]:
+        # Ω = ∫∫ d / (x² + y² + d²)^{3/2} dx dy over the rectangle.
+        want, _ = scipy.integrate.dblquad(lambda y, x: d / (x * x + y * y + d * d) ** 1.5,
+                                          -w / 2, w / 2, -h / 2, h / 2, **opts)
+        row.case({"fn": "solid_angle", "kind": "rectangle", "args": [w, h, d]}, [want],
+                 lambda a: [a])
+        corners = [[-w / 2, -h / 2, d], [w / 2, -h / 2, d], [w / 2, h / 2, d], [-w / 2, h / 2, d]]
+        row.case({"fn": "solid_angle", "kind": "polygon", "args": sum(corners, [])}, [want],
+                 lambda a: [a])
+    # The triangle (1,0,1), (0,1,1), (0,0,1) on the plane z = 1.
+    want, _ = scipy.integrate.dblquad(lambda y, x: 1 / (x * x + y * y + 1) ** 1.5,
+                                      0, 1, 0, lambda x: 1 - x, **opts)
+    row.case({"fn": "solid_angle", "kind": "triangle", "args": [1, 0, 1, 0, 1, 1, 0, 0, 1]},
+             [want], lambda a: [a])
+    row.note = "cones 1e-3 rad to π, rectangles and their polygons, a triangle"
+    rows.append(row)
+
+    row = Row("solid_angle::disk_irradiance and sphere_irradiance",
+              "scipy dblquad of L cos θ dω over the source (independent)", QUADRATURE,
+              ["solid_angle::disk_irradiance", "solid_angle::sphere_irradiance",
+               "solid_angle::lambertian_exitance"])
+    for l, r, d in [(1.0, 1.0, 1.0), (10.0, 0.2, 3.0), (2.0, 5.0, 0.5)]:
+        top = np.arctan2(r, d)
+        want, _ = scipy.integrate.dblquad(lambda t, p: l * np.cos(t) * np.sin(t), 0, 2 * np.pi,
+                                          0, top, **opts)
+        row.case({"fn": "solid_angle", "kind": "disk", "args": [l, r, d]}, [want], lambda a: [a])
+    for l, r, d in [(1.0, 1.0, 2.0), (3.0, 0.5, 0.6)]:
+        top = np.arcsin(r / d)
+        want, _ = scipy.integrate.dblquad(lambda t, p: l * np.cos(t) * np.sin(t), 0, 2 * np.pi,
+                                          0, top, **opts)
+        row.case({"fn": "solid_angle", "kind": "sphere", "args": [l, r, d]}, [want], lambda a: [a])
+    want, _ = scipy.integrate.dblquad(lambda t, p: 2.0 * np.cos(t) * np.sin(t), 0, 2 * np.pi,
+                                      0, np.pi / 2, **opts)
+    row.case({"fn": "solid_angle", "kind": "lambertian", "args": [2.0]}, [want], lambda a: [a])
+    rows.append(row)
+    return rows
+
+
 def chromaticity_rows(Row):
-    return dominant_rows(Row) + geometry_rows(Row) + temperature_rows(Row)
+    return (dominant_rows(Row) + geometry_rows(Row) + temperature_rows(Row)
+            + radiometry_rows(Row))

@@ -79,6 +79,19 @@ pub const FUNCTIONS: &[(&str, &[&str])] = &[
         ],
     ),
     (
+        "solid_angle",
+        &[
+            "solid_angle::cone",
+            "solid_angle::triangle",
+            "solid_angle::polygon",
+            "solid_angle::rectangle",
+            "solid_angle::disk_irradiance",
+            "solid_angle::sphere_irradiance",
+            "solid_angle::point_source_irradiance",
+            "solid_angle::lambertian_exitance",
+        ],
+    ),
+    (
         "planck_uv",
         &[
             "PlanckianLocus::new",
@@ -214,6 +227,7 @@ pub fn dispatch(name: &str, request: &Value) -> Option<Answer> {
             }
         })(),
         "cct" => cct(request),
+        "solid_angle" => solid_angle(request),
         "cct_inverse" => cct_inverse(request),
         "planck_uv" => (|| {
             let locus = planckian(request)?;
@@ -304,4 +318,62 @@ fn cct_inverse(request: &Value) -> Answer {
         }),
         other => return Err(format!("no inverse for CCT method {other:?}")),
     })
+}
+
+fn solid_angle(request: &Value) -> Answer {
+    use tristimulus::radiometry::solid_angle as sa;
+    use tristimulus::radiometry::units::{Radiance, RadiantIntensity};
+    let v = numbers(request, "args")?;
+    let vec3 = |i: usize| nalgebra::Vector3::new(v[i], v[i + 1], v[i + 2]);
+    let need = |n: usize| {
+        if v.len() == n {
+            Ok(())
+        } else {
+            Err(format!("\"args\" must hold {n} numbers"))
+        }
+    };
+    let value = match text(request, "kind")? {
+        "cone" => {
+            need(1)?;
+            lib(sa::cone(v[0]))?.value()
+        }
+        "triangle" => {
+            need(9)?;
+            lib(sa::triangle(vec3(0), vec3(3), vec3(6)))?.value()
+        }
+        "polygon" => {
+            if v.len() % 3 != 0 {
+                return Err("\"args\" must hold x,y,z triples".into());
+            }
+            let pts: Vec<_> = (0..v.len() / 3).map(|i| vec3(3 * i)).collect();
+            lib(sa::polygon(&pts))?.value()
+        }
+        "rectangle" => {
+            need(3)?;
+            lib(sa::rectangle(v[0], v[1], v[2]))?.value()
+        }
+        "disk" => {
+            need(3)?;
+            lib(sa::disk_irradiance(Radiance::new(v[0]), v[1], v[2]))?.value()
+        }
+        "sphere" => {
+            need(3)?;
+            lib(sa::sphere_irradiance(Radiance::new(v[0]), v[1], v[2]))?.value()
+        }
+        "point" => {
+            need(3)?;
+            lib(sa::point_source_irradiance(
+                RadiantIntensity::new(v[0]),
+                v[1],
+                v[2],
+            ))?
+            .value()
+        }
+        "lambertian" => {
+            need(1)?;
+            sa::lambertian_exitance(Radiance::new(v[0])).value()
+        }
+        other => return Err(format!("unknown solid-angle kind {other:?}")),
+    };
+    Ok(json!(value))
 }
