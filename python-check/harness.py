@@ -1191,8 +1191,8 @@ def colorimetry_rows():
                    axis=1)
     row.case({"fn": "wyman2013", "at": lam.tolist()}, fit.tolist())
     rows.append(row)
-    row = Row("gauss_legendre::nodes_and_weights", "numpy.polynomial.legendre.leggauss",
-              NODES_ON_UNIT_INTERVAL, ["gauss_legendre::nodes_and_weights"],
+    row = Row("quadrature::gauss_legendre", "numpy.polynomial.legendre.leggauss",
+              NODES_ON_UNIT_INTERVAL, ["quadrature::gauss_legendre"],
               note="verdict on max err/scale: nodes near 0 have no meaningful relative error")
     row.scaled_only = True
     for n in [1, 2, 3, 8, 16, 32, 64, 128]:

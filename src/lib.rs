@@ -95,6 +95,7 @@ pub mod datasets;
 pub mod difference;
 pub mod error;
 pub mod models;
+pub mod quadrature;
 pub mod radiometry;
 pub mod spectrum;
 pub mod temperature;

@@ -21,40 +21,7 @@ use crate::xyz::Xyz;
 /// O(N²), and far fewer already resolve every tabulated sample.
 pub const MAX_NODES: usize = 4096;
 
-/// Nodes and weights of the N-point Gauss–Legendre rule on [−1, 1].
-pub fn nodes_and_weights(n: usize) -> Vec<(f64, f64)> {
-    let mut out = Vec::with_capacity(n);
-    for i in 0..n {
-        // Chebyshev-like first guess, then Newton on P_n.
-        let mut x = (std::f64::consts::PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
-        let mut dp = 0.0;
-        for _ in 0..100 {
-            let (mut p0, mut p1) = (1.0, x);
-            for k in 2..=n {
-                let p2 = ((2 * k - 1) as f64 * x * p1 - (k - 1) as f64 * p0) / k as f64;
-                p0 = p1;
-                p1 = p2;
-            }
-            let pn = if n == 0 {
-                1.0
-            } else if n == 1 {
-                x
-            } else {
-                p1
-            };
-            let pn1 = if n == 1 { 1.0 } else { p0 };
-            dp = n as f64 * (x * pn - pn1) / (x * x - 1.0);
-            let dx = pn / dp;
-            x -= dx;
-            if dx.abs() <= 1e-16 {
-                break;
-            }
-        }
-        out.push((x, 2.0 / ((1.0 - x * x) * dp * dp)));
-    }
-    out.reverse();
-    out
-}
+pub use crate::quadrature::gauss_legendre as nodes_and_weights;
 
 /// XYZ of `sample` under `illuminant` (E when `None`) by an `n`-point
 /// Gauss–Legendre rule over the observer's range.

@@ -1,9 +1,10 @@
 //! Radiometric and photometric quantities with their units in the types
 //! ([`units`]), solid angles and the closed-form irradiances of simple
-//! sources ([`solid_angle`]).
+//! sources ([`solid_angle`]), and integrals over the hemisphere with error
+//! estimates ([`hemisphere`]).
 //!
-//! Hemisphere integration and BRDFs build on these (the rest of the
-//! radiometry issue).
+//! BRDFs build on these (the rest of the radiometry issue).
 
+pub mod hemisphere;
 pub mod solid_angle;
 pub mod units;
