@@ -60,6 +60,15 @@ const SCALE: f64 = 800.0; // pixels per unit of x and y
 const GAMUT_COLOURS: [&str; 5] = ["#222222", "#d62728", "#1f77b4", "#2ca02c", "#7f7f7f"];
 const POINT_COLOURS: [&str; 5] = ["#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#17becf"];
 
+/// The `points` attribute of an SVG polygon or polyline through `vertices`.
+fn svg_points(vertices: &[Xy]) -> String {
+    vertices
+        .iter()
+        .map(|v| format!("{:.2},{:.2}", px(v.x), py(v.y)))
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
 fn px(x: f64) -> f64 {
     LEFT + x * SCALE
 }
@@ -271,11 +280,7 @@ fn draw(
                 (r0 + r1) / 2.0,
             );
             let colour = display_colour(c);
-            let d: String = quad
-                .iter()
-                .map(|v| format!("{:.2},{:.2}", px(v.x), py(v.y)))
-                .collect::<Vec<_>>()
-                .join(" ");
+            let d = svg_points(&quad);
             wr(
                 &mut s,
                 format!(
@@ -285,11 +290,7 @@ fn draw(
         }
     }
     // Locus outline and the line of purples.
-    let outline: String = pts
-        .iter()
-        .map(|v| format!("{:.2},{:.2}", px(v.x), py(v.y)))
-        .collect::<Vec<_>>()
-        .join(" ");
+    let outline = svg_points(pts);
     wr(
         &mut s,
         format!(r##"<polyline points="{outline}" fill="none" stroke="#222" stroke-width="1.5"/>"##),
@@ -346,11 +347,7 @@ fn draw(
     for (g, space) in gamuts.iter().enumerate() {
         let c = GAMUT_COLOURS[g % GAMUT_COLOURS.len()];
         let p = space.primaries();
-        let d: String = p
-            .iter()
-            .map(|v| format!("{:.2},{:.2}", px(v.x), py(v.y)))
-            .collect::<Vec<_>>()
-            .join(" ");
+        let d = svg_points(&p);
         wr(
             &mut s,
             format!(r#"<polygon points="{d}" fill="none" stroke="{c}" stroke-width="2"/>"#),
