@@ -9,13 +9,12 @@
 //! version of the same cases is `cargo bench --bench models`.
 
 use palette::color_difference::ImprovedCiede2000;
-use palette::{FromColor, IntoColor, Lab as PLab, LinSrgb, Srgb, white_point::D65};
-use tristimulus::difference::ciede2000::delta_e_2000;
+use palette::{FromColor, IntoColor, Lab as PLab, Srgb, white_point::D65};
 use tristimulus::difference::{Method, delta_e_many};
 use tristimulus::models::bulk::{SrgbToLab, XyzToLab};
 use tristimulus::models::lab::{Lab, xyz_to_lab};
 use tristimulus::models::rgb::RgbSpace;
-use tristimulus::xyz::{Xy, Xyz};
+use tristimulus::xyz::Xy;
 
 #[path = "support/mod.rs"]
 mod support;
@@ -192,6 +191,4 @@ fn main() {
             .collect();
         println!("{{{}}}", body.join(", "));
     }
-    let _ = delta_e_2000;
-    let _ = (LinSrgb::<f64>::new(0.0, 0.0, 0.0), Xyz::default());
 }

@@ -68,12 +68,10 @@ fn assert_success(out: &Output) -> String {
     stdout(out)
 }
 
-/// Asserts the run failed as the CLI promises and returns its stderr.
+/// Asserts the run failed as the CLI promises, with nothing on stdout, and
+/// returns its stderr.
 fn assert_clean_failure(out: &Output) -> String {
-    let err = stderr(out);
-    assert!(!err.contains("panicked"), "panic: {err}");
-    assert_eq!(out.status.code(), Some(2), "stderr: {err}");
-    assert!(err.starts_with("tristim: error: "), "stderr: {err}");
+    let err = assert_clean_failure_allowing_output(out);
     assert!(out.stdout.is_empty(), "stdout: {}", stdout(out));
     err
 }

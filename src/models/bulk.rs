@@ -36,7 +36,7 @@ use crate::error::{Error, Result};
 use crate::models::hsv::{Hsv, rgb_to_hsv};
 use crate::models::lab::{EPSILON, KAPPA};
 use crate::models::rgb::{RgbSpace, Transfer};
-use crate::xyz::Xyz;
+use crate::xyz::{Xy, Xyz};
 
 /// Slices at least this long are split across rayon's threads.
 pub const PARALLEL_THRESHOLD: usize = 1 << 15;
@@ -189,7 +189,6 @@ fn scaled_rows(space: &RgbSpace, white: Xyz) -> [[f64; 3]; 3] {
 #[derive(Debug, Clone)]
 pub struct SrgbToLab {
     rows: [[f64; 3]; 3],
-    rows32: [[f32; 3]; 3],
     /// For each channel, its 256 code values' contributions to X/Xn, Y/Yn,
     /// Z/Zn (the decoded value times the matrix column, in f64, rounded
     /// once to f32), so a pixel is three loads and two additions.
@@ -219,7 +218,6 @@ impl SrgbToLab {
         }
         SrgbToLab {
             rows,
-            rows32: rows.map(|r| r.map(|v| v as f32)),
             columns,
             transfer,
         }
@@ -248,7 +246,7 @@ impl SrgbToLab {
         check_lengths(src.len(), dst.len())?;
         let transfer = self.transfer;
         drive(src, dst, |s, d| {
-            float_lab(s, d, &self.rows32, |v: f32| decode_f32(transfer, v))
+            float_lab(s, d, &self.rows, |v: f32| decode_f32(transfer, v))
         });
         Ok(())
     }
@@ -573,31 +571,62 @@ impl RgbTransform {
         decode: bool,
         encode: bool,
     ) -> RgbTransform {
-        let m = src.matrix_to(dst, cat);
-        RgbTransform {
-            rows: std::array::from_fn(|r| std::array::from_fn(|c| m[(r, c)])),
-            decode: decode.then(|| src.transfer()),
-            encode: encode.then(|| dst.transfer()),
-        }
+        RgbTransform::of(
+            src.matrix_to(dst, cat),
+            decode.then(|| src.transfer()),
+            encode.then(|| dst.transfer()),
+        )
     }
 
     /// RGB of `space` → XYZ relative to its white.
     pub fn to_xyz(space: &RgbSpace, decode: bool) -> RgbTransform {
-        let m = space.xyz_from_rgb();
-        RgbTransform {
-            rows: std::array::from_fn(|r| std::array::from_fn(|c| m[(r, c)])),
-            decode: decode.then(|| space.transfer()),
-            encode: None,
-        }
+        RgbTransform::to_xyz_under(space, space.white(), None, decode)
     }
 
     /// XYZ relative to `space`'s white → its RGB.
     pub fn from_xyz(space: &RgbSpace, encode: bool) -> RgbTransform {
-        let m = space.rgb_from_xyz();
+        RgbTransform::from_xyz_under(space, space.white(), None, encode)
+    }
+
+    /// RGB of `space` → XYZ relative to `white`, adapted by `cat`
+    /// ([`RgbSpace::xyz_from_rgb_under`]).
+    pub fn to_xyz_under(
+        space: &RgbSpace,
+        white: Xy,
+        cat: Option<Cat>,
+        decode: bool,
+    ) -> RgbTransform {
+        RgbTransform::of(
+            space.xyz_from_rgb_under(white, cat),
+            decode.then(|| space.transfer()),
+            None,
+        )
+    }
+
+    /// XYZ relative to `white` → RGB of `space`, adapted by `cat`
+    /// ([`RgbSpace::rgb_from_xyz_under`]).
+    pub fn from_xyz_under(
+        space: &RgbSpace,
+        white: Xy,
+        cat: Option<Cat>,
+        encode: bool,
+    ) -> RgbTransform {
+        RgbTransform::of(
+            space.rgb_from_xyz_under(white, cat),
+            None,
+            encode.then(|| space.transfer()),
+        )
+    }
+
+    fn of(
+        m: nalgebra::Matrix3<f64>,
+        decode: Option<Transfer>,
+        encode: Option<Transfer>,
+    ) -> RgbTransform {
         RgbTransform {
             rows: std::array::from_fn(|r| std::array::from_fn(|c| m[(r, c)])),
-            decode: None,
-            encode: encode.then(|| space.transfer()),
+            decode,
+            encode,
         }
     }
 

@@ -31,7 +31,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::adaptation::{Cat, apply, dst_from_src};
+use crate::adaptation::{Cat, apply};
 use crate::error::{Error, Result};
 use crate::models::cmy::{cmy_to_cmyk, cmy_to_rgb, cmyk_to_cmy, rgb_to_cmy};
 use crate::models::hsv::{Hsl, Hsv, hsl_to_rgb, hsv_to_rgb, rgb_to_hsl, rgb_to_hsv};
@@ -276,21 +276,10 @@ fn base_rgb(space: Space, options: &Options) -> Option<(RgbSpace, bool)> {
 }
 
 fn rgb_side(space: &RgbSpace, encoded: bool, white: Xy, cat: Option<Cat>, to_xyz: bool) -> Side {
-    let adapt = match cat {
-        Some(cat) if space.white() != white => {
-            let (space_white, white) = (space.white().to_xyz(), white.to_xyz());
-            if to_xyz {
-                dst_from_src(space_white, white, cat)
-            } else {
-                dst_from_src(white, space_white, cat)
-            }
-        }
-        _ => Matrix3::identity(),
-    };
     let m = if to_xyz {
-        adapt * space.xyz_from_rgb()
+        space.xyz_from_rgb_under(white, cat)
     } else {
-        space.rgb_from_xyz() * adapt
+        space.rgb_from_xyz_under(white, cat)
     };
     Side::Rgb(Box::new(m), encoded.then(|| Box::new(space.clone())))
 }

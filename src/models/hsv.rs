@@ -9,6 +9,7 @@
 //! - Joblove, G. H. & Greenberg, D. (1978). Color spaces for computer
 //!   graphics. *SIGGRAPH '78*, 20–25. doi:10.1145/800248.807362
 
+use crate::models::ratio;
 use std::f64::consts::TAU;
 
 /// Hue (radians), saturation, value.
@@ -37,10 +38,6 @@ pub struct Hsl {
 
 crate::impl_approx!(Hsv { h, s, v });
 crate::impl_approx!(Hsl { h, s, l });
-
-fn ratio(a: f64, b: f64) -> f64 {
-    if b == 0.0 { 0.0 } else { a / b }
-}
 
 /// The hue in [0, 1] of colour-science's `RGB_to_HSV` / `RGB_to_HSL`.
 fn hue_turns(rgb: [f64; 3], max: f64, delta: f64) -> f64 {

@@ -14,6 +14,7 @@
 //! - CIE 015:2018 *Colorimetry*, 4th ed., §8.2.2. doi:10.25039/TR.015.2018
 
 use crate::models::lab::{EPSILON, KAPPA, polar};
+use crate::models::ratio;
 use crate::xyz::Xyz;
 
 /// CIELUV coordinates.
@@ -43,10 +44,6 @@ pub struct LchUv {
 }
 
 crate::impl_approx!(LchUv { l, c, h });
-
-fn ratio(a: f64, b: f64) -> f64 {
-    if b == 0.0 { 0.0 } else { a / b }
-}
 
 /// CIE 1976 lightness L* of the luminance factor `y` relative to `y_n`.
 pub fn lightness(y: f64, y_n: f64) -> f64 {

@@ -22,3 +22,9 @@ pub mod rgb;
 pub mod ucs;
 pub mod ycbcr;
 pub mod yiq;
+
+/// a / b, or 0 where b = 0: colour-science's "ignore zero" division
+/// (`sdiv`), which the models follow for black and greys.
+pub(crate) fn ratio(a: f64, b: f64) -> f64 {
+    if b == 0.0 { 0.0 } else { a / b }
+}

@@ -16,6 +16,7 @@
 //! - CIE 015:2018 *Colorimetry*, 4th ed., §8.1. doi:10.25039/TR.015.2018
 
 use crate::models::luv::{Luv, luv_to_xyz, xyz_to_luv};
+use crate::models::ratio;
 use crate::xyz::{Xy, Xyz};
 
 /// CIE 1960 UCS chromaticity (u, v).
@@ -40,10 +41,6 @@ pub struct Uv1976 {
 
 crate::impl_approx!(Uv1960 { u, v });
 crate::impl_approx!(Uv1976 { u, v });
-
-fn ratio(a: f64, b: f64) -> f64 {
-    if b == 0.0 { 0.0 } else { a / b }
-}
 
 impl Uv1960 {
     /// (u, v) of `xy`; colour-science's `xy_to_UCS_uv`.

@@ -11,7 +11,7 @@ use tristimulus::temperature::{
 };
 use tristimulus::xyz::Xy;
 
-use super::{Answer, field, lib, numbers, text};
+use super::{Answer, lib, numbers, text};
 
 /// The functions served here, with the library items each reaches.
 pub const FUNCTIONS: &[(&str, &[&str])] = &[
@@ -103,20 +103,10 @@ pub const FUNCTIONS: &[(&str, &[&str])] = &[
 ];
 
 fn pairs(request: &Value, key: &str) -> Result<Vec<[f64; 2]>, String> {
-    field(request, key)?
-        .as_array()
-        .ok_or_else(|| format!("{key:?} must be an array of [a, b]"))?
-        .iter()
-        .map(|p| {
-            let v: Vec<f64> = p
-                .as_array()
-                .ok_or_else(|| format!("{key:?}: a row must be [a, b]"))?
-                .iter()
-                .map(|x| x.as_f64().ok_or_else(|| format!("{key:?}: non-number {x}")))
-                .collect::<Result<_, _>>()?;
-            <[f64; 2]>::try_from(v).map_err(|_| format!("{key:?}: rows of 2 numbers"))
-        })
-        .collect()
+    Ok(super::models::rows(request, key, 2)?
+        .into_iter()
+        .map(|v| [v[0], v[1]])
+        .collect())
 }
 
 fn xy_of(p: [f64; 2]) -> Xy {

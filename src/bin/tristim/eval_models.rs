@@ -34,8 +34,8 @@ pub const FUNCTIONS: &[(&str, &[&str])] = &[
             "ucs::uvl_1976_to_xyz",
             "ucs::xyz_to_uvy_1960",
             "ucs::uvy_1960_to_xyz",
-            "RgbSpace::rgb_to_xyz",
-            "RgbSpace::xyz_to_rgb",
+            "RgbSpace::xyz_from_rgb_under",
+            "RgbSpace::rgb_from_xyz_under",
             "cmy::rgb_to_cmy",
             "cmy::cmy_to_rgb",
             "cmy::cmy_to_cmyk",
@@ -128,6 +128,8 @@ pub const FUNCTIONS: &[(&str, &[&str])] = &[
             "RgbTransform::between",
             "RgbTransform::to_xyz",
             "RgbTransform::from_xyz",
+            "RgbTransform::to_xyz_under",
+            "RgbTransform::from_xyz_under",
             "RgbTransform::f64_to_f64",
             "RgbTransform::f32_to_f32",
             "bulk::rgb_to_hsv_f64",
@@ -136,7 +138,7 @@ pub const FUNCTIONS: &[(&str, &[&str])] = &[
     ),
 ];
 
-fn rows(request: &Value, key: &str, n: usize) -> Result<Vec<Vec<f64>>, String> {
+pub(super) fn rows(request: &Value, key: &str, n: usize) -> Result<Vec<Vec<f64>>, String> {
     field(request, key)?
         .as_array()
         .ok_or_else(|| format!("argument {key:?} must be an array of arrays"))?

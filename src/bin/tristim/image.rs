@@ -39,7 +39,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use tristimulus::adaptation::Cat;
 use tristimulus::models::bulk::RgbTransform;
 use tristimulus::models::convert::Options;
-use tristimulus::models::rgb::{RgbSpace, Transfer};
+use tristimulus::models::rgb::RgbSpace;
 use tristimulus::xyz::Xy;
 
 use crate::CliError;
@@ -157,49 +157,17 @@ fn rgb_chromaticities(space: &RgbSpace) -> Chromaticities {
     }
 }
 
-/// The bulk transforms that take `from` to `to`, applied in order.
-///
-/// XYZ is relative to the working white D65; an RGB space with another
-/// white goes through linear RGB of a D65 space whose matrices are derived
-/// (inverse to rounding) so that the adaptation is one matrix away.
-fn plan(
-    from: &Side,
-    to: &Side,
-    cat: Option<Cat>,
-    decode: bool,
-    encode: bool,
-) -> Result<Vec<RgbTransform>, CliError> {
+/// The bulk transforms that take `from` to `to`, applied in order (one, or
+/// none for xyz to xyz). XYZ is relative to the working white D65, an RGB
+/// space with another white adapted to it by `cat`, as `tristim convert`.
+fn plan(from: &Side, to: &Side, cat: Option<Cat>, decode: bool, encode: bool) -> Vec<RgbTransform> {
     let white = Options::default().white;
-    let pivot = || {
-        RgbSpace::from_primaries(
-            "D65 pivot",
-            RgbSpace::srgb().primaries(),
-            white,
-            "D65",
-            Transfer::Linear,
-        )
-    };
-    let direct = |s: &RgbSpace| cat.is_none() || s.white() == white;
-    Ok(match (from, to) {
+    match (from, to) {
         (Side::Rgb(s), Side::Rgb(d)) => vec![RgbTransform::between(s, d, cat, decode, encode)],
-        (Side::Rgb(s), Side::Xyz) if direct(s) => vec![RgbTransform::to_xyz(s, decode)],
-        (Side::Rgb(s), Side::Xyz) => {
-            let p = pivot()?;
-            vec![
-                RgbTransform::between(s, &p, cat, decode, false),
-                RgbTransform::to_xyz(&p, false),
-            ]
-        }
-        (Side::Xyz, Side::Rgb(d)) if direct(d) => vec![RgbTransform::from_xyz(d, encode)],
-        (Side::Xyz, Side::Rgb(d)) => {
-            let p = pivot()?;
-            vec![
-                RgbTransform::from_xyz(&p, false),
-                RgbTransform::between(&p, d, cat, false, encode),
-            ]
-        }
+        (Side::Rgb(s), Side::Xyz) => vec![RgbTransform::to_xyz_under(s, white, cat, decode)],
+        (Side::Xyz, Side::Rgb(d)) => vec![RgbTransform::from_xyz_under(d, white, cat, encode)],
         (Side::Xyz, Side::Xyz) => Vec::new(),
-    })
+    }
 }
 
 /// Runs `tristim image convert`.
@@ -224,7 +192,7 @@ fn run_convert(a: &ConvertArgs) -> Result<(), CliError> {
                 .map_err(|e| CliError::Usage(format!("--adaptation: {e}, or none")))?,
         )
     };
-    let steps = plan(&from, &to, cat, a.decode, a.encode)?;
+    let steps = plan(&from, &to, cat, a.decode, a.encode);
     let output = Output::new(&a.output)?;
 
     // Read the header first: a cheap check that IN is an EXR, and its size.

@@ -3,7 +3,6 @@
 //! gamut triangles, points with their dominant-wavelength construction, and
 //! a legend.
 
-use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use clap::{Args, Subcommand};
@@ -464,7 +463,6 @@ fn draw(
         );
         ly += 18.0;
     }
-    let _ = write!(s, "");
     s.push_str("</svg>\n");
     Ok(s)
 }

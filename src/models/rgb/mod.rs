@@ -507,18 +507,37 @@ impl RgbSpace {
         if encode { self.encode(rgb) } else { rgb }
     }
 
+    /// XYZ relative to `white` from this space's linear RGB: the space's
+    /// matrix, then the adaptation from its white to `white` by `cat` (none
+    /// when `cat` is `None` or the whites are equal); colour-science's
+    /// `RGB_to_XYZ(RGB, space, illuminant=white, chromatic_adaptation_transform=cat)`.
+    pub fn xyz_from_rgb_under(&self, white: Xy, cat: Option<Cat>) -> Matrix3<f64> {
+        match cat {
+            Some(cat) if self.white != white => {
+                dst_from_src(self.white.to_xyz(), white.to_xyz(), cat) * self.xyz_from_rgb
+            }
+            _ => self.xyz_from_rgb,
+        }
+    }
+
+    /// This space's linear RGB from XYZ relative to `white` (the inverse
+    /// direction of [`RgbSpace::xyz_from_rgb_under`]); colour-science's
+    /// `XYZ_to_RGB(XYZ, space, illuminant=white, ...)`.
+    pub fn rgb_from_xyz_under(&self, white: Xy, cat: Option<Cat>) -> Matrix3<f64> {
+        match cat {
+            Some(cat) if self.white != white => {
+                self.rgb_from_xyz * dst_from_src(white.to_xyz(), self.white.to_xyz(), cat)
+            }
+            _ => self.rgb_from_xyz,
+        }
+    }
+
     /// The linear matrix from this space's RGB to `dst`'s: dst.rgb_from_xyz ·
     /// A · self.xyz_from_rgb, with A the adaptation from this white to
     /// `dst`'s by `cat` (none when `cat` is `None`, or the whites are
     /// equal). colour-science's `matrix_RGB_to_RGB`.
     pub fn matrix_to(&self, dst: &RgbSpace, cat: Option<Cat>) -> Matrix3<f64> {
-        let m = match cat {
-            Some(cat) if self.white != dst.white => {
-                dst_from_src(self.white.to_xyz(), dst.white.to_xyz(), cat) * self.xyz_from_rgb
-            }
-            _ => self.xyz_from_rgb,
-        };
-        dst.rgb_from_xyz * m
+        dst.rgb_from_xyz * self.xyz_from_rgb_under(dst.white, cat)
     }
 
     /// `rgb` in this space to `dst`, decoding first if `decode` and
