@@ -1387,6 +1387,18 @@ fn render_rejects_bad_spectral_bins_and_outputs_before_rendering_and_writes_noth
             vec!["--preview", "x.png", "--exposure", "inf"],
             "--exposure",
         ),
+        (
+            vec!["--wavelengths", "rgb", "--density", "visible"],
+            "--density",
+        ),
+        (
+            vec!["--wavelengths", "rgb", "--spectral-exr", s],
+            "--spectral-exr",
+        ),
+        (
+            vec!["--wavelengths", "3"],
+            "expected 1, 2, 4, 8, 16, adaptive or rgb",
+        ),
     ] {
         let err = assert_clean_failure(&render_cornell_box(dir.path(), 8, 8, &args));
         assert!(err.contains(why), "{args:?}: {err}");
@@ -1438,4 +1450,40 @@ fn an_interrupted_render_leaves_no_file() {
     child.kill().unwrap();
     child.wait().unwrap();
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
+}
+
+#[test]
+fn render_in_rgb_transport_writes_the_box_and_says_so() {
+    // The same box in RGB transport and spectrally (8 visible
+    // wavelengths), same seed: the camera paths start alike, so the means
+    // differ by RGB's bias (multiplying RGBs instead of spectra) and by
+    // paths that part after Russian roulette. At 256 × 256 and 16 spp the
+    // bias is +2.5 %, +0.4 %, +3.0 % in R, G, B; allowed 8 % here.
+    let dir = tempfile::tempdir().unwrap();
+    let mean_rgb = |extra: &[&str]| -> Vec<f64> {
+        let mut args = vec!["--spp", "8", "--seed", "3"];
+        args.extend_from_slice(extra);
+        let out = render_cornell_box(dir.path(), 24, 24, &args);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let (channels, _) = read_exr_channels(&dir.path().join("cbox.exr"));
+        let err = String::from_utf8_lossy(&out.stderr).to_string();
+        let means = ["R", "G", "B"].iter().map(|c| mean_and_se(&channels[*c]).0);
+        means
+            .chain([f64::from(u8::from(err.contains("linear sRGB")))])
+            .collect()
+    };
+    let rgb = mean_rgb(&["--wavelengths", "rgb"]);
+    let spectral = mean_rgb(&["--wavelengths", "8"]);
+    println!("RGB {rgb:?}, spectral {spectral:?}");
+    assert_eq!((rgb[3], spectral[3]), (1.0, 0.0), "the stderr note");
+    for k in 0..3 {
+        assert!(
+            (rgb[k] / spectral[k] - 1.0).abs() < 0.08,
+            "{rgb:?} {spectral:?}"
+        );
+    }
 }

@@ -76,6 +76,7 @@ impl SigmoidPolynomial {
     }
 
     /// R(λ) at `lambda_nm`.
+    #[inline]
     pub fn eval(&self, lambda_nm: f64) -> f64 {
         if self.c2.is_infinite() && self.c0 == 0.0 && self.c1 == 0.0 {
             return sigmoid(self.c2);

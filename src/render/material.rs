@@ -149,6 +149,16 @@ pub(crate) struct MaterialSample<const N: usize> {
     pub terminate_secondary: bool,
 }
 
+/// A material's spectra at a path's wavelengths ([`Material::at`]).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct AtWavelengths<const N: usize> {
+    /// Diffuse: R, –, –. Conductors: `specular_reflectance`, η, k.
+    /// Dielectric: `specular_reflectance`, `specular_transmittance`, and
+    /// the relative index at the hero wavelength in `values[2][0]`.
+    /// Plastics: the base's R' and `specular_reflectance`.
+    values: [[f64; N]; 3],
+}
+
 #[derive(Debug, Clone)]
 enum Model {
     Diffuse {
@@ -314,8 +324,11 @@ fn invalid(what: &str, message: String) -> Error {
     Error::invalid("scene", format!("{what}: {message}"))
 }
 
-/// The mean of `s` over 360–830 nm at 1 nm.
+/// The mean of `s` over 360–830 nm at 1 nm (of its channels for RGB).
 fn mean(s: &RenderSpectrum) -> f64 {
+    if let RenderSpectrum::Rgb(c) = s {
+        return (c[0] + c[1] + c[2]) / 3.0;
+    }
     let n = (RANGE.1 - RANGE.0) as usize + 1;
     (0..n).map(|i| s.eval(RANGE.0 + i as f64)).sum::<f64>() / n as f64
 }
@@ -350,8 +363,8 @@ fn complex_ior(ior: &ConductorIor, spectra: &Spectra, what: &str) -> Result<Comp
                 })
             };
             Ok(ComplexIor {
-                eta: table(eta, "eta")?,
-                k: table(k, "k")?,
+                eta: spectra.unbounded_for_transport(table(eta, "eta")?),
+                k: spectra.unbounded_for_transport(table(k, "k")?),
             })
         }
         ConductorIor::Explicit { eta, k } => {
@@ -401,10 +414,12 @@ fn scalar_ior(ior: &Ior, name: &str, model: &str, what: &str) -> Result<f64> {
     }
 }
 
+/// A dielectric's index as a spectrum (in an RGB render too: the caller
+/// reduces it to one number there).
 fn spectral_ior(ior: &Ior, name: &str, spectra: &Spectra, what: &str) -> Result<RenderSpectrum> {
     let s = match ior {
         Ior::Constant(v) => RenderSpectrum::Constant(*v),
-        Ior::Dispersive(v) => spectra.unbounded(v, &format!("{what}: {name}"))?,
+        Ior::Dispersive(v) => spectra.unbounded_spectral(v, &format!("{what}: {name}"))?,
     };
     let n = (RANGE.1 - RANGE.0) as usize + 1;
     for i in 0..n {
@@ -573,10 +588,16 @@ impl Material {
                         scalar_ior(int_ior, "int_ior", "dielectric", what)?
                             / scalar_ior(ext_ior, "ext_ior", "dielectric", what)?,
                     ),
-                    _ => Eta::Dispersive {
-                        int: spectral_ior(int_ior, "int_ior", spectra, what)?,
-                        ext: spectral_ior(ext_ior, "ext_ior", spectra, what)?,
-                    },
+                    _ => {
+                        let int = spectral_ior(int_ior, "int_ior", spectra, what)?;
+                        let ext = spectral_ior(ext_ior, "ext_ior", spectra, what)?;
+                        if spectra.is_rgb() {
+                            // Three channels cannot disperse: one index.
+                            Eta::Constant(spectra.luminous_mean(&int) / spectra.luminous_mean(&ext))
+                        } else {
+                            Eta::Dispersive { int, ext }
+                        }
+                    }
                 };
                 Model::Dielectric {
                     eta,
@@ -696,12 +717,59 @@ impl Material {
         }
     }
 
-    /// f(wo, wi)·|cos θi| at each wavelength (delta lobes contribute 0).
+    /// The material's spectra at `lambdas`, for [`Self::eval_at`] and
+    /// [`Self::sample_at`]: evaluated once per hit rather than once per call.
+    #[inline]
+    pub(crate) fn at<const N: usize>(&self, lambdas: &[f64; N]) -> AtWavelengths<N> {
+        let zero = [0.0; N];
+        let values = match &self.model {
+            Model::Diffuse { reflectance } => [reflectance.eval_all(lambdas), zero, zero],
+            Model::Conductor { ior, specular } | Model::RoughConductor { ior, specular, .. } => [
+                specular.eval_all(lambdas),
+                ior.eta.eval_all(lambdas),
+                ior.k.eval_all(lambdas),
+            ],
+            Model::Dielectric {
+                eta,
+                reflectance,
+                transmittance,
+            } => {
+                let mut hero = zero;
+                if let (Some(h), Some(&l)) = (hero.first_mut(), lambdas.first()) {
+                    *h = eta.at(l);
+                }
+                [
+                    reflectance.eval_all(lambdas),
+                    transmittance.eval_all(lambdas),
+                    hero,
+                ]
+            }
+            Model::Plastic(coat) | Model::RoughPlastic(coat) => {
+                [coat.base(lambdas), coat.specular.eval_all(lambdas), zero]
+            }
+        };
+        AtWavelengths { values }
+    }
+
+    /// f(wo, wi)·|cos θi| at each wavelength of `lambdas` (delta lobes
+    /// contribute 0): [`Self::eval_at`] of [`Self::at`].
+    #[cfg(test)]
     pub(crate) fn eval<const N: usize>(
         &self,
         wo: &Vector3<f64>,
         wi: &Vector3<f64>,
         lambdas: &[f64; N],
+    ) -> [f64; N] {
+        self.eval_at(wo, wi, &self.at(lambdas))
+    }
+
+    /// f(wo, wi)·|cos θi| at each wavelength of `spectra` (delta lobes
+    /// contribute 0).
+    pub(crate) fn eval_at<const N: usize>(
+        &self,
+        wo: &Vector3<f64>,
+        wi: &Vector3<f64>,
+        spectra: &AtWavelengths<N>,
     ) -> [f64; N] {
         let (wo, wi) = self.orient(wo, wi);
         let zero = [0.0; N];
@@ -713,32 +781,25 @@ impl Material {
             return zero;
         }
         match &self.model {
-            Model::Diffuse { reflectance } => {
+            Model::Diffuse { .. } => {
                 let c = wi.z * FRAC_1_PI;
-                reflectance.eval_all(lambdas).map(|r| r * c)
+                spectra.values[0].map(|r| r * c)
             }
-            Model::RoughConductor {
-                ior,
-                specular,
-                facets,
-            } => {
+            Model::RoughConductor { facets, .. } => {
                 let h = (wo + wi).normalize();
                 let dg = facets.m.d(h) * facets.g1(&wo, &h) * facets.g1(&wi, &h) / (4.0 * wo.z);
                 if !(dg > 0.0 && dg.is_finite()) {
                     return zero;
                 }
                 let c = wo.dot(&h);
-                let s = specular.eval_all(lambdas);
-                std::array::from_fn(|j| {
-                    let l = lambdas[j];
-                    s[j] * fresnel_conductor(c, ior.eta.eval(l), ior.k.eval(l)) * dg
-                })
+                let [s, eta, k] = &spectra.values;
+                std::array::from_fn(|j| s[j] * fresnel_conductor(c, eta[j], k[j]) * dg)
             }
             Model::Plastic(coat) => {
                 let fo = fresnel(wo.z, coat.eta).0;
                 let fi = fresnel(wi.z, coat.eta).0;
                 let c = wi.z * FRAC_1_PI * coat.inv_eta2 * (1.0 - fo) * (1.0 - fi);
-                coat.base(lambdas).map(|r| r * c)
+                spectra.values[0].map(|r| r * c)
             }
             Model::RoughPlastic(coat) => {
                 let Some(facets) = &coat.facets else {
@@ -752,8 +813,7 @@ impl Material {
                     / (4.0 * wo.z);
                 let specular = if specular.is_finite() { specular } else { 0.0 };
                 let c = FRAC_1_PI * coat.inv_eta2 * wi.z * coat.t(wo.z) * coat.t(wi.z);
-                let s = coat.specular.eval_all(lambdas);
-                let r = coat.base(lambdas);
+                let [r, s, _] = &spectra.values;
                 std::array::from_fn(|j| s[j] * specular + r[j] * c)
             }
             Model::Conductor { .. } | Model::Dielectric { .. } => zero,
@@ -762,12 +822,7 @@ impl Material {
 
     /// The solid-angle pdf with which `sample` draws wi (non-delta part
     /// only), for MIS.
-    pub(crate) fn pdf<const N: usize>(
-        &self,
-        wo: &Vector3<f64>,
-        wi: &Vector3<f64>,
-        _lambdas: &[f64; N],
-    ) -> f64 {
+    pub(crate) fn pdf(&self, wo: &Vector3<f64>, wi: &Vector3<f64>) -> f64 {
         let (wo, wi) = self.orient(wo, wi);
         if !(wo.z > 0.0 && wi.z > 0.0) {
             return 0.0;
@@ -794,12 +849,26 @@ impl Material {
         }
     }
 
-    /// Draws wi. `u_lobe` picks a lobe, `u` the direction. `None` =
-    /// absorbed / below the horizon.
+    /// Draws wi at the wavelengths `lambdas`: [`Self::sample_at`] of
+    /// [`Self::at`].
+    #[cfg(test)]
     pub(crate) fn sample<const N: usize>(
         &self,
         wo: &Vector3<f64>,
         lambdas: &[f64; N],
+        u_lobe: f64,
+        u: [f64; 2],
+    ) -> Option<MaterialSample<N>> {
+        self.sample_at(wo, &self.at(lambdas), u_lobe, u)
+    }
+
+    /// Draws wi; `spectra` are this material's at the path's wavelengths
+    /// ([`Self::at`]). `u_lobe` picks a lobe, `u` the direction. `None` =
+    /// absorbed / below the horizon.
+    pub(crate) fn sample_at<const N: usize>(
+        &self,
+        wo: &Vector3<f64>,
+        spectra: &AtWavelengths<N>,
         u_lobe: f64,
         u: [f64; 2],
     ) -> Option<MaterialSample<N>> {
@@ -809,7 +878,7 @@ impl Material {
         } else {
             *wo
         };
-        let mut s = self.sample_front(&wo, lambdas, u_lobe, u)?;
+        let mut s = self.sample_front(&wo, spectra, u_lobe, u)?;
         if flip {
             s.wi.z = -s.wi.z;
         }
@@ -823,7 +892,7 @@ impl Material {
     fn sample_front<const N: usize>(
         &self,
         wo: &Vector3<f64>,
-        lambdas: &[f64; N],
+        spectra: &AtWavelengths<N>,
         u_lobe: f64,
         u: [f64; 2],
     ) -> Option<MaterialSample<N>> {
@@ -836,17 +905,12 @@ impl Material {
             terminate_secondary: false,
         };
         let mirror = Vector3::new(-wo.x, -wo.y, wo.z);
-        if let Model::Dielectric {
-            eta,
-            reflectance,
-            transmittance,
-        } = &self.model
-        {
+        if let Model::Dielectric { eta, .. } = &self.model {
             if wo.z == 0.0 {
                 return None;
             }
             let dispersive = matches!(eta, Eta::Dispersive { .. });
-            let (r, cos_t, eta_it, eta_ti) = fresnel(wo.z, eta.at(lambdas[0]));
+            let (r, cos_t, eta_it, eta_ti) = fresnel(wo.z, spectra.values[2][0]);
             let keep = |w: [f64; N]| -> [f64; N] {
                 if dispersive {
                     std::array::from_fn(|j| if j == 0 { w[0] } else { 0.0 })
@@ -857,7 +921,7 @@ impl Material {
             return Some(if u_lobe < r {
                 MaterialSample {
                     wi: mirror,
-                    weight: keep(reflectance.eval_all(lambdas)),
+                    weight: keep(spectra.values[0]),
                     pdf: r,
                     delta: true,
                     eta: 1.0,
@@ -867,7 +931,7 @@ impl Material {
                 let factor = eta_ti * eta_ti;
                 MaterialSample {
                     wi: Vector3::new(-eta_ti * wo.x, -eta_ti * wo.y, cos_t),
-                    weight: keep(transmittance.eval_all(lambdas).map(|t| t * factor)),
+                    weight: keep(spectra.values[1].map(|t| t * factor)),
                     pdf: 1.0 - r,
                     delta: true,
                     eta: eta_it,
@@ -879,16 +943,13 @@ impl Material {
             return None;
         }
         match &self.model {
-            Model::Diffuse { reflectance } => {
+            Model::Diffuse { .. } => {
                 let wi = sample_cosine(u);
-                (wi.z > 0.0).then(|| smooth(wi, reflectance.eval_all(lambdas), wi.z * FRAC_1_PI))
+                (wi.z > 0.0).then(|| smooth(wi, spectra.values[0], wi.z * FRAC_1_PI))
             }
-            Model::Conductor { ior, specular } => {
-                let s = specular.eval_all(lambdas);
-                let weight = std::array::from_fn(|j| {
-                    let l = lambdas[j];
-                    s[j] * fresnel_conductor(wo.z, ior.eta.eval(l), ior.k.eval(l))
-                });
+            Model::Conductor { .. } => {
+                let [s, eta, k] = &spectra.values;
+                let weight = std::array::from_fn(|j| s[j] * fresnel_conductor(wo.z, eta[j], k[j]));
                 Some(MaterialSample {
                     wi: mirror,
                     weight,
@@ -898,17 +959,13 @@ impl Material {
                     terminate_secondary: false,
                 })
             }
-            Model::RoughConductor {
-                ior,
-                specular,
-                facets,
-            } => {
+            Model::RoughConductor { facets, .. } => {
                 let h = facets.sample(wo, u);
                 let wi = reflect_about(wo, &h);
                 if wi.z.is_nan() || wi.z <= 0.0 {
                     return None;
                 }
-                let pdf = self.pdf(wo, &wi, lambdas);
+                let pdf = self.pdf(wo, &wi);
                 if pdf.is_nan() || pdf <= 0.0 {
                     return None;
                 }
@@ -921,21 +978,17 @@ impl Material {
                     facets.g1(wo, &h) * facets.g1(&wi, &h) * wo.dot(&h) / (wo.z * h.z)
                 };
                 let c = wo.dot(&h);
-                let s = specular.eval_all(lambdas);
-                let weight = std::array::from_fn(|j| {
-                    let l = lambdas[j];
-                    s[j] * fresnel_conductor(c, ior.eta.eval(l), ior.k.eval(l)) * g
-                });
+                let [s, eta, k] = &spectra.values;
+                let weight = std::array::from_fn(|j| s[j] * fresnel_conductor(c, eta[j], k[j]) * g);
                 Some(smooth(wi, weight, pdf))
             }
             Model::Plastic(coat) => {
                 let ps = coat.p_specular(wo);
                 let fo = fresnel(wo.z, coat.eta).0;
                 if u_lobe < ps {
-                    let s = coat.specular.eval_all(lambdas);
                     Some(MaterialSample {
                         wi: mirror,
-                        weight: s.map(|s| s * fo / ps),
+                        weight: spectra.values[1].map(|s| s * fo / ps),
                         pdf: ps,
                         delta: true,
                         eta: 1.0,
@@ -951,7 +1004,7 @@ impl Material {
                     let c = coat.inv_eta2 * (1.0 - fo) * (1.0 - fi) / pd;
                     Some(smooth(
                         wi,
-                        coat.base(lambdas).map(|r| r * c),
+                        spectra.values[0].map(|r| r * c),
                         pd * wi.z * FRAC_1_PI,
                     ))
                 }
@@ -966,11 +1019,11 @@ impl Material {
                 if wi.z.is_nan() || wi.z <= 0.0 {
                     return None;
                 }
-                let pdf = self.pdf(wo, &wi, lambdas);
+                let pdf = self.pdf(wo, &wi);
                 if pdf.is_nan() || pdf <= 0.0 {
                     return None;
                 }
-                let f = self.eval(wo, &wi, lambdas);
+                let f = self.eval_at(wo, &wi, spectra);
                 Some(smooth(wi, f.map(|f| f / pdf), pdf))
             }
             Model::Dielectric { .. } => None,

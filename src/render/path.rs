@@ -30,14 +30,16 @@ use super::film::Film;
 use super::geometry::{self, Disk, Hit, Mesh, Ray, Rectangle, Sphere};
 use super::material::Material;
 use super::plan::{
-    ADAPTIVE_COUNTS, Analysis, COUNTS, Candidate, PILOT_PIXELS, WAVELENGTH_COST, lab_axes,
-    lab_noise,
+    ADAPTIVE_COUNTS, Analysis, Candidate, PILOT_PIXELS, WAVELENGTH_COST, lab_axes, lab_noise,
+    spectral_variance,
 };
 use super::scene::{Emitter, Scene, ShapeKind};
-use super::spectra::{RANGE, RenderSpectrum, Spectra};
+pub use super::spectra::Transport;
+use super::spectra::{RANGE, RGB_WAVELENGTHS, RenderSpectrum, Spectra};
 use crate::brdf::orthonormal_basis;
 use crate::colorimetry::Observer;
 use crate::error::{Error, Result};
+use crate::models::rgb::RgbSpace;
 use crate::radiometry::hemisphere::{SplitMix64, sample_uniform_sphere};
 use crate::spectrum::dense::{DenselySampled, Interleaved};
 use crate::spectrum::sampling::{SampledWavelengths, WavelengthDensity};
@@ -85,6 +87,15 @@ struct LightSample<const N: usize> {
 }
 
 impl Light {
+    /// The light's radiance (area, environment) or intensity (point, spot)
+    /// spectrum.
+    fn spectrum(&self) -> &RenderSpectrum {
+        match self {
+            Light::Area { radiance, .. } | Light::Constant { radiance } => radiance,
+            Light::Point { intensity, .. } | Light::Spot { intensity, .. } => intensity,
+        }
+    }
+
     /// The spot light's angular falloff for a unit direction in its frame.
     fn spot_falloff(local_z: f64, cos_cutoff: f64, cos_beam: f64, cutoff: f64, beam: f64) -> f64 {
         if local_z <= cos_cutoff {
@@ -119,6 +130,10 @@ pub struct World {
     /// x̄, ȳ, z̄ interleaved, for one lookup per wavelength.
     xyz_bar: Interleaved<3>,
     int_y: f64,
+    /// How paths carry colour.
+    transport: Transport,
+    /// Linear sRGB to XYZ (an RGB render's film input).
+    xyz_from_rgb: [[f64; 3]; 3],
     max_depth: i32,
     rr_depth: u32,
     hide_emitters: bool,
@@ -130,10 +145,18 @@ pub struct World {
 }
 
 impl World {
-    /// Builds the world of `scene` (OBJ paths as the scene gives them).
+    /// Builds the world of `scene` (OBJ paths as the scene gives them) for
+    /// spectral rendering.
     pub fn new(scene: &Scene) -> Result<Self> {
+        Self::with_transport(scene, Transport::Spectral)
+    }
+
+    /// Builds the world of `scene` for rendering in `transport` (an RGB
+    /// world renders three channels; [`RenderOptions::wavelengths`] must be
+    /// [`Wavelengths::Adaptive`] for it, and a spectral film is an error).
+    pub fn with_transport(scene: &Scene, transport: Transport) -> Result<Self> {
         let observer = Observer::cie1931_2();
-        let spectra = Spectra::new(&observer)?;
+        let spectra = Spectra::new(&observer, transport)?;
         let mut shapes = Vec::new();
         let (mut materials, mut flip, mut shape_light, mut lights) =
             (Vec::new(), Vec::new(), Vec::new(), Vec::new());
@@ -259,6 +282,12 @@ impl World {
             xyz_bar: Interleaved::new(spectra.cmfs.clone())?,
             cmfs: spectra.cmfs,
             int_y: spectra.int_y,
+            transport,
+            xyz_from_rgb: {
+                // The film's (tristim render's) matrices, exact inverses.
+                let m = RgbSpace::srgb().with_derived_matrices().xyz_from_rgb();
+                std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]))
+            },
             max_depth: scene.integrator.max_depth,
             rr_depth: scene.integrator.rr_depth,
             hide_emitters: scene.integrator.hide_emitters,
@@ -279,7 +308,7 @@ impl World {
     fn sample_light<const N: usize>(
         &self,
         hit: &Hit,
-        lambdas: &[f64; N],
+        emitted: &Emitted<'_, N>,
         rng: &mut SplitMix64,
     ) -> Option<LightSample<N>> {
         let n = self.lights.len();
@@ -290,7 +319,7 @@ impl World {
         let u = [rng.next_f64(), rng.next_f64()];
         let select = 1.0 / n as f64;
         match &self.lights[pick] {
-            Light::Area { shape, radiance } => {
+            Light::Area { shape, .. } => {
                 let s = self.bvh.shapes()[*shape].sample_point(u)?;
                 let ln = if self.flip[*shape] {
                     -s.normal
@@ -305,7 +334,7 @@ impl World {
                     return None;
                 }
                 let pdf = s.pdf_area * dist2 / cos_l * select;
-                let le = radiance.eval_all(lambdas);
+                let le = emitted.of(pick);
                 Some(LightSample {
                     wi,
                     weight: le.map(|v| v / pdf),
@@ -313,13 +342,10 @@ impl World {
                     shadow: hit.spawn_ray_to_surface(s.point, s.point_error, ln),
                 })
             }
-            Light::Point {
-                position,
-                intensity,
-            } => {
+            Light::Point { position, .. } => {
                 let d = position - hit.point;
                 let dist2 = d.norm_squared();
-                let i = intensity.eval_all(lambdas);
+                let i = emitted.of(pick);
                 Some(LightSample {
                     wi: d / dist2.sqrt(),
                     weight: i.map(|v| v / (dist2 * select)),
@@ -330,11 +356,11 @@ impl World {
             Light::Spot {
                 position,
                 world_to_local,
-                intensity,
                 cos_cutoff,
                 cos_beam,
                 cutoff,
                 beam,
+                ..
             } => {
                 let d = position - hit.point;
                 let dist2 = d.norm_squared();
@@ -350,7 +376,7 @@ impl World {
                 if f == 0.0 {
                     return None;
                 }
-                let i = intensity.eval_all(lambdas);
+                let i = emitted.of(pick);
                 Some(LightSample {
                     wi,
                     weight: i.map(|v| v * f / (dist2 * select)),
@@ -358,13 +384,13 @@ impl World {
                     shadow: hit.spawn_ray_to(*position),
                 })
             }
-            Light::Constant { radiance } => {
+            Light::Constant { .. } => {
                 let wi = sample_uniform_sphere(u);
                 let pdf = select / (4.0 * PI);
                 let (c, r) = self.bounds;
                 // A ray to a point beyond the scene's bounding sphere.
                 let reach = (hit.point - c).norm() + 2.0 * r;
-                let le = radiance.eval_all(lambdas);
+                let le = emitted.of(pick);
                 Some(LightSample {
                     wi,
                     weight: le.map(|v| v / pdf),
@@ -396,6 +422,7 @@ impl World {
         rng: &mut SplitMix64,
     ) -> [f64; N] {
         let lambdas = *wl.lambda();
+        let emitted = Emitted::new(&self.lights, &lambdas);
         let mut l = [0.0; N];
         let mut beta = [1.0; N];
         // The last scattering's solid-angle pdf (for MIS) and whether it
@@ -417,16 +444,13 @@ impl World {
                 // The environment, weighted against light sampling.
                 if let Some(e) = self.environment {
                     if !(depth == 0 && self.hide_emitters) {
-                        let Light::Constant { radiance } = &self.lights[e] else {
-                            unreachable!("the environment index names a constant light")
-                        };
                         let w = match prev {
                             None | Some((_, true, _)) => 1.0,
                             Some((pdf, false, _)) => {
                                 power(pdf, 1.0 / (4.0 * PI * self.lights.len() as f64))
                             }
                         };
-                        add(&mut l, &beta, w, &radiance.eval_all(&lambdas));
+                        add(&mut l, &beta, w, &emitted.of(e));
                     }
                 }
                 break;
@@ -436,14 +460,11 @@ impl World {
             // Emission, weighted against light sampling after the first hit.
             if let Some(k) = self.shape_light[hit.shape] {
                 if ng.dot(&wo) > 0.0 && !(depth == 0 && self.hide_emitters) {
-                    let Light::Area { radiance, .. } = &self.lights[k] else {
-                        unreachable!("shape lights are area lights")
-                    };
                     let w = match prev {
                         None | Some((_, true, _)) => 1.0,
                         Some((pdf, false, p)) => power(pdf, self.area_light_pdf(&p, &hit, &ng)),
                     };
-                    add(&mut l, &beta, w, &radiance.eval_all(&lambdas));
+                    add(&mut l, &beta, w, &emitted.of(k));
                 }
             }
             if self.max_depth >= 0 && depth + 1 >= self.max_depth {
@@ -460,16 +481,17 @@ impl World {
             let b = ns.cross(&t);
             let to_local = |v: &Vector3<f64>| Vector3::new(t.dot(v), b.dot(v), ns.dot(v));
             let wo_local = to_local(&wo);
+            let spectra = material.at(&lambdas);
             // Next-event estimation.
             if material.has_smooth_lobe() {
-                if let Some(s) = self.sample_light(&hit, &lambdas, rng) {
+                if let Some(s) = self.sample_light(&hit, &emitted, rng) {
                     let wi_local = to_local(&s.wi);
                     // The shading frame and the geometric surface must
                     // agree on whether the light is reflected or
                     // transmitted (shading normals can disagree with it).
                     let reflect = wi_local.z * wo_local.z > 0.0;
                     let geometric = ng.dot(&s.wi) * ng.dot(&wo) > 0.0;
-                    let f = material.eval(&wo_local, &wi_local, &lambdas);
+                    let f = material.eval_at(&wo_local, &wi_local, &spectra);
                     if reflect == geometric
                         && f.iter().any(|&v| v > 0.0)
                         && !self.bvh.occluded(&s.shadow)
@@ -477,7 +499,7 @@ impl World {
                         let w = if s.pdf == 0.0 {
                             1.0
                         } else {
-                            power(s.pdf, material.pdf(&wo_local, &wi_local, &lambdas))
+                            power(s.pdf, material.pdf(&wo_local, &wi_local))
                         };
                         for j in 0..N {
                             l[j] += beta[j] * f[j] * s.weight[j] * w;
@@ -487,9 +509,9 @@ impl World {
             }
             // BSDF sampling.
             let u_lobe = rng.next_f64();
-            let Some(s) = material.sample(
+            let Some(s) = material.sample_at(
                 &wo_local,
-                &lambdas,
+                &spectra,
                 u_lobe,
                 [rng.next_f64(), rng.next_f64()],
             ) else {
@@ -547,6 +569,15 @@ impl World {
     pub fn render_reported(&self, options: &RenderOptions<'_>) -> Result<(Film, Plan)> {
         let seed = options.seed.unwrap_or(self.seed);
         let plan = self.plan(options.wavelengths, seed)?;
+        if self.transport == Transport::Rgb {
+            if options.spectral.is_some() {
+                return Err(Error::invalid(
+                    "spectral",
+                    "a spectral film needs a spectral render, not an RGB one",
+                ));
+            }
+            return Ok((self.render_n::<3>(options, &plan.density)?, plan));
+        }
         let film = match plan.wavelengths {
             1 => self.render_n::<1>(options, &plan.density),
             2 => self.render_n::<2>(options, &plan.density),
@@ -566,16 +597,7 @@ impl World {
         self.lights
             .iter()
             .zip(&self.light_power)
-            .map(|(light, g)| {
-                let v = match light {
-                    Light::Area { radiance, .. } => radiance.eval(lambda),
-                    Light::Point { intensity, .. } | Light::Spot { intensity, .. } => {
-                        intensity.eval(lambda)
-                    }
-                    Light::Constant { radiance } => radiance.eval(lambda),
-                };
-                g * v
-            })
+            .map(|(light, g)| g * light.spectrum().eval(lambda))
             .sum()
     }
 
@@ -586,6 +608,22 @@ impl World {
 
     /// Chooses the wavelength density and count (see [`super::plan`]).
     pub fn plan(&self, wavelengths: Wavelengths, seed: u64) -> Result<Plan> {
+        if self.transport == Transport::Rgb {
+            if let Wavelengths::Fixed { count, .. } = wavelengths {
+                return Err(Error::invalid(
+                    "wavelengths",
+                    format!("{count} per path asked of an RGB world, which carries three channels"),
+                ));
+            }
+            return Ok(Plan {
+                density_name: "rgb",
+                density: WavelengthDensity::visible(),
+                wavelengths: 3,
+                pilot_noise: None,
+                spectral_variance: None,
+                dispersive: false,
+            });
+        }
         let analysis = self.analysis()?;
         let pick = |name: &str| {
             analysis
@@ -624,10 +662,12 @@ impl World {
                 (c.clone(), n, Some(w))
             }
         };
-        let spectral_variance = COUNTS
-            .iter()
-            .position(|&k| k == count)
-            .map(|i| candidate.variance[i]);
+        let spectral_variance = Some(spectral_variance(
+            &candidate.density,
+            count,
+            |l| self.emission(l),
+            &self.cmfs,
+        )?);
         Ok(Plan {
             dispersive: self.materials.iter().any(|m| m.is_dispersive()),
             density_name: candidate.name,
@@ -691,6 +731,11 @@ impl World {
     /// (1/∫ȳ) ∫ L c̄ dλ estimated as `wl.estimate` does.
     #[inline]
     fn tristimulus<const N: usize>(&self, wl: &SampledWavelengths<N>, l: &[f64; N]) -> [f64; 3] {
+        if self.transport == Transport::Rgb {
+            // The channels of `RGB_WAVELENGTHS`: red, green, blue.
+            let m = &self.xyz_from_rgb;
+            return std::array::from_fn(|i| (0..N.min(3)).map(|j| m[i][j] * l[j]).sum());
+        }
         let mut f = [[0.0; N]; 3];
         for (j, (&lam, &lj)) in wl.lambda().iter().zip(l).enumerate() {
             let bar = self.xyz_bar.evaluate(lam);
@@ -720,7 +765,16 @@ impl World {
             cr.direction,
             cr.t_max - cr.t_min,
         );
-        let mut wl = SampledWavelengths::<N>::sample(density, rng.next_f64());
+        let u = rng.next_f64();
+        let mut wl = if self.transport == Transport::Rgb {
+            // One wavelength in each channel's band; no density.
+            SampledWavelengths::from_parts(
+                std::array::from_fn(|j| RGB_WAVELENGTHS[j.min(2)]),
+                [1.0; N],
+            )
+        } else {
+            SampledWavelengths::<N>::sample(density, u)
+        };
         let l = self.radiance(ray, &mut wl, &mut rng);
         (pos, wl, l)
     }
@@ -829,7 +883,8 @@ pub struct Plan {
     /// The chosen candidate's noise W measured by the pilot render
     /// (adaptive plans only).
     pub pilot_noise: Option<f64>,
-    /// V(p, n) of the lights' spectrum at the chosen density and count.
+    /// V(p, n) of the lights' spectrum at the chosen density and count
+    /// ([`super::plan::spectral_variance`]; `None` in an RGB render).
     pub spectral_variance: Option<f64>,
     /// Whether some material is dispersive (paths through it keep only
     /// their hero wavelength from there on).
@@ -851,6 +906,42 @@ pub struct RenderOptions<'a> {
     pub spectral: Option<super::film::SpectralBins>,
     /// How many wavelengths per path, from which density.
     pub wavelengths: Wavelengths,
+}
+
+/// How many lights' spectra [`Emitted`] evaluates once per path.
+const CACHED_LIGHTS: usize = 8;
+
+/// The lights' emitted spectra at one path's wavelengths: the first
+/// [`CACHED_LIGHTS`] evaluated once when the path starts (a path asks for
+/// them at every bounce), the rest when asked.
+struct Emitted<'a, const N: usize> {
+    lights: &'a [Light],
+    lambdas: &'a [f64; N],
+    cached: [[f64; N]; CACHED_LIGHTS],
+}
+
+impl<'a, const N: usize> Emitted<'a, N> {
+    #[inline]
+    fn new(lights: &'a [Light], lambdas: &'a [f64; N]) -> Self {
+        let mut cached = [[0.0; N]; CACHED_LIGHTS];
+        for (c, light) in cached.iter_mut().zip(lights) {
+            *c = light.spectrum().eval_all(lambdas);
+        }
+        Emitted {
+            lights,
+            lambdas,
+            cached,
+        }
+    }
+
+    /// Light `k`'s radiance or intensity at the path's wavelengths.
+    #[inline]
+    fn of(&self, k: usize) -> [f64; N] {
+        match self.cached.get(k) {
+            Some(c) => *c,
+            None => self.lights[k].spectrum().eval_all(self.lambdas),
+        }
+    }
 }
 
 /// The power heuristic (β = 2) weight of the strategy with pdf `a`.
@@ -935,7 +1026,15 @@ mod tests {
     /// Mean Y over the pixels of `scene` and its standard error (the
     /// pixels' spread over √n), rendered at its own settings.
     fn mean_y(scene: &Scene, seed: u64) -> (f64, f64) {
-        let film = World::new(scene).unwrap().render(None, Some(seed)).unwrap();
+        mean_y_in(scene, seed, Transport::Spectral)
+    }
+
+    /// [`mean_y`] rendered in `transport`.
+    fn mean_y_in(scene: &Scene, seed: u64, transport: Transport) -> (f64, f64) {
+        let film = World::with_transport(scene, transport)
+            .unwrap()
+            .render(None, Some(seed))
+            .unwrap();
         let ys: Vec<f64> = film.xyz().iter().map(|p| p.y).collect();
         let n = ys.len() as f64;
         let mean = ys.iter().sum::<f64>() / n;
@@ -1183,7 +1282,10 @@ mod tests {
                 0.01,
             ),
         ];
-        for (name, bsdf, lossless, slack) in cases {
+        for ((name, bsdf, lossless, slack), transport) in cases
+            .into_iter()
+            .flat_map(|c| [(c.clone(), Transport::Spectral), (c, Transport::Rgb)])
+        {
             let mut scene = Scene::default();
             scene.sensor.film.width = 12;
             scene.sensor.film.height = 12;
@@ -1204,7 +1306,8 @@ mod tests {
                 id: None,
             });
             scene.emitters.push(Emitter::Constant { radiance: u(1.0) });
-            let (mean, se) = mean_y(&scene, 9);
+            let (mean, se) = mean_y_in(&scene, 9, transport);
+            let name = format!("{name} ({transport:?})");
             println!("furnace {name}: Y = {mean:.4} ± {se:.4}");
             if lossless {
                 assert!(
@@ -1219,5 +1322,53 @@ mod tests {
                 assert!(mean > 0.3, "{name}: Y {mean} is implausibly dark");
             }
         }
+    }
+
+    /// In RGB transport a neutral scene carries (c, c, c) on every path, so
+    /// every pixel has D65's chromaticity exactly (no colour noise), and
+    /// the plane under the sky still reads 2ρ.
+    #[test]
+    fn rgb_transport_has_no_colour_noise_and_the_same_mean() {
+        let rho = 0.6;
+        let mut scene = plane_scene(rho, 5.0, 30.0);
+        scene.emitters.push(Emitter::Constant {
+            radiance: SpectrumValue::Uniform(2.0),
+        });
+        let (mean, se) = mean_y_in(&scene, 1, Transport::Rgb);
+        assert!((mean - 2.0 * rho).abs() <= 5.0 * se, "{mean} ± {se}");
+        let world = World::with_transport(&scene, Transport::Rgb).unwrap();
+        let film = world.render(None, Some(1)).unwrap();
+        for p in film.xyz() {
+            let sum = p.x + p.y + p.z;
+            let (x, y) = (p.x / sum, p.y / sum);
+            // sRGB's white, through the film's matrices (1e-12: f64
+            // rounding of two 3 × 3 products).
+            assert!(
+                (x - 0.3127).abs() < 1e-12 && (y - 0.3290).abs() < 1e-12,
+                "{x} {y}"
+            );
+        }
+    }
+
+    /// An RGB world plans three channels, and refuses what needs
+    /// wavelengths: a fixed count, a spectral film.
+    #[test]
+    fn rgb_transport_refuses_wavelength_options() {
+        let scene = plane_scene(0.5, 5.0, 30.0);
+        let world = World::with_transport(&scene, Transport::Rgb).unwrap();
+        let plan = world.plan(Wavelengths::Adaptive, 0).unwrap();
+        assert_eq!((plan.density_name, plan.wavelengths), ("rgb", 3));
+        let fixed = Wavelengths::Fixed {
+            count: 4,
+            density: DensityChoice::Visible,
+        };
+        let e = world.plan(fixed, 0).unwrap_err().to_string();
+        assert!(e.contains("RGB"), "{e}");
+        let options = RenderOptions {
+            spectral: Some(crate::render::film::SpectralBins::new(400.0, 700.0, 3).unwrap()),
+            ..RenderOptions::default()
+        };
+        let e = world.render_with(&options).unwrap_err().to_string();
+        assert!(e.contains("spectral film"), "{e}");
     }
 }

@@ -96,27 +96,27 @@ pub fn lab_noise(var: &[f64; 3], y: f64) -> f64 {
 /// The wavelength counts the renderer is built for.
 pub const COUNTS: [usize; 5] = [1, 2, 4, 8, 16];
 
-/// A candidate density and its spectral variance at each count.
+/// A candidate density.
 #[derive(Debug, Clone)]
 pub struct Candidate {
     /// "visible" or "emission".
     pub name: &'static str,
     /// The density.
     pub density: WavelengthDensity,
-    /// V(p, n) for each n of [`COUNTS`].
-    pub variance: [f64; 5],
 }
 
 /// The scene's spectral analysis: both candidate densities.
 #[derive(Debug, Clone)]
 pub struct Analysis {
-    /// The visible and the emission density, in that order.
+    /// The visible and the emission density, in that order (the visible
+    /// one alone when the lights emit nothing the observer sees).
     pub candidates: Vec<Candidate>,
 }
 
 impl Analysis {
-    /// Analyses the emission spectrum `emission` (E(λ), any scale) with the
-    /// colour-matching functions `cmfs` (x̄, ȳ, z̄) on `range`.
+    /// Builds the candidate densities for the emission spectrum `emission`
+    /// (E(λ), any scale) with the colour-matching functions `cmfs` (x̄, ȳ,
+    /// z̄) on `range`.
     pub fn new(
         emission: impl Fn(f64) -> f64,
         cmfs: &[DenselySampled; 3],
@@ -127,72 +127,42 @@ impl Analysis {
         let weight = |l: f64| {
             emission(l).max(0.0) * (cmfs[0].evaluate(l) + cmfs[1].evaluate(l) + cmfs[2].evaluate(l))
         };
-        let mut densities = vec![("visible", visible.clone())];
+        let mut candidates = vec![Candidate {
+            name: "visible",
+            density: visible.clone(),
+        }];
         // A scene without light (or with light only outside the CMFs'
         // reach) has no emission density: the visible one is used.
         if let Ok(tab) = WavelengthDensity::tabulated(range.0, range.1, cells, weight) {
-            densities.push((
-                "emission",
-                tab.mixed_with(&visible, DEFENSIVE_WEIGHT, cells)?,
-            ));
-        }
-        let integrand = |l: f64| {
-            let e = emission(l).max(0.0);
-            lab_axes([
-                e * cmfs[0].evaluate(l),
-                e * cmfs[1].evaluate(l),
-                e * cmfs[2].evaluate(l),
-            ])
-        };
-        let mut candidates = Vec::new();
-        for (name, density) in densities {
-            let mut variance = [0.0; 5];
-            for (v, &n) in variance.iter_mut().zip(&COUNTS) {
-                let (mean, var) = density.hero_moments(n, 4096, integrand)?;
-                *v = lab_noise(&var, mean[0]);
-            }
             candidates.push(Candidate {
-                name,
-                density,
-                variance,
+                name: "emission",
+                density: tab.mixed_with(&visible, DEFENSIVE_WEIGHT, cells)?,
             });
         }
         Ok(Analysis { candidates })
     }
-
-    /// The candidate and count that minimise (σ² + V(p, n))·(1 + γ n) for
-    /// the path variance `sigma2`.
-    pub fn best(&self, sigma2: f64) -> (&Candidate, usize) {
-        let mut best = (&self.candidates[0], 4, f64::INFINITY);
-        for c in &self.candidates {
-            let n = best_count(sigma2, &c.variance);
-            let i = COUNTS.iter().position(|&k| k == n).unwrap_or(2);
-            let cost = work_variance(sigma2, c.variance[i], n);
-            if cost < best.2 {
-                best = (c, n, cost);
-            }
-        }
-        (best.0, best.1)
-    }
 }
 
-fn work_variance(sigma2: f64, v: f64, n: usize) -> f64 {
-    (sigma2 + v) * (1.0 + WAVELENGTH_COST * n as f64)
-}
-
-/// The count from [`COUNTS`] that minimises (σ² + V(n))·(1 + γ n), given
-/// the path variance `sigma2` and a candidate's V.
-pub fn best_count(sigma2: f64, variance: &[f64; 5]) -> usize {
-    let i = (0..COUNTS.len())
-        .min_by(|&a, &b| {
-            work_variance(sigma2, variance[a], COUNTS[a]).total_cmp(&work_variance(
-                sigma2,
-                variance[b],
-                COUNTS[b],
-            ))
-        })
-        .unwrap_or(2);
-    COUNTS[i]
+/// V(p, n): the noise W ([`lab_noise`]) of estimating the tristimulus
+/// values of the emission spectrum `emission` (E(λ), any scale; `cmfs` are
+/// x̄, ȳ, z̄) from `n` hero wavelengths drawn from `density`, exact by
+/// [`WavelengthDensity::hero_moments`].
+pub fn spectral_variance(
+    density: &WavelengthDensity,
+    n: usize,
+    emission: impl Fn(f64) -> f64,
+    cmfs: &[DenselySampled; 3],
+) -> Result<f64> {
+    let integrand = |l: f64| {
+        let e = emission(l).max(0.0);
+        lab_axes([
+            e * cmfs[0].evaluate(l),
+            e * cmfs[1].evaluate(l),
+            e * cmfs[2].evaluate(l),
+        ])
+    };
+    let (mean, var) = density.hero_moments(n, 4096, integrand)?;
+    Ok(lab_noise(&var, mean[0]))
 }
 
 #[cfg(test)]
@@ -215,61 +185,44 @@ mod tests {
         DenselySampled::new(&s, SpectralShape::new(360.0, 830.0, 1.0).unwrap()).unwrap()
     }
 
+    /// V(p, n) at each of [`COUNTS`] for both candidates of `emission`.
+    fn variances(emission: &DenselySampled) -> [[f64; 5]; 2] {
+        let c = cmfs();
+        let a = Analysis::new(|l| emission.evaluate(l), &c, (360.0, 830.0)).unwrap();
+        assert_eq!(a.candidates.len(), 2);
+        [0, 1].map(|k| {
+            COUNTS.map(|n| {
+                spectral_variance(&a.candidates[k].density, n, |l| emission.evaluate(l), &c)
+                    .unwrap()
+            })
+        })
+    }
+
     /// Under FL11 the emission density beats the visible one by more than
     /// 3 times at every count, and the spectral variance falls with the
     /// count; under D65 the visible density wins once there are enough
     /// wavelengths to stratify it.
     #[test]
     fn a_line_spectrum_gets_the_emission_density() {
-        let c = cmfs();
-        let fl11 = named("FL11");
-        let a = Analysis::new(|l| fl11.evaluate(l), &c, (360.0, 830.0)).unwrap();
-        let (vis, emi) = (&a.candidates[0], &a.candidates[1]);
-        println!(
-            "FL11 visible {:?}\nFL11 emission {:?}",
-            vis.variance, emi.variance
-        );
-        assert_eq!(a.best(1.0).0.name, "emission");
+        let [vis, emi] = variances(&named("FL11"));
+        println!("FL11 visible {vis:?}\nFL11 emission {emi:?}");
         for i in 0..5 {
-            assert!(
-                emi.variance[i] * 3.0 < vis.variance[i],
-                "{:?} {:?}",
-                vis.variance,
-                emi.variance
-            );
+            assert!(emi[i] * 3.0 < vis[i], "{vis:?} {emi:?}");
         }
-        for c in &a.candidates {
-            assert!(
-                c.variance.windows(2).all(|w| w[1] < w[0]),
-                "{:?}",
-                c.variance
-            );
+        for v in [vis, emi] {
+            assert!(v.windows(2).all(|w| w[1] < w[0]), "{v:?}");
         }
-        let d65 = named("D65");
-        let a = Analysis::new(|l| d65.evaluate(l), &c, (360.0, 830.0)).unwrap();
-        let (vis, emi) = (&a.candidates[0], &a.candidates[1]);
-        println!(
-            "D65 visible {:?}\nD65 emission {:?}",
-            vis.variance, emi.variance
-        );
-        assert!(
-            vis.variance[4] < emi.variance[4],
-            "{:?} {:?}",
-            vis.variance,
-            emi.variance
-        );
-        // With no path noise, only spectral noise is left: 16 wavelengths
-        // of the visible density.
-        let (c, n) = a.best(0.0);
-        assert_eq!((c.name, n), ("visible", 16));
+        let [vis, emi] = variances(&named("D65"));
+        println!("D65 visible {vis:?}\nD65 emission {emi:?}");
+        assert!(vis[4] < emi[4], "{vis:?} {emi:?}");
     }
 
-    /// With no path noise the count is the largest (only spectral noise is
-    /// left); with path noise far above the spectral, it is 1.
+    /// A scene whose lights emit nothing visible has only the visible
+    /// density.
     #[test]
-    fn the_count_trades_variance_against_cost() {
-        let v = [1.0, 0.3, 0.1, 0.03, 0.01];
-        assert_eq!(best_count(0.0, &v), 16);
-        assert_eq!(best_count(1e6, &v), 1);
+    fn dark_lights_leave_the_visible_density() {
+        let a = Analysis::new(|_| 0.0, &cmfs(), (360.0, 830.0)).unwrap();
+        assert_eq!(a.candidates.len(), 1);
+        assert_eq!(a.candidates[0].name, "visible");
     }
 }

@@ -325,6 +325,19 @@ pub struct SampledWavelengths<const N: usize> {
 }
 
 impl<const N: usize> SampledWavelengths<N> {
+    /// Wavelengths `lambda` (nm) chosen by the caller, and the densities
+    /// `pdf` (nm⁻¹) they were drawn from, for [`Self::estimate`]; a density
+    /// of 0 marks a wavelength that contributes nothing.
+    ///
+    /// ```
+    /// use tristimulus::spectrum::sampling::SampledWavelengths;
+    /// let w = SampledWavelengths::from_parts([500.0, 600.0], [0.01, 0.01]);
+    /// assert_eq!(w.estimate(&[1.0, 3.0]), 200.0);
+    /// ```
+    pub fn from_parts(lambda: [f64; N], pdf: [f64; N]) -> Self {
+        SampledWavelengths { lambda, pdf }
+    }
+
     /// λⱼ = P⁻¹((u + j/N) mod 1) from `density` (see the module docs).
     pub fn sample(density: &WavelengthDensity, u: f64) -> Self {
         let mut lambda = [0.0; N];

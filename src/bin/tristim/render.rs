@@ -49,7 +49,7 @@ use resvg::tiny_skia;
 use tristimulus::models::rgb::RgbSpace;
 use tristimulus::render::film::{Film, SpectralBins};
 use tristimulus::render::mitsuba;
-use tristimulus::render::path::{DensityChoice, RenderOptions, Wavelengths, World};
+use tristimulus::render::path::{DensityChoice, RenderOptions, Transport, Wavelengths, World};
 
 use crate::CliError;
 use crate::image::{Output, Staged, rgb_chromaticities_of};
@@ -105,7 +105,8 @@ pub struct RenderArgs {
     )]
     exposure: f64,
     /// Wavelengths per path: 1, 2, 4, 8 or 16, or `adaptive` (chosen from
-    /// the scene's light spectra and a pilot render; see render::plan).
+    /// the scene's light spectra and a pilot render; see render::plan), or
+    /// `rgb` to render in linear sRGB instead of spectrally.
     #[arg(long, default_value = "adaptive")]
     wavelengths: String,
     /// The density a fixed number of wavelengths is drawn from: `visible`
@@ -130,11 +131,11 @@ fn wavelengths_of(count: &str, density: Option<&str>) -> Result<Wavelengths, Cli
         }
     };
     match count {
-        "adaptive" => Ok(Wavelengths::Adaptive),
+        "adaptive" | "rgb" => Ok(Wavelengths::Adaptive),
         n => match n.parse::<usize>() {
             Ok(count @ (1 | 2 | 4 | 8 | 16)) => Ok(Wavelengths::Fixed { count, density }),
             _ => Err(CliError::Usage(format!(
-                "--wavelengths {n:?}: expected 1, 2, 4, 8, 16 or adaptive"
+                "--wavelengths {n:?}: expected 1, 2, 4, 8, 16, adaptive or rgb"
             ))),
         },
     }
@@ -189,12 +190,28 @@ pub fn run(a: RenderArgs) -> Result<(), CliError> {
             "--density: the adaptive choice picks its own density; give --wavelengths N too".into(),
         ));
     }
+    let transport = if a.wavelengths == "rgb" {
+        if a.density.is_some() {
+            return Err(CliError::Usage(
+                "--density: an RGB render draws no wavelengths; give --wavelengths N too".into(),
+            ));
+        }
+        if spectral_exr.is_some() {
+            return Err(CliError::Usage(
+                "--spectral-exr: an RGB render has no spectrum to write; drop --wavelengths rgb"
+                    .into(),
+            ));
+        }
+        Transport::Rgb
+    } else {
+        Transport::Spectral
+    };
     let wavelengths = wavelengths_of(&a.wavelengths, a.density.as_deref())?;
     let (scene, warnings) = mitsuba::load_with_params(&a.scene, &params)?;
     for w in warnings {
         eprintln!("tristim: warning: {w}");
     }
-    let world = World::new(&scene)?;
+    let world = World::with_transport(&scene, transport)?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(a.threads.unwrap_or(0))
         .build()
@@ -220,10 +237,14 @@ pub fn run(a: RenderArgs) -> Result<(), CliError> {
     bar.finish_and_clear();
     let (film, plan) = rendered?;
     if !a.quiet {
-        let mut note = format!(
-            "tristim: {} wavelengths per path from the {} density",
-            plan.wavelengths, plan.density_name
-        );
+        let mut note = if transport == Transport::Rgb {
+            "tristim: rendering in linear sRGB (three channels per path)".to_string()
+        } else {
+            format!(
+                "tristim: {} wavelengths per path from the {} density",
+                plan.wavelengths, plan.density_name
+            )
+        };
         if let Some(s2) = plan.pilot_noise {
             note += &format!(" (adaptive: pilot noise {s2:.3}");
             if let Some(v) = plan.spectral_variance {

@@ -11,6 +11,7 @@ use crate::brdf::{Brdf, BrdfSample};
 use crate::colorimetry::Observer;
 use crate::radiometry::hemisphere::SplitMix64;
 use crate::render::scene::SpectrumValue;
+use crate::render::spectra::Transport;
 
 /// A weight recomputed as eval/pdf in the same f64 arithmetic (h from the
 /// sum wo + wi instead of the drawn normal) agrees to this, relatively.
@@ -27,7 +28,7 @@ const SIGNIFICANCE: f64 = 0.01;
 const LAMBDAS: [f64; 4] = [420.0, 510.0, 600.0, 690.0];
 
 fn spectra() -> Spectra {
-    Spectra::new(&Observer::cie1931_2()).unwrap()
+    Spectra::new(&Observer::cie1931_2(), Transport::Spectral).unwrap()
 }
 
 fn u(v: f64) -> SpectrumValue {
@@ -189,7 +190,7 @@ fn sample_weights_are_eval_over_pdf_and_pdfs_agree() {
                         continue;
                     }
                     smooth += 1;
-                    let pdf = m.pdf(&wo, &s.wi, &LAMBDAS);
+                    let pdf = m.pdf(&wo, &s.wi);
                     assert!(
                         (s.pdf - pdf).abs() <= SAME_ARITHMETIC * pdf,
                         "{name}: pdf {} vs {pdf}",
@@ -223,7 +224,7 @@ fn pdf_mass(m: &Material, wo: &Vector3<f64>) -> f64 {
             for &(y, wy) in &rule {
                 let phi = PI * (y + 1.0);
                 let wi = Vector3::new(r * phi.cos(), r * phi.sin(), z);
-                sum += wx * wy * 0.5 * PI * m.pdf(wo, &wi, &LAMBDAS);
+                sum += wx * wy * 0.5 * PI * m.pdf(wo, &wi);
             }
         }
     }
@@ -460,7 +461,7 @@ impl Brdf for AtWavelength<'_> {
         })
     }
     fn pdf(&self, wo: Vector3<f64>, wi: Vector3<f64>) -> f64 {
-        self.m.pdf(&wo, &wi, &ONE)
+        self.m.pdf(&wo, &wi)
     }
 }
 
@@ -683,7 +684,7 @@ fn edge_directions_stay_finite() {
                 m.eval(&wo, &wi, &LAMBDAS).iter().all(|v| v.is_finite()),
                 "{name}"
             );
-            assert!(m.pdf(&wo, &wi, &LAMBDAS).is_finite(), "{name}");
+            assert!(m.pdf(&wo, &wi).is_finite(), "{name}");
         }
         for wo in [nan, grazing] {
             if let Some(s) = m.sample(&wo, &LAMBDAS, 0.5, [0.5, 0.5]) {
