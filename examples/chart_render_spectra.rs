@@ -1,7 +1,8 @@
 //! Chart four: mean CIEDE2000 against render time for 1, 2, 4, 8 and 16
 //! wavelengths per path (pbrt-v4's and Mitsuba 3's visible density), the
-//! emission density at 4, and the adaptive choice ([`Wavelengths::Adaptive`],
-//! the rule in `render::plan`), on a smooth scene (the Cornell box with RGB
+//! emission density at 4, the adaptive choice ([`Wavelengths::Adaptive`],
+//! the rule in `render::plan`), and RGB rendering ([`Transport::Rgb`]: three
+//! channels per path, spectra reduced to RGB at load), on a smooth scene (the Cornell box with RGB
 //! materials and light, `python-check/scenes/cornell-box.xml`) and a spiky
 //! one (its spectral variant lit by CIE FL11,
 //! `python-check/scenes/cornell-box-spectral.xml`).
@@ -25,7 +26,7 @@ use std::time::Instant;
 use tristimulus::difference::ciede2000::delta_e_2000;
 use tristimulus::models::lab::xyz_to_lab;
 use tristimulus::render::mitsuba;
-use tristimulus::render::path::{DensityChoice, RenderOptions, Wavelengths, World};
+use tristimulus::render::path::{DensityChoice, RenderOptions, Transport, Wavelengths, World};
 use tristimulus::xyz::Xyz;
 
 /// Samples per pixel of the reference renders.
@@ -53,6 +54,7 @@ fn mean_de(a: &[Xyz], b: &[Xyz]) -> f64 {
 struct Config {
     label: String,
     wavelengths: Wavelengths,
+    transport: Transport,
 }
 
 fn configs() -> Vec<Config> {
@@ -64,6 +66,7 @@ fn configs() -> Vec<Config> {
                 count: n,
                 density: DensityChoice::Visible,
             },
+            transport: Transport::Spectral,
         })
         .collect();
     c.push(Config {
@@ -72,10 +75,17 @@ fn configs() -> Vec<Config> {
             count: 4,
             density: DensityChoice::Emission,
         },
+        transport: Transport::Spectral,
     });
     c.push(Config {
         label: "adaptive".into(),
         wavelengths: Wavelengths::Adaptive,
+        transport: Transport::Spectral,
+    });
+    c.push(Config {
+        label: "RGB".into(),
+        wavelengths: Wavelengths::Adaptive,
+        transport: Transport::Rgb,
     });
     c
 }
@@ -109,6 +119,7 @@ fn main() -> tristimulus::Result<()> {
     for (name, path) in scenes {
         let (scene, _) = mitsuba::load_with_params(Path::new(path), &params)?;
         let world = World::new(&scene)?;
+        let world_rgb = World::with_transport(&scene, Transport::Rgb)?;
         let reference = |seed| {
             world.render_with(&RenderOptions {
                 spp: Some(REFERENCE_SPP),
@@ -136,7 +147,11 @@ fn main() -> tristimulus::Result<()> {
                 let mut plan = String::new();
                 for run in 0..2 {
                     let t = Instant::now();
-                    let (film, p) = world.render_reported(&RenderOptions {
+                    let w = match c.transport {
+                        Transport::Rgb => &world_rgb,
+                        Transport::Spectral => &world,
+                    };
+                    let (film, p) = w.render_reported(&RenderOptions {
                         spp: Some(spp),
                         seed: Some(7 + run),
                         wavelengths: c.wavelengths,
@@ -219,7 +234,7 @@ fn svg(points: &[Point], floors: &[(&str, f64)]) -> String {
         .map(|p| p.de.log10().ceil())
         .fold(f64::NEG_INFINITY, f64::max);
     let colours = [
-        "#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#000000",
+        "#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#000000", "#e377c2",
     ];
     let labels: Vec<String> = configs().into_iter().map(|c| c.label).collect();
     let mut s = String::new();
@@ -269,9 +284,14 @@ fn svg(points: &[Point], floors: &[(&str, f64)]) -> String {
                 .map(|p| format!("{:.1},{:.1}", px(p.seconds), py(p.de)))
                 .collect();
             let width = if label == "adaptive" { 2.5 } else { 1.5 };
+            let dash = if label == "RGB" {
+                r#" stroke-dasharray="6,3""#
+            } else {
+                ""
+            };
             writeln!(
                 s,
-                r##"<polyline points="{}" fill="none" stroke="{}" stroke-width="{width}"/>"##,
+                r##"<polyline points="{}" fill="none" stroke="{}" stroke-width="{width}"{dash}/>"##,
                 path.join(" "),
                 colours[i % colours.len()]
             )

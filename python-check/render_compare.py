@@ -43,8 +43,10 @@ Two modes:
 
 Timing. Mitsuba is timed around ``mi.render`` alone, in this process, the
 scene loaded beforehand and one untimed 1-spp render done first; tristim
-as the whole ``tristim render`` command (process start, scene loading and
-EXR writing included), so the ratio favours Mitsuba slightly. With
+by the render time it reports on stderr (``rendered in … s``: its
+wavelength plan, pilot render and paths, in a process that has loaded the
+scene; not loading or writing the EXR), the same span; the whole command
+(process start, loading and writing included) is shown beside it. With
 ``--threads N`` both use N threads (Dr.Jit's pool, ``tristim --threads``);
 by default both use every core. ``--repeat K`` keeps the fastest of K runs.
 
@@ -263,24 +265,31 @@ class Tristim:
 
     def render(self, path: str, spp: int, seed: int, out: str,
                repeat: int = 1) -> tuple[float, np.ndarray]:
-        """Run the whole command; the fastest of ``repeat`` runs. Raises CompareError
-        with tristim's own message when it fails."""
+        """Run the command; (render seconds, whole-command seconds, image) of the
+        fastest of ``repeat`` runs, the render seconds as tristim reports them
+        (``rendered in … s``: the plan and the paths, not loading or writing,
+        as ``mi.render`` is timed). Raises CompareError with tristim's own
+        message when it fails."""
         cmd = [self.binary, "render", path, "-o", out, "--spp", str(spp), "--seed", str(seed)]
         if self.threads:
             cmd += ["--threads", str(self.threads)]
         for k, v in self.defines.items():
             cmd += ["-D", f"{k}={v}"]
         cmd += self.extra
-        best = math.inf
+        best = (math.inf, math.inf)
         for _ in range(repeat):
             t = time.perf_counter()
             p = subprocess.run(cmd, capture_output=True, text=True)
-            best = min(best, time.perf_counter() - t)
+            whole = time.perf_counter() - t
             if p.returncode != 0:
                 lines = [line.strip() for line in p.stderr.splitlines() if line.strip()]
                 message = " ".join([line for line in lines if "error" in line] or lines[-3:])
                 raise CompareError(message or f"exit status {p.returncode}, no message")
-        return best, read_exr(out)
+            m = re.search(r"rendered in ([0-9.]+) s", p.stderr)
+            if not m:
+                raise CompareError("tristim did not report its render time (run without -q)")
+            best = min(best, (float(m.group(1)), whole))
+        return best[0], best[1], read_exr(out)
 
 
 def tristim_binary(path: str | None) -> str:
@@ -328,7 +337,8 @@ def time_to_error(args, tristim: Tristim, scenes: list[str]) -> int:
     print(f"Mitsuba {mi.__version__} {VARIANT}; {tristim_version(tristim.binary)} "
           f"({tristim.binary}){' ' + ' '.join(tristim.extra) if tristim.extra else ''}")
     print(f"threads: {args.threads or 'all cores'} (this machine: {os.cpu_count()}); "
-          f"Mitsuba timed: mi.render; tristim timed: the whole command")
+          f"Mitsuba timed: mi.render; tristim timed: its render (as it reports it), "
+          f"whole command in brackets")
     with tempfile.TemporaryDirectory(prefix="render-compare-") as tmp:
         for path in scenes:
             name = scene_name(path)
@@ -361,11 +371,11 @@ def time_to_error(args, tristim: Tristim, scenes: list[str]) -> int:
                 save_image(args, img, f"{name}-mitsuba-{spp}spp.exr")
                 out = os.path.join(tmp, f"{name}-{spp}.exr")
                 try:
-                    t_s, ours = tristim.render(path, spp, args.seed, out, args.repeat)
+                    t_s, whole_s, ours = tristim.render(path, spp, args.seed, out, args.repeat)
                     if ours.shape != ref.shape:
                         raise CompareError(f"image is {ours.shape[1]}×{ours.shape[0]}, "
                                            f"Mitsuba's {ref.shape[1]}×{ref.shape[0]}")
-                    t = Row(name, "tristim", spp, t_s, "whole command", *errors(ours),
+                    t = Row(name, "tristim", spp, t_s, f"render ({whole_s:.2f})", *errors(ours),
                             tuple(mean_rgb(ours)), samples_per_s_ratio=mi_s / t_s)
                     save_image(args, ours, f"{name}-tristim-{spp}spp.exr")
                 except CompareError as e:
@@ -486,7 +496,7 @@ def write_svg(path: str, rows: list[Row], reference_spp: int, extra: list[str]) 
                f'stroke-dasharray="4 3"/><text x="{x1 - 70}" y="{yt - 4:.1f}" fill="#d62728" '
                f'font-size="10">target {TARGET_DE00}</text>')
     out.append(f'<text x="{(x0 + x1) / 2}" y="{y1 + 34}" text-anchor="middle" fill="#222">'
-               'wall time (Mitsuba: mi.render alone; tristim: the whole command)</text>')
+               'wall time (Mitsuba: mi.render alone; tristim: its render alone)</text>')
     out.append(f'<text transform="translate(30,{(y0 + y1) / 2}) rotate(-90)" '
                'text-anchor="middle" fill="#222">mean CIEDE2000 over pixels (D65 white)</text>')
     scenes = list(dict.fromkeys(r.scene for r in good))
@@ -572,7 +582,8 @@ def features(args, tristim: Tristim, scenes: list[str]) -> int:
             mi_block = mean_de00(block_means(img, b), ref_block_lab)
             head = f"{name:30s} {mi_de:13.3f}"
             try:
-                t_s, ours = tristim.render(path, spp, args.seed, os.path.join(tmp, name + ".exr"))
+                t_s, _, ours = tristim.render(path, spp, args.seed,
+                                              os.path.join(tmp, name + ".exr"))
                 if ours.shape != ref.shape:
                     raise CompareError(f"image is {ours.shape[1]}×{ours.shape[0]}, "
                                        f"Mitsuba's {ref.shape[1]}×{ref.shape[0]}")

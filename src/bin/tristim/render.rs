@@ -233,7 +233,9 @@ pub fn run(a: RenderArgs) -> Result<(), CliError> {
         spectral: bins,
         wavelengths,
     };
+    let started = std::time::Instant::now();
     let rendered = pool.install(|| world.render_reported(&options));
+    let seconds = started.elapsed().as_secs_f64();
     bar.finish_and_clear();
     let (film, plan) = rendered?;
     if !a.quiet {
@@ -253,6 +255,9 @@ pub fn run(a: RenderArgs) -> Result<(), CliError> {
             note += ")";
         }
         eprintln!("{note}");
+        // The render alone (plan, pilot and paths; not loading or writing),
+        // which python-check/render_compare.py times against mi.render.
+        eprintln!("tristim: rendered in {seconds:.3} s");
     }
 
     // Every file complete on disk first, then all renamed.
