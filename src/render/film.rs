@@ -266,9 +266,18 @@ impl FilmBlock {
             (pos[1] - r - 0.5).ceil() as i64,
             (pos[1] + r - 0.5).floor() as i64,
         );
+        // Clip the footprint to the block once; pixels outside it are some
+        // other block's.
+        let (block_x0, block_x1) = (self.x0, self.x0 + self.width as i64);
+        let (block_y0, block_y1) = (self.y0, self.y0 + self.height as i64);
+        let (lo_x, hi_x) = (lo_x.max(block_x0), hi_x.min(block_x1 - 1));
+        let (lo_y, hi_y) = (lo_y.max(block_y0), hi_y.min(block_y1 - 1));
+        if lo_x > hi_x || lo_y > hi_y {
+            return true;
+        }
         // The separable weights along x, once per sample (2r + 1 of them:
         // on the stack for any usual filter, on the heap for a huge one).
-        let columns = (hi_x - lo_x + 1).max(0) as usize;
+        let columns = (hi_x - lo_x + 1) as usize;
         let weight = |k: usize| kernel.eval(pos[0] - ((lo_x + k as i64) as f64 + 0.5));
         let mut stack = [0.0f64; 64];
         let heap: Vec<f64>;
@@ -281,35 +290,35 @@ impl FilmBlock {
             heap = (0..columns).map(weight).collect();
             &heap
         };
+        let first_column = (lo_x - block_x0) as usize;
         for j in lo_y..=hi_y {
-            let by = j - self.y0;
-            if by < 0 || by >= self.height as i64 {
-                continue;
-            }
             let wy = kernel.eval(pos[1] - (j as f64 + 0.5));
             if wy == 0.0 {
                 continue;
             }
-            for (k, &wxk) in wx.iter().enumerate() {
-                let bx = lo_x + k as i64 - self.x0;
-                if bx < 0 || bx >= self.width as i64 {
-                    continue;
-                }
+            let row = (j - block_y0) as usize * self.width + first_column;
+            let pixels = &mut self.pixels[row..row + columns];
+            for (p, &wxk) in pixels.iter_mut().zip(wx) {
                 let w = wy * wxk;
                 if w == 0.0 {
                     continue;
                 }
-                let index = by as usize * self.width + bx as usize;
-                let p = &mut self.pixels[index];
                 p[0] += w * xyz[0];
                 p[1] += w * xyz[1];
                 p[2] += w * xyz[2];
                 p[3] += w;
-                if let Some(s) = &mut self.spectral {
-                    let n = s.bins.count;
-                    let row = &mut s.values[index * n..(index + 1) * n];
+            }
+            if let Some(s) = &mut self.spectral {
+                let n = s.bins.count;
+                for (k, &wxk) in wx.iter().enumerate() {
+                    let w = wy * wxk;
+                    if w == 0.0 {
+                        continue;
+                    }
+                    let index = row + k;
+                    let values = &mut s.values[index * n..(index + 1) * n];
                     for &(b, v) in pairs {
-                        row[b] += w * v;
+                        values[b] += w * v;
                     }
                 }
             }
