@@ -15,8 +15,10 @@
 //!   spectral, with Mitsuba's measured conductor indices;
 //! - [`path`]: unidirectional path tracing with next-event estimation, MIS
 //!   and Russian roulette, hero wavelengths, area, point, spot and constant
-//!   emitters; [`plan`]: how many wavelengths a scene needs and from which
-//!   density.
+//!   emitters, spectral or (with [`path::Transport::Rgb`]) in linear sRGB;
+//!   [`plan`]: how many wavelengths a scene needs and from which density;
+//! - `spectra` (crate-private): scene spectra in the forms the integrator
+//!   evaluates (sigmoid polynomials, 1 nm tables, RGB triples).
 
 pub mod bvh;
 pub mod camera;
