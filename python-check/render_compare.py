@@ -50,6 +50,10 @@ scene; not loading or writing the EXR), the same span; the whole command
 ``--threads N`` both use N threads (Dr.Jit's pool, ``tristim --threads``);
 by default both use every core. ``--repeat K`` keeps the fastest of K runs.
 
+``--variant scalar_rgb --tristim-arg=--wavelengths=rgb`` compares
+tristim's RGB transport with Mitsuba's RGB variant the same way (the
+reference is then Mitsuba's RGB render).
+
 Not part of the test command: it installs Mitsuba into the harness's
 environment (python-check/.venv) on first run and takes minutes.
 
@@ -664,6 +668,9 @@ def main() -> int:
     parser.add_argument("-D", "--define", action="append", default=[], type=parse_define,
                         metavar="NAME=VALUE",
                         help="a scene parameter for both renderers, as mitsuba -D")
+    parser.add_argument("--variant", default=VARIANT, choices=["scalar_spectral", "scalar_rgb"],
+                        help="Mitsuba's variant (default %(default)s); compare scalar_rgb with "
+                             "tristim's RGB transport, --tristim-arg=--wavelengths=rgb")
     parser.add_argument("--csv", default=CSV_OUT, help="time-to-error CSV (default: %(default)s)")
     parser.add_argument("--svg", default=SVG_OUT, help="time-to-error chart (default: %(default)s)")
     parser.add_argument("--no-output", action="store_true",
@@ -672,6 +679,9 @@ def main() -> int:
                         help="also keep every test render as EXR in DIR")
     args = parser.parse_args()
     args.define = dict(args.define)
+    global VARIANT
+    VARIANT = args.variant
+    mi.set_variant(VARIANT)
     if args.no_output:
         args.csv = args.svg = None
     try:
