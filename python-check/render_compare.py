@@ -633,6 +633,7 @@ def parse_define(text: str) -> tuple[str, str]:
 
 
 def main() -> int:
+    global VARIANT
     parser = argparse.ArgumentParser(
         description="Render Mitsuba scenes with Mitsuba 3 and tristim and compare them "
                     "(see the module docstring).")
@@ -679,7 +680,6 @@ def main() -> int:
                         help="also keep every test render as EXR in DIR")
     args = parser.parse_args()
     args.define = dict(args.define)
-    global VARIANT
     VARIANT = args.variant
     mi.set_variant(VARIANT)
     if args.no_output:
