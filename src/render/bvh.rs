@@ -1397,6 +1397,19 @@ mod tests {
         best
     }
 
+    /// Asserts that `bvh` finds what brute force over `shapes` finds for
+    /// `ray`, closest hit and occlusion; whether there was a hit.
+    fn agrees_with_brute_force(bvh: &Bvh, shapes: &[Shape], ray: &Ray) -> bool {
+        let expected = brute_force(shapes, ray);
+        assert_eq!(bvh.intersect(ray), expected, "closest hit of {ray:?}");
+        assert_eq!(
+            bvh.occluded(ray),
+            expected.is_some(),
+            "occlusion of {ray:?}"
+        );
+        expected.is_some()
+    }
+
     fn random_ray(rng: &mut SplitMix64) -> Ray {
         // From anywhere in [−8, 8]³ towards a point of the scene's box.
         let origin = point_in(rng, 8.0);
@@ -1430,14 +1443,7 @@ mod tests {
             );
             for _ in 0..5_000 {
                 let ray = random_ray(&mut rng);
-                let expected = brute_force(&shapes, &ray);
-                assert_eq!(bvh.intersect(&ray), expected, "closest hit of {ray:?}");
-                assert_eq!(
-                    bvh.occluded(&ray),
-                    expected.is_some(),
-                    "occlusion of {ray:?}"
-                );
-                hits += usize::from(expected.is_some());
+                hits += usize::from(agrees_with_brute_force(&bvh, &shapes, &ray));
             }
         }
         // The scenes are neither empty nor opaque from every ray.
@@ -2094,13 +2100,7 @@ mod tests {
                 ray.direction[axis] = 1e-25 * (rng.next_f64() - 0.5);
             }
             f64_rays += usize::from(WideRay::new(&ray).is_none());
-            let expected = brute_force(&shapes, &ray);
-            assert_eq!(bvh.intersect(&ray), expected, "closest hit of {ray:?}");
-            assert_eq!(
-                bvh.occluded(&ray),
-                expected.is_some(),
-                "occlusion of {ray:?}"
-            );
+            agrees_with_brute_force(&bvh, &shapes, &ray);
         }
         assert!(f64_rays > 1_000, "{f64_rays} rays take the f64 test");
         let far: Vec<Shape> = (0..50)
@@ -2122,14 +2122,7 @@ mod tests {
             };
             let aim = target.center() + point_in(&mut rng, 1e18).coords;
             let ray = Ray::new(origin, aim - origin);
-            let expected = brute_force(&far, &ray);
-            assert_eq!(bvh.intersect(&ray), expected, "closest hit of {ray:?}");
-            assert_eq!(
-                bvh.occluded(&ray),
-                expected.is_some(),
-                "occlusion of {ray:?}"
-            );
-            hits += usize::from(expected.is_some());
+            hits += usize::from(agrees_with_brute_force(&bvh, &far, &ray));
         }
         assert!(hits > 500, "{hits} hits");
     }

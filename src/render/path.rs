@@ -1035,11 +1035,25 @@ mod tests {
             .unwrap()
             .render(None, Some(seed))
             .unwrap();
+        mean_and_se_of_y(&film)
+    }
+
+    /// Mean Y over the pixels of `film` and its standard error.
+    fn mean_and_se_of_y(film: &Film) -> (f64, f64) {
         let ys: Vec<f64> = film.xyz().iter().map(|p| p.y).collect();
         let n = ys.len() as f64;
         let mean = ys.iter().sum::<f64>() / n;
         let sd = (ys.iter().map(|y| (y - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
         (mean, sd / n.sqrt())
+    }
+
+    /// [`plane_scene`] at height 5, 30° field, under a uniform sky of Y = 2.
+    fn sky_plane_scene(rho: f64) -> Scene {
+        let mut scene = plane_scene(rho, 5.0, 30.0);
+        scene.emitters.push(Emitter::Constant {
+            radiance: SpectrumValue::Uniform(2.0),
+        });
+        scene
     }
 
     /// A Lambertian square of albedo `rho` and half-width 10 in the z = 0
@@ -1076,10 +1090,7 @@ mod tests {
     #[test]
     fn a_lambertian_plane_under_a_uniform_sky_has_radiance_rho_l() {
         let rho = 0.6;
-        let mut scene = plane_scene(rho, 5.0, 30.0);
-        scene.emitters.push(Emitter::Constant {
-            radiance: SpectrumValue::Uniform(2.0),
-        });
+        let mut scene = sky_plane_scene(rho);
         let (mean, se) = mean_y(&scene, 1);
         let want = 2.0 * rho;
         assert!((mean - want).abs() <= 5.0 * se, "{mean} ± {se} vs {want}");
@@ -1330,14 +1341,11 @@ mod tests {
     #[test]
     fn rgb_transport_has_no_colour_noise_and_the_same_mean() {
         let rho = 0.6;
-        let mut scene = plane_scene(rho, 5.0, 30.0);
-        scene.emitters.push(Emitter::Constant {
-            radiance: SpectrumValue::Uniform(2.0),
-        });
-        let (mean, se) = mean_y_in(&scene, 1, Transport::Rgb);
-        assert!((mean - 2.0 * rho).abs() <= 5.0 * se, "{mean} ± {se}");
+        let scene = sky_plane_scene(rho);
         let world = World::with_transport(&scene, Transport::Rgb).unwrap();
         let film = world.render(None, Some(1)).unwrap();
+        let (mean, se) = mean_and_se_of_y(&film);
+        assert!((mean - 2.0 * rho).abs() <= 5.0 * se, "{mean} ± {se}");
         for p in film.xyz() {
             let sum = p.x + p.y + p.z;
             let (x, y) = (p.x / sum, p.y / sum);
