@@ -48,7 +48,8 @@ wavelength plan, pilot render and paths, in a process that has loaded the
 scene; not loading or writing the EXR), the same span; the whole command
 (process start, loading and writing included) is shown beside it. With
 ``--threads N`` both use N threads (Dr.Jit's pool, ``tristim --threads``);
-by default both use every core. ``--repeat K`` keeps the fastest of K runs.
+by default both use every core. ``--repeat K`` has the two take K turns,
+alternating, and keeps each one's fastest.
 
 ``--variant scalar_rgb --tristim-arg=--wavelengths=rgb`` compares
 tristim's RGB transport with Mitsuba's RGB variant the same way (the
@@ -92,6 +93,8 @@ ensure_environment(__file__)
 MITSUBA_VERSION = "3.9.1"
 MITSUBA = f"mitsuba=={MITSUBA_VERSION}"
 VARIANT = "scalar_spectral"
+# Threads of Dr.Jit's pool while Mitsuba renders (--threads); None: its default.
+RENDER_THREADS: int | None = None
 SCENES = os.path.join(HERE, "scenes")
 FEATURES = os.path.join(SCENES, "features")
 CACHE = os.path.join(HERE, ".render-cache")
@@ -235,11 +238,19 @@ def render_mitsuba(scene, spp: int, seed: int, repeat: int = 1) -> tuple[float, 
     """Render ``scene``; the fastest of ``repeat`` runs of ``mi.render`` alone."""
     best = math.inf
     image = None
-    for _ in range(repeat):
-        t = time.perf_counter()
-        result = mi.render(scene, spp=spp, seed=seed)
-        best = min(best, time.perf_counter() - t)
-        image = np.array(result, dtype=np.float64)[..., :3]
+    # Dr.Jit's pool is resized around the render alone: with one thread,
+    # mi.Bitmap's EXR reader deadlocks (Mitsuba 3.9.1).
+    default_threads = dr.thread_count()
+    if RENDER_THREADS is not None:
+        dr.set_thread_count(RENDER_THREADS)
+    try:
+        for _ in range(repeat):
+            t = time.perf_counter()
+            result = mi.render(scene, spp=spp, seed=seed)
+            best = min(best, time.perf_counter() - t)
+            image = np.array(result, dtype=np.float64)[..., :3]
+    finally:
+        dr.set_thread_count(default_threads)
     return best, image
 
 
@@ -369,13 +380,17 @@ def time_to_error(args, tristim: Tristim, scenes: list[str]) -> int:
             print(f"{'renderer':9s} {'spp':>5s} {'seconds':>8s}  {'timed':13s} {'mean ΔE00':>9s}"
                   f" {blk:>10s}  {'mean RGB':24s}  samples/s tristim/Mitsuba")
             for spp in spps:
-                mi_s, img = render_mitsuba(scene, spp, args.seed, args.repeat)
-                m = Row(name, "mitsuba", spp, mi_s, "mi.render", *errors(img),
-                        tuple(mean_rgb(img)))
-                save_image(args, img, f"{name}-mitsuba-{spp}spp.exr")
+                # The two renderers take turns, `repeat` times, and each keeps
+                # its fastest: a slow spell of the machine then falls on both.
+                mi_s, t_s, whole_s = math.inf, math.inf, math.inf
+                img = ours = None
                 out = os.path.join(tmp, f"{name}-{spp}.exr")
                 try:
-                    t_s, whole_s, ours = tristim.render(path, spp, args.seed, out, args.repeat)
+                    for _ in range(args.repeat):
+                        s, img = render_mitsuba(scene, spp, args.seed)
+                        mi_s = min(mi_s, s)
+                        s, whole, ours = tristim.render(path, spp, args.seed, out)
+                        t_s, whole_s = min(t_s, s), min(whole_s, whole)
                     if ours.shape != ref.shape:
                         raise CompareError(f"image is {ours.shape[1]}×{ours.shape[0]}, "
                                            f"Mitsuba's {ref.shape[1]}×{ref.shape[0]}")
@@ -385,6 +400,9 @@ def time_to_error(args, tristim: Tristim, scenes: list[str]) -> int:
                 except CompareError as e:
                     t = Row(name, "tristim", spp, error=str(e))
                     failed = True
+                m = Row(name, "mitsuba", spp, mi_s, "mi.render", *errors(img),
+                        tuple(mean_rgb(img)))
+                save_image(args, img, f"{name}-mitsuba-{spp}spp.exr")
                 for r in (m, t):
                     print_row(r)
                 rows.append(m)
@@ -691,7 +709,8 @@ def main() -> int:
         if args.threads is not None:
             if args.threads <= 0:
                 raise CompareError("--threads must be positive")
-            dr.set_thread_count(args.threads)
+            global RENDER_THREADS
+            RENDER_THREADS = args.threads
         if not args.features:
             parse_spp(args.spp)
         tristim = Tristim(tristim_binary(args.tristim), args.threads, args.tristim_arg,

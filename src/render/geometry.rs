@@ -534,29 +534,6 @@ impl Transform {
     pub fn vector_to_object(&self, v: &Vector3<f64>) -> Vector3<f64> {
         affine_vector(&self.to_object, v)
     }
-
-    /// An object-space point with error bound `error`, in world space with
-    /// its error bound (pbrt-v4 §6.8.5, the transform of a point with error bounds).
-    fn point_with_error(
-        &self,
-        p: &Point3<f64>,
-        error: &Vector3<f64>,
-    ) -> (Point3<f64>, Vector3<f64>) {
-        let m = &self.to_world;
-        let mut world_error = Vector3::zeros();
-        for i in 0..3 {
-            world_error[i] = (gamma(3) + 1.0)
-                * (m[(i, 0)].abs() * error.x
-                    + m[(i, 1)].abs() * error.y
-                    + m[(i, 2)].abs() * error.z)
-                + gamma(3)
-                    * ((m[(i, 0)] * p.x).abs()
-                        + (m[(i, 1)] * p.y).abs()
-                        + (m[(i, 2)] * p.z).abs()
-                        + m[(i, 3)].abs());
-        }
-        (affine_point(m, p), world_error)
-    }
 }
 
 /// m·p for an affine m, in pbrt's order of operations.
@@ -1980,23 +1957,44 @@ fn plane_candidate(transform: &Transform, ray: &Ray, t_max: f64) -> Option<(f64,
 /// the error with which a point there maps back to object-space z, scaled
 /// to world units along the normal, so that an origin offset past it by
 /// [`offset_ray_origin`] lands on the correct side of the plane as the
-/// inverse transform computes it.
+/// inverse transform computes it. `z_scale` is the plane's
+/// [`plane_z_scale`]. The object point is exact, so the transform's bound
+/// is its rounding term alone: γ₃ (Σⱼ |mᵢⱼ pⱼ| + |mᵢ₃|) per coordinate.
+#[inline]
 fn plane_point(
     transform: &Transform,
     normal: &Vector3<f64>,
+    z_scale: f64,
     x: f64,
     y: f64,
 ) -> (Point3<f64>, Vector3<f64>) {
-    let (point, mut error) = transform.point_with_error(&Point3::new(x, y, 0.0), &Vector3::zeros());
+    let m = &transform.to_world;
+    let p = Point3::new(x, y, 0.0);
+    let mut error = Vector3::zeros();
+    for i in 0..3 {
+        error[i] = gamma(3)
+            * ((m[(i, 0)] * p.x).abs()
+                + (m[(i, 1)] * p.y).abs()
+                + (m[(i, 2)] * p.z).abs()
+                + m[(i, 3)].abs());
+    }
+    let point = affine_point(m, &p);
     let m = transform.inverse_matrix();
     let z_error = gamma(3)
         * ((m[(2, 0)] * point.x).abs()
             + (m[(2, 1)] * point.y).abs()
             + (m[(2, 2)] * point.z).abs()
             + m[(2, 3)].abs());
-    let z_scale = Vector3::new(m[(2, 0)], m[(2, 1)], m[(2, 2)]).norm();
     error += normal.abs() * (2.0 * z_error / z_scale);
     (point, error)
+}
+
+/// The length of the gradient of object-space z in world space: the factor
+/// from an error in object z to a distance along a plane's normal
+/// ([`plane_point`]).
+fn plane_z_scale(transform: &Transform) -> f64 {
+    let m = transform.inverse_matrix();
+    Vector3::new(m[(2, 0)], m[(2, 1)], m[(2, 2)]).norm()
 }
 
 /// The world-space plane data shared by rectangles and disks: the unit
@@ -2017,6 +2015,10 @@ pub struct Rectangle {
     transform: Transform,
     normal: Vector3<f64>,
     area: f64,
+    /// [`plane_z_scale`], for [`plane_point`].
+    z_scale: f64,
+    /// ∂p/∂u, the same at every point.
+    dpdu: Vector3<f64>,
 }
 
 impl Rectangle {
@@ -2032,6 +2034,8 @@ impl Rectangle {
     pub fn from_transform(transform: Transform) -> Self {
         let (normal, scale) = plane_frame(&transform);
         Rectangle {
+            z_scale: plane_z_scale(&transform),
+            dpdu: usable_tangent(transform.vector(&Vector3::new(2.0, 0.0, 0.0)), &normal),
             transform,
             normal,
             area: 4.0 * scale,
@@ -2058,7 +2062,7 @@ impl Rectangle {
         [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)]
             .iter()
             .fold(Aabb::EMPTY, |b, &(x, y)| {
-                let (p, e) = plane_point(&self.transform, &self.normal, x, y);
+                let (p, e) = plane_point(&self.transform, &self.normal, self.z_scale, x, y);
                 b.union(&Aabb::from_point(p).padded(&e))
             })
     }
@@ -2081,17 +2085,14 @@ impl Rectangle {
 
     pub(crate) fn hit(&self, candidate: &Candidate) -> Hit {
         let [x, y, _] = candidate.b;
-        let (point, point_error) = plane_point(&self.transform, &self.normal, x, y);
+        let (point, point_error) = plane_point(&self.transform, &self.normal, self.z_scale, x, y);
         Hit {
             t: candidate.t,
             point,
             point_error,
             geometric_normal: self.normal,
             shading_normal: self.normal,
-            dpdu: usable_tangent(
-                self.transform.vector(&Vector3::new(2.0, 0.0, 0.0)),
-                &self.normal,
-            ),
+            dpdu: self.dpdu,
             uv: Point2::new(0.5 * x + 0.5, 0.5 * y + 0.5),
             shape: 0,
             primitive: 0,
@@ -2103,7 +2104,7 @@ impl Rectangle {
     /// object space is uniform in the world).
     pub fn sample_point(&self, u: [f64; 2]) -> AreaSample {
         let (x, y) = (2.0 * u[0] - 1.0, 2.0 * u[1] - 1.0);
-        let (point, point_error) = plane_point(&self.transform, &self.normal, x, y);
+        let (point, point_error) = plane_point(&self.transform, &self.normal, self.z_scale, x, y);
         AreaSample {
             point,
             normal: self.normal,
@@ -2120,6 +2121,8 @@ pub struct Disk {
     transform: Transform,
     normal: Vector3<f64>,
     area: f64,
+    /// [`plane_z_scale`], for [`plane_point`].
+    z_scale: f64,
 }
 
 impl Disk {
@@ -2135,6 +2138,7 @@ impl Disk {
     pub fn from_transform(transform: Transform) -> Self {
         let (normal, scale) = plane_frame(&transform);
         Disk {
+            z_scale: plane_z_scale(&transform),
             transform,
             normal,
             area: PI * scale,
@@ -2191,7 +2195,7 @@ impl Disk {
 
     pub(crate) fn hit(&self, candidate: &Candidate) -> Hit {
         let [x, y, _] = candidate.b;
-        let (point, point_error) = plane_point(&self.transform, &self.normal, x, y);
+        let (point, point_error) = plane_point(&self.transform, &self.normal, self.z_scale, x, y);
         let r = x.hypot(y);
         let mut phi = y.atan2(x);
         if phi < 0.0 {
@@ -2218,7 +2222,7 @@ impl Disk {
     /// (1997) concentric map as Mitsuba 3 does; `pdf_area` = 1/area.
     pub fn sample_point(&self, u: [f64; 2]) -> AreaSample {
         let (x, y) = concentric_disk(u);
-        let (point, point_error) = plane_point(&self.transform, &self.normal, x, y);
+        let (point, point_error) = plane_point(&self.transform, &self.normal, self.z_scale, x, y);
         AreaSample {
             point,
             normal: self.normal,
