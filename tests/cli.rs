@@ -1348,6 +1348,61 @@ fn render_writes_a_spectral_exr_in_the_fichet_layout_that_integrates_to_its_xyz(
 }
 
 #[test]
+fn render_warns_of_spectral_bins_beyond_the_sampled_range() {
+    let dir = tempfile::tempdir().unwrap();
+    let spectral = dir.path().join("s.exr");
+    let s = spectral.to_str().unwrap();
+    let warning = "the render draws wavelengths in 360–830 nm only";
+    let out = render_cornell_box(
+        dir.path(),
+        4,
+        4,
+        &[
+            "--spp",
+            "1",
+            "-q",
+            "--spectral-exr",
+            s,
+            "--spectral-bins",
+            "200:1000:8",
+        ],
+    );
+    assert_success(&out);
+    let err = stderr(&out);
+    assert!(
+        err.contains("--spectral-bins 200:1000:8") && err.contains(warning),
+        "{err}"
+    );
+    // 200–300 and 900–1000 nm lie outside 360–830: zero; 500–600 not.
+    let (channels, _) = read_exr_channels(&spectral);
+    for (name, zero) in [
+        ("S0.250,000000nm", true),
+        ("S0.550,000000nm", false),
+        ("S0.950,000000nm", true),
+    ] {
+        let total: f64 = channels[name].iter().sum();
+        assert_eq!(total == 0.0, zero, "{name}: {total}");
+    }
+    // Bins within the range: no warning.
+    let out = render_cornell_box(
+        dir.path(),
+        4,
+        4,
+        &[
+            "--spp",
+            "1",
+            "-q",
+            "--spectral-exr",
+            s,
+            "--spectral-bins",
+            "400:700:3",
+        ],
+    );
+    assert_success(&out);
+    assert!(!stderr(&out).contains("warning"), "{}", stderr(&out));
+}
+
+#[test]
 fn render_rejects_bad_spectral_bins_and_outputs_before_rendering_and_writes_nothing() {
     let dir = tempfile::tempdir().unwrap();
     let spectral = dir.path().join("s.exr");

@@ -20,7 +20,8 @@
 //!   scene's units: W·m⁻²·sr⁻¹·nm⁻¹ for a scene given in them), an unbiased
 //!   estimate made from the same samples as the RGB (see
 //!   `tristimulus::render::film`); wavelengths outside the bins are in the
-//!   RGB only.
+//!   RGB only. Bins beyond the range the render draws wavelengths from
+//!   (360–830 nm) hold 0 there, and the command warns of it.
 //! - `--spectral-bins START:END:COUNT` (nm; default `360:830:47`): 47 bins
 //!   of 10 nm over 360–830 nm, the range the renderer draws wavelengths from
 //!   (pbrt-v4's visible density) and the range of the CIE 1931 tables, so
@@ -258,6 +259,18 @@ pub fn run(a: RenderArgs) -> Result<(), CliError> {
         // The render alone (plan, pilot and paths; not loading or writing),
         // which python-check/render_compare.py times against mi.render.
         eprintln!("tristim: rendered in {seconds:.3} s");
+    }
+    if let Some(b) = &bins {
+        // Wavelengths outside the density's range are never drawn, so a
+        // bin there stays 0 and one across its edge is short.
+        let (lo, hi) = plan.density.range();
+        if b.start_nm < lo || b.end_nm > hi {
+            eprintln!(
+                "tristim: warning: --spectral-bins {}:{}:{}: the render draws wavelengths in \
+                 {lo}–{hi} nm only; the bins' parts outside that range hold 0",
+                b.start_nm, b.end_nm, b.count
+            );
+        }
     }
 
     // Every file complete on disk first, then all renamed.
