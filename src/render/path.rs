@@ -680,9 +680,13 @@ impl World {
 
     /// W, a path's noise with `N` wavelengths from `density`, in the
     /// linearised CIELAB measure of [`super::plan::lab_noise`]: two paths in
-    /// each pixel of a grid of about [`PILOT_PIXELS`] pixels, half the mean
-    /// squared difference of each pair along each axis (which removes the
-    /// image's own variation from pixel to pixel).
+    /// each pixel of a grid of about [`PILOT_PIXELS`] pixels; each pair's
+    /// difference (which removes the image's own variation from pixel to
+    /// pixel) gives an amplitude √Wᵢ, and W is the square of their mean. The
+    /// mean of the Wᵢ themselves would be the variance, but a rare bright
+    /// path dominates it, and it swung the choice from seed to seed; the
+    /// error a render is judged by (mean ΔE over pixels) follows the
+    /// typical amplitude.
     fn pilot_noise<const N: usize>(&self, density: &WavelengthDensity, seed: u64) -> f64 {
         let stride = ((self.width * self.height) as f64 / PILOT_PIXELS as f64)
             .sqrt()
@@ -717,14 +721,15 @@ impl World {
         if mean_y <= 0.0 {
             return 1.0;
         }
-        let var: [f64; 3] = std::array::from_fn(|k| {
-            finite
-                .iter()
-                .map(|(a, b)| (a[k] - b[k]).powi(2) / 2.0)
-                .sum::<f64>()
-                / n
-        });
-        lab_noise(&var, mean_y)
+        let amplitude = finite
+            .iter()
+            .map(|(a, b)| {
+                let var: [f64; 3] = std::array::from_fn(|k| (a[k] - b[k]).powi(2) / 2.0);
+                lab_noise(&var, mean_y).sqrt()
+            })
+            .sum::<f64>()
+            / n;
+        amplitude * amplitude
     }
 
     /// The film's XYZ of radiance `l` at the wavelengths of `wl`: each
@@ -1355,6 +1360,38 @@ mod tests {
                 (x - 0.3127).abs() < 1e-12 && (y - 0.3290).abs() < 1e-12,
                 "{x} {y}"
             );
+        }
+    }
+
+    /// The adaptive plan does not hang on the pilot's seed where one choice
+    /// is clearly best: on the smooth Cornell box (chart four: 8 visible
+    /// wavelengths have the least error at equal time) every seed picks
+    /// the same, and under FL11 every seed picks the emission density (its
+    /// counts are within about 20 % of each other in the pilot's estimate,
+    /// so the count may vary). With the mean squared pair difference as
+    /// the estimate, which a rare bright path dominates, 5 of 12 seeds
+    /// picked something else on the smooth box.
+    #[test]
+    fn the_adaptive_plan_is_steady_across_pilot_seeds() {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("python-check/scenes");
+        let params = [
+            ("resx".to_string(), "128".to_string()),
+            ("resy".to_string(), "128".to_string()),
+        ];
+        for (scene, density, count) in [
+            ("cornell-box.xml", "visible", Some(8)),
+            ("cornell-box-spectral.xml", "emission", None),
+        ] {
+            let (scene_data, _) =
+                crate::render::mitsuba::load_with_params(&dir.join(scene), &params).unwrap();
+            let world = World::new(&scene_data).unwrap();
+            for seed in 1..=12 {
+                let plan = world.plan(Wavelengths::Adaptive, seed).unwrap();
+                assert_eq!(plan.density_name, density, "{scene}, seed {seed}");
+                if let Some(n) = count {
+                    assert_eq!(plan.wavelengths, n, "{scene}, seed {seed}");
+                }
+            }
         }
     }
 

@@ -30,7 +30,9 @@
 //!    a grid of about [`PILOT_PIXELS`] pixels for each density and each
 //!    count n ∈ [`ADAPTIVE_COUNTS`] (4, 8, 16: chart four shows 1 and 2
 //!    never competitive), measures their noise W(p, n) in the CIELAB
-//!    measure above from the pairs' differences, and keeps the pair that
+//!    measure above from the pairs' differences (the square of their mean
+//!    amplitude, which a rare bright path does not dominate as it does
+//!    their mean square), and keeps the pair that
 //!    minimises the work-normalised noise W(p, n)·(1 + γ n), with γ =
 //!    [`WAVELENGTH_COST`] the cost of one more wavelength relative to a
 //!    path's fixed cost. So a smooth scene buys only the wavelengths that
@@ -63,7 +65,10 @@ pub const DEFENSIVE_WEIGHT: f64 = 0.25;
 pub const WAVELENGTH_COST: f64 = 0.09;
 
 /// About how many pixels the pilot render traces (two paths each, for each
-/// candidate): enough that its noise estimates are good to about 5 %.
+/// candidate). The estimates themselves vary by about 30 % (coefficient of
+/// variation) from seed to seed on the 256 × 256 Cornell box, but all
+/// candidates share the pilot's random numbers, so their ranking varies
+/// far less: 12 seeds out of 12 pick the same plan there.
 pub const PILOT_PIXELS: usize = 1024;
 
 /// The counts the adaptive choice considers.
