@@ -677,7 +677,8 @@ def main() -> int:
                         help="threads for both renderers (default: every core)")
     parser.add_argument("--seed", type=int, default=1, help="seed of the test renders")
     parser.add_argument("--repeat", type=int, default=1,
-                        help="time each render this many times and keep the fastest")
+                        help="render each case this many times, the two renderers taking turns, "
+                             "and keep each one's fastest")
     parser.add_argument("--tristim", default=None,
                         help="the tristim binary (default: $TRISTIM, else built with "
                              "cargo build --release)")
