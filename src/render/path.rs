@@ -1364,9 +1364,10 @@ mod tests {
     }
 
     /// The adaptive plan does not hang on the pilot's seed where one choice
-    /// is clearly best: on the smooth Cornell box (chart four: 8 visible
-    /// wavelengths have the least error at equal time) every seed picks
-    /// the same, and under FL11 every seed picks the emission density (its
+    /// is clearly good: on the smooth Cornell box (in chart four 8 visible
+    /// wavelengths tie with 4 emission-density ones for the least error at
+    /// equal time) every seed picks 8 visible, and under FL11 every seed
+    /// picks the emission density (its
     /// counts are within about 20 % of each other in the pilot's estimate,
     /// so the count may vary). With the mean squared pair difference as
     /// the estimate, which a rare bright path dominates, 5 of 12 seeds
