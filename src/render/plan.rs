@@ -39,7 +39,12 @@
 //!    lower its error per second, and a spiky one gets the emission density.
 //!    The pilot costs about 6 × 2 × [`PILOT_PIXELS`] paths (2 % of a
 //!    256 × 256 render at 16 spp); its seed is fixed, so the same scene and
-//!    seed give the same plan.
+//!    seed give the same plan. A known weakness: under FL11 the emission
+//!    density's counts come within about 20 % of each other, and the pick
+//!    among them varies with the seed; the mean amplitude understates what
+//!    a bright path costs at a finite sample count, so it can buy more
+//!    wavelengths than pay (16 on the 256 × 256 FL11 box with seed 1,
+//!    12–15 % worse at equal time than 8 there).
 //!
 //! Under D65, V(p, n) for n = 1, 2, 4, 8, 16 is 37, 13, 0.84, 0.016,
 //! 1.2e-4 with the visible density and 30, 5.4, 0.65, 0.018, 3.2e-3 with
