@@ -234,24 +234,20 @@ def load_mitsuba(path: str, defines: dict[str, str]):
         raise CompareError(f"Mitsuba cannot load {path}: {e}") from None
 
 
-def render_mitsuba(scene, spp: int, seed: int, repeat: int = 1) -> tuple[float, np.ndarray]:
-    """Render ``scene``; the fastest of ``repeat`` runs of ``mi.render`` alone."""
-    best = math.inf
-    image = None
+def render_mitsuba(scene, spp: int, seed: int) -> tuple[float, np.ndarray]:
+    """Render ``scene``; the seconds of ``mi.render`` alone, and the image."""
     # Dr.Jit's pool is resized around the render alone: with one thread,
     # mi.Bitmap's EXR reader deadlocks (Mitsuba 3.9.1).
     default_threads = dr.thread_count()
     if RENDER_THREADS is not None:
         dr.set_thread_count(RENDER_THREADS)
     try:
-        for _ in range(repeat):
-            t = time.perf_counter()
-            result = mi.render(scene, spp=spp, seed=seed)
-            best = min(best, time.perf_counter() - t)
-            image = np.array(result, dtype=np.float64)[..., :3]
+        t = time.perf_counter()
+        result = mi.render(scene, spp=spp, seed=seed)
+        seconds = time.perf_counter() - t
     finally:
         dr.set_thread_count(default_threads)
-    return best, image
+    return seconds, np.array(result, dtype=np.float64)[..., :3]
 
 
 def reference(path: str, scene, spp: int, defines: dict[str, str], refresh: bool):
@@ -278,33 +274,28 @@ class Tristim:
     extra: list[str]
     defines: dict[str, str]
 
-    def render(self, path: str, spp: int, seed: int, out: str,
-               repeat: int = 1) -> tuple[float, np.ndarray]:
-        """Run the command; (render seconds, whole-command seconds, image) of the
-        fastest of ``repeat`` runs, the render seconds as tristim reports them
-        (``rendered in … s``: the plan and the paths, not loading or writing,
-        as ``mi.render`` is timed). Raises CompareError with tristim's own
-        message when it fails."""
+    def render(self, path: str, spp: int, seed: int, out: str) -> tuple[float, float, np.ndarray]:
+        """Run the command; (render seconds, whole-command seconds, image), the
+        render seconds as tristim reports them (``rendered in … s``: the plan
+        and the paths, not loading or writing, as ``mi.render`` is timed).
+        Raises CompareError with tristim's own message when it fails."""
         cmd = [self.binary, "render", path, "-o", out, "--spp", str(spp), "--seed", str(seed)]
         if self.threads:
             cmd += ["--threads", str(self.threads)]
         for k, v in self.defines.items():
             cmd += ["-D", f"{k}={v}"]
         cmd += self.extra
-        best = (math.inf, math.inf)
-        for _ in range(repeat):
-            t = time.perf_counter()
-            p = subprocess.run(cmd, capture_output=True, text=True)
-            whole = time.perf_counter() - t
-            if p.returncode != 0:
-                lines = [line.strip() for line in p.stderr.splitlines() if line.strip()]
-                message = " ".join([line for line in lines if "error" in line] or lines[-3:])
-                raise CompareError(message or f"exit status {p.returncode}, no message")
-            m = re.search(r"rendered in ([0-9.]+) s", p.stderr)
-            if not m:
-                raise CompareError("tristim did not report its render time (run without -q)")
-            best = min(best, (float(m.group(1)), whole))
-        return best[0], best[1], read_exr(out)
+        t = time.perf_counter()
+        p = subprocess.run(cmd, capture_output=True, text=True)
+        whole = time.perf_counter() - t
+        if p.returncode != 0:
+            lines = [line.strip() for line in p.stderr.splitlines() if line.strip()]
+            message = " ".join([line for line in lines if "error" in line] or lines[-3:])
+            raise CompareError(message or f"exit status {p.returncode}, no message")
+        m = re.search(r"rendered in ([0-9.]+) s", p.stderr)
+        if not m:
+            raise CompareError("tristim did not report its render time (run without -q)")
+        return float(m.group(1)), whole, read_exr(out)
 
 
 def tristim_binary(path: str | None) -> str:

@@ -1353,22 +1353,25 @@ fn render_warns_of_spectral_bins_beyond_the_sampled_range() {
     let spectral = dir.path().join("s.exr");
     let s = spectral.to_str().unwrap();
     let warning = "the render draws wavelengths in 360–830 nm only";
-    let out = render_cornell_box(
-        dir.path(),
-        4,
-        4,
-        &[
-            "--spp",
-            "1",
-            "-q",
-            "--spectral-exr",
-            s,
-            "--spectral-bins",
-            "200:1000:8",
-        ],
-    );
-    assert_success(&out);
-    let err = stderr(&out);
+    let render = |bins: &str| {
+        let out = render_cornell_box(
+            dir.path(),
+            4,
+            4,
+            &[
+                "--spp",
+                "1",
+                "-q",
+                "--spectral-exr",
+                s,
+                "--spectral-bins",
+                bins,
+            ],
+        );
+        assert_success(&out);
+        stderr(&out)
+    };
+    let err = render("200:1000:8");
     assert!(
         err.contains("--spectral-bins 200:1000:8") && err.contains(warning),
         "{err}"
@@ -1384,22 +1387,8 @@ fn render_warns_of_spectral_bins_beyond_the_sampled_range() {
         assert_eq!(total == 0.0, zero, "{name}: {total}");
     }
     // Bins within the range: no warning.
-    let out = render_cornell_box(
-        dir.path(),
-        4,
-        4,
-        &[
-            "--spp",
-            "1",
-            "-q",
-            "--spectral-exr",
-            s,
-            "--spectral-bins",
-            "400:700:3",
-        ],
-    );
-    assert_success(&out);
-    assert!(!stderr(&out).contains("warning"), "{}", stderr(&out));
+    let err = render("400:700:3");
+    assert!(!err.contains("warning"), "{err}");
 }
 
 #[test]

@@ -1958,8 +1958,9 @@ fn plane_candidate(transform: &Transform, ray: &Ray, t_max: f64) -> Option<(f64,
 /// to world units along the normal, so that an origin offset past it by
 /// [`offset_ray_origin`] lands on the correct side of the plane as the
 /// inverse transform computes it. `z_scale` is the plane's
-/// [`plane_z_scale`]. The object point is exact, so the transform's bound
-/// is its rounding term alone: γ₃ (Σⱼ |mᵢⱼ pⱼ| + |mᵢ₃|) per coordinate.
+/// [`plane_z_scale`]. The object point (x, y, 0) is exact, so the
+/// transform's bound is its rounding term alone, γ₃ (|mᵢ₀ x| + |mᵢ₁ y| +
+/// |mᵢ₃|) per coordinate (the z term is 0).
 #[inline]
 fn plane_point(
     transform: &Transform,
@@ -1969,16 +1970,10 @@ fn plane_point(
     y: f64,
 ) -> (Point3<f64>, Vector3<f64>) {
     let m = &transform.to_world;
-    let p = Point3::new(x, y, 0.0);
-    let mut error = Vector3::zeros();
-    for i in 0..3 {
-        error[i] = gamma(3)
-            * ((m[(i, 0)] * p.x).abs()
-                + (m[(i, 1)] * p.y).abs()
-                + (m[(i, 2)] * p.z).abs()
-                + m[(i, 3)].abs());
-    }
-    let point = affine_point(m, &p);
+    let mut error = Vector3::from_fn(|i, _| {
+        gamma(3) * ((m[(i, 0)] * x).abs() + (m[(i, 1)] * y).abs() + m[(i, 3)].abs())
+    });
+    let point = affine_point(m, &Point3::new(x, y, 0.0));
     let m = transform.inverse_matrix();
     let z_error = gamma(3)
         * ((m[(2, 0)] * point.x).abs()
