@@ -2,8 +2,10 @@
 //!
 //! A thin layer over the library's public API: argument parsing, reading
 //! files or stdin, formatting output. Errors go to stderr as
-//! `tristim: error: ...` with exit code 2; a closed pipe on stdout (as in
-//! `tristim ... | head`) ends the program quietly with success.
+//! `tristim: error: ...`; the exit code is 2 for a usage error (an unknown or
+//! malformed option, a flag value outside its domain) and 1 for bad data (the
+//! content of a file or of stdin, or a failed read or write). A closed pipe on
+//! stdout (as in `tristim ... | head`) ends the program quietly with success.
 
 mod brdf;
 mod chromaticity;
@@ -77,8 +79,27 @@ pub enum CliError {
     Library(tristimulus::Error),
     /// Writing output or reading input failed.
     Io(io::Error),
-    /// Arguments that parse but make no sense together.
+    /// Arguments that parse but make no sense together, or a flag's value
+    /// outside its domain: exit 2.
     Usage(String),
+    /// Bad data in a file or on stdin (named in the message): exit 1.
+    Data(String),
+}
+
+impl CliError {
+    /// The process's exit code for this error: 2 for usage, 1 for data.
+    pub fn exit_code(&self) -> u8 {
+        match self {
+            CliError::Usage(_) => 2,
+            CliError::Data(_) | CliError::Io(_) => 1,
+            CliError::Library(e) => match e {
+                tristimulus::Error::Csv { .. }
+                | tristimulus::Error::EmptyInput { .. }
+                | tristimulus::Error::Io { .. } => 1,
+                _ => 2,
+            },
+        }
+    }
 }
 
 impl std::fmt::Display for CliError {
@@ -99,7 +120,7 @@ impl std::fmt::Display for CliError {
                 write!(f, "{text}")
             }
             CliError::Io(e) => write!(f, "{e}"),
-            CliError::Usage(m) => write!(f, "{m}"),
+            CliError::Usage(m) | CliError::Data(m) => write!(f, "{m}"),
         }
     }
 }
@@ -117,7 +138,10 @@ impl From<io::Error> for CliError {
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => return clap_exit(e),
+    };
     let stdout = io::stdout();
     let mut out = io::BufWriter::new(stdout.lock());
     let result = match cli.command {
@@ -142,6 +166,30 @@ fn main() -> ExitCode {
         Err(CliError::Io(e)) if e.kind() == io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("tristim: error: {e}");
+            ExitCode::from(e.exit_code())
+        }
+    }
+}
+
+/// Prints clap's help or version (exit 0) or its usage error under the one
+/// prefix, `tristim: error: ...` (exit 2).
+fn clap_exit(e: clap::Error) -> ExitCode {
+    use clap::error::ErrorKind;
+    match e.kind() {
+        ErrorKind::DisplayHelp
+        | ErrorKind::DisplayVersion
+        | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+            let _ = e.print();
+            if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand {
+                ExitCode::from(2)
+            } else {
+                ExitCode::SUCCESS
+            }
+        }
+        _ => {
+            let text = e.render().to_string();
+            let text = text.strip_prefix("error: ").unwrap_or(&text);
+            eprint!("tristim: error: {text}");
             ExitCode::from(2)
         }
     }

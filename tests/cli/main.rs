@@ -549,8 +549,28 @@ fn convert_batch_error_names_the_line_and_field() {
 fn assert_clean_failure_allowing_output(out: &Output) -> String {
     let err = stderr(out);
     assert!(!err.contains("panicked"), "panic: {err}");
-    assert_eq!(out.status.code(), Some(2), "stderr: {err}");
+    assert!(
+        matches!(out.status.code(), Some(1 | 2)),
+        "exit {:?}, stderr: {err}",
+        out.status.code()
+    );
     assert!(err.starts_with("tristim: error: "), "stderr: {err}");
+    err
+}
+
+/// Asserts a usage error (exit 2: an option or a flag's value), nothing on
+/// stdout, and returns stderr.
+fn assert_usage_error(out: &Output) -> String {
+    let err = assert_clean_failure(out);
+    assert_eq!(out.status.code(), Some(2), "a usage error exits 2: {err}");
+    err
+}
+
+/// Asserts a data error (exit 1: a file's or stdin's content, or I/O),
+/// nothing on stdout, and returns stderr.
+fn assert_data_error(out: &Output) -> String {
+    let err = assert_clean_failure(out);
+    assert_eq!(out.status.code(), Some(1), "a data error exits 1: {err}");
     err
 }
 
@@ -1531,3 +1551,10 @@ fn render_in_rgb_transport_writes_the_box_and_says_so() {
         );
     }
 }
+
+// Hostile input, by class (issue 15). Each module uses the helpers above.
+mod brdf_albedo;
+mod domains;
+mod outputs;
+mod render_limits;
+mod streams;

@@ -1,0 +1,4 @@
+//! Hostile input: brdf_albedo.
+
+#[allow(unused_imports)]
+use super::*;

@@ -1,0 +1,4 @@
+//! Hostile input: domains.
+
+#[allow(unused_imports)]
+use super::*;

@@ -1,0 +1,4 @@
+//! Hostile input: outputs.
+
+#[allow(unused_imports)]
+use super::*;

@@ -1,0 +1,4 @@
+//! Hostile input: render_limits.
+
+#[allow(unused_imports)]
+use super::*;

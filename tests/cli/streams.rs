@@ -1,0 +1,4 @@
+//! Hostile input: streams.
+
+#[allow(unused_imports)]
+use super::*;
