@@ -160,13 +160,12 @@ pub fn load(path: &Path) -> Result<Scene> {
 /// warnings.
 ///
 /// # Errors
-/// [`Error::Io`] when the file cannot be read; otherwise as [`parse`].
+/// [`Error::Io`] when the file cannot be read, is not a regular file or is
+/// larger than [`MAX_TEXT_FILE_BYTES`](crate::spectrum::io::MAX_TEXT_FILE_BYTES)
+/// (see [`read_text_file`](crate::spectrum::io::read_text_file)); otherwise
+/// as [`parse`].
 pub fn load_with_params(path: &Path, params: &[(String, String)]) -> Result<(Scene, Vec<Warning>)> {
-    let text = std::fs::read_to_string(path).map_err(|source| Error::Io {
-        action: "read",
-        path: path.to_path_buf(),
-        source,
-    })?;
+    let text = crate::spectrum::io::read_text_file(path)?;
     let base_dir = match path.parent() {
         Some(dir) if !dir.as_os_str().is_empty() => dir,
         _ => Path::new("."),

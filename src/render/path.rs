@@ -174,11 +174,7 @@ impl World {
                     Sphere::new(c, radius * scale)?.into()
                 }
                 ShapeKind::Obj { path, .. } => {
-                    let text = std::fs::read_to_string(path).map_err(|e| Error::Io {
-                        action: "read",
-                        path: path.clone(),
-                        source: e,
-                    })?;
+                    let text = crate::spectrum::io::read_text_file(path)?;
                     Mesh::from_obj(&text, &path.display().to_string())?
                         .transformed(&m)?
                         .into()

@@ -1,9 +1,10 @@
 //! Reading and writing spectra as CSV.
 //!
 //! The format: the first column is the wavelength in nm, each further column
-//! one spectrum. A header line (its first cell not a number) is optional;
-//! lines starting with `#` are comments; blank lines are skipped; cells may be
-//! padded with spaces. Every fault is reported with the source name, line and
+//! one spectrum. A header line (no cell of it a number, see [`is_header_row`])
+//! is optional; lines starting with `#` are comments; blank lines are
+//! skipped; cells may be padded with spaces. Files are read with
+//! [`read_text_file`] (regular files only, size capped). Every fault is reported with the source name, line and
 //! column:
 //!
 //! ```text
@@ -113,10 +114,7 @@ pub fn parse_csv(text: &str, source_name: &str) -> Result<MultiSpectrum> {
         }
         if first_record {
             first_record = false;
-            if record
-                .get(0)
-                .is_some_and(|c| c.trim().parse::<f64>().is_err())
-            {
+            if is_header_row(record.iter()) {
                 if record.len() < 2 {
                     return Err(fail(
                         line,
@@ -134,6 +132,23 @@ pub fn parse_csv(text: &str, source_name: &str) -> Result<MultiSpectrum> {
                 );
                 width = Some((record.len(), line));
                 continue;
+            }
+            // Not a header, as some field is a number: a first cell that is
+            // not one is a mistyped wavelength (`4OO,0.9`), not a label.
+            if let Some(cell) = record.get(0).map(str::trim).filter(|c| !is_number(c)) {
+                let (k, number) = record
+                    .iter()
+                    .enumerate()
+                    .find(|(_, c)| is_number(c))
+                    .map_or((0, ""), |(k, c)| (k + 1, c.trim()));
+                return Err(fail(
+                    line,
+                    Some(1),
+                    format!(
+                        "wavelength {cell:?} is not a number, and the line is no header \
+                         since column {k} ({number}) is a number; a header names every column"
+                    ),
+                ));
             }
         }
         match width {
@@ -214,7 +229,29 @@ pub fn parse_csv(text: &str, source_name: &str) -> Result<MultiSpectrum> {
     MultiSpectrum::new(wavelengths, columns, labels)
 }
 
-/// Reads spectra from a CSV file; see [`parse_csv`] for the format.
+/// Whether a CSV row is a header: none of its fields parses as a number
+/// (`wavelength_nm,D65`). A row with a number in it is data, so that a
+/// mistyped first row (`4OO,0.9`) is an error rather than a header that
+/// silently drops a sample. [`parse_csv`] and the `tristim` commands that
+/// read CSV lines on stdin recognise a header by this rule.
+///
+/// ```
+/// use tristimulus::spectrum::io::is_header_row;
+/// assert!(is_header_row(["nm", "D65"]));
+/// assert!(!is_header_row(["4OO", "0.9"]));
+/// ```
+pub fn is_header_row<'a>(fields: impl IntoIterator<Item = &'a str>) -> bool {
+    fields.into_iter().all(|f| !is_number(f))
+}
+
+/// Whether a cell (spaces around it ignored) parses as a number, finite or not.
+fn is_number(cell: &str) -> bool {
+    cell.trim().parse::<f64>().is_ok()
+}
+
+/// Reads spectra from a CSV file; see [`parse_csv`] for the format. The file
+/// is read with [`read_text_file`]: a regular file of at most
+/// [`MAX_TEXT_FILE_BYTES`], UTF-8.
 pub fn read_csv(path: impl AsRef<Path>) -> Result<MultiSpectrum> {
     let (text, name) = read_text(path.as_ref())?;
     parse_csv(&text, &name)
@@ -222,12 +259,106 @@ pub fn read_csv(path: impl AsRef<Path>) -> Result<MultiSpectrum> {
 
 /// A file's text and its name for error messages.
 fn read_text(path: &Path) -> Result<(String, String)> {
-    let text = std::fs::read_to_string(path).map_err(|source| Error::Io {
+    Ok((read_text_file(path)?, path.display().to_string()))
+}
+
+/// The largest text file the library reads (a spectrum CSV or `.spd`, a
+/// Mitsuba scene, an OBJ mesh): 256 MiB. The largest of these in practice is
+/// a mesh, and an OBJ of 256 MiB holds some five million triangles; a file
+/// beyond that is taken for a mistake (a log, an image, a disk dump) rather
+/// than read whole into memory.
+pub const MAX_TEXT_FILE_BYTES: u64 = 256 * 1024 * 1024;
+
+/// Reads a text file whole, as the library reads every text input: only a
+/// regular file (a directory, FIFO, socket or device such as `/dev/zero` is
+/// refused before anything is read, so none can block or stream without
+/// end), at most [`MAX_TEXT_FILE_BYTES`] (checked on the size the file
+/// claims and again while reading, for a file that grows), UTF-8 (the error
+/// names the first line that is not), with a leading UTF-8 byte-order mark
+/// dropped.
+///
+/// # Errors
+/// [`Error::Io`] naming the path: the file cannot be opened or read, is not
+/// a regular file, is larger than the limit, or is not UTF-8.
+///
+/// ```
+/// use tristimulus::spectrum::io::read_text_file;
+/// let err = read_text_file("/dev/zero").unwrap_err();
+/// assert_eq!(err.to_string(), "cannot read /dev/zero: not a regular file");
+/// ```
+pub fn read_text_file(path: impl AsRef<Path>) -> Result<String> {
+    read_text_file_within(path.as_ref(), MAX_TEXT_FILE_BYTES)
+}
+
+/// [`read_text_file`] with the size limit `limit` (bytes).
+fn read_text_file_within(path: &Path, limit: u64) -> Result<String> {
+    use std::io::Read;
+    let fail = |source: std::io::Error| Error::Io {
         action: "read",
         path: path.to_path_buf(),
         source,
+    };
+    let refuse =
+        |kind: std::io::ErrorKind, message: String| fail(std::io::Error::new(kind, message));
+    let not_regular = || {
+        refuse(
+            std::io::ErrorKind::InvalidInput,
+            "not a regular file".to_string(),
+        )
+    };
+    let too_large = |what: String| {
+        refuse(
+            std::io::ErrorKind::InvalidData,
+            format!(
+                "{what}, more than the limit of {} for a text input",
+                byte_size(limit)
+            ),
+        )
+    };
+    // Checked before opening: opening a FIFO blocks until a writer comes.
+    if !std::fs::metadata(path).map_err(fail)?.is_file() {
+        return Err(not_regular());
+    }
+    let file = std::fs::File::open(path).map_err(fail)?;
+    // Checked again on the handle: the path may have been replaced since.
+    let meta = file.metadata().map_err(fail)?;
+    if !meta.is_file() {
+        return Err(not_regular());
+    }
+    if meta.len() > limit {
+        return Err(too_large(format!("{} bytes", meta.len())));
+    }
+    let mut bytes = Vec::with_capacity(meta.len() as usize);
+    file.take(limit + 1).read_to_end(&mut bytes).map_err(fail)?;
+    if bytes.len() as u64 > limit {
+        return Err(too_large("it grew while read".to_string()));
+    }
+    let mut text = String::from_utf8(bytes).map_err(|e| {
+        let valid = e.utf8_error().valid_up_to();
+        let bytes = e.as_bytes();
+        let line = bytes[..valid].iter().filter(|&&b| b == b'\n').count() + 1;
+        refuse(
+            std::io::ErrorKind::InvalidData,
+            format!(
+                "line {line} is not UTF-8 (byte 0x{:02x} at offset {valid}); save the file as UTF-8",
+                bytes[valid]
+            ),
+        )
     })?;
-    Ok((text, path.display().to_string()))
+    if text.starts_with('\u{feff}') {
+        text.drain(..'\u{feff}'.len_utf8());
+    }
+    Ok(text)
+}
+
+/// `bytes` in the largest binary unit that divides it (`256 MiB`), else in bytes.
+fn byte_size(bytes: u64) -> String {
+    for (unit, size) in [("GiB", 1u64 << 30), ("MiB", 1 << 20), ("KiB", 1 << 10)] {
+        if bytes >= size && bytes % size == 0 {
+            return format!("{} {unit}", bytes / size);
+        }
+    }
+    format!("{bytes} bytes")
 }
 
 impl Spectrum {

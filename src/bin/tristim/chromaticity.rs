@@ -7,6 +7,7 @@ use clap::Args;
 use tristimulus::chromaticity::SpectralLocus;
 use tristimulus::colorimetry::Observer;
 use tristimulus::models::ucs::Uv1960;
+use tristimulus::spectrum::io::format_f64;
 use tristimulus::temperature::{
     PlanckianLocus, cie_d, hernandez1999, kang2002, krystek1985, mccamy1992, ohno2013,
     robertson1968,
@@ -14,7 +15,42 @@ use tristimulus::temperature::{
 use tristimulus::xyz::Xy;
 
 use crate::CliError;
-use crate::convert::{for_each_line, parse_fields, white_from};
+use crate::convert::{parse_fields, white_from};
+use crate::input::{At, for_each_record};
+
+/// The largest magnitude of a chromaticity coordinate the `x,y` stdin
+/// commands take (`dominant-wavelength`, `cct`, `gamut clip`): 1e150. The
+/// geometry of the xy plane multiplies coordinates (ray–edge crossings,
+/// squared distances), and the products overflow f64 beyond about 1.3e154,
+/// where the answer would be an error blaming something else. Real colours
+/// lie in [0, 1]; an imaginary one this far out has the direction, and so
+/// the answer, of a nearer point on the same ray from the white.
+pub const MAX_CHROMATICITY: f64 = 1e150;
+
+/// The chromaticity `x,y` of one line's fields; errors name the line and
+/// the field.
+pub fn chromaticity(fields: &[&str], at: At) -> Result<Xy, CliError> {
+    let v = parse_fields(fields, false, 2, at)?;
+    for (i, (name, value)) in [("x", v[0]), ("y", v[1])].into_iter().enumerate() {
+        if value.abs() > MAX_CHROMATICITY {
+            return Err(at.field_error(
+                i + 1,
+                format!(
+                    "{name} = {} is beyond ±{}, the range of chromaticity coordinates \
+                     taken (real colours have 0 ≤ x, y ≤ 1)",
+                    format_f64(value),
+                    format_f64(MAX_CHROMATICITY)
+                ),
+            ));
+        }
+    }
+    Ok(Xy::new(v[0], v[1]))
+}
+
+/// `(x, y)` for messages, in shortest round-trip form.
+pub fn point(xy: Xy) -> String {
+    format!("({}, {})", format_f64(xy.x), format_f64(xy.y))
+}
 
 /// `tristim dominant-wavelength` arguments.
 #[derive(Debug, Args)]
@@ -48,17 +84,18 @@ pub fn run_dominant(
     let observer = Observer::named(&a.observer)?;
     let locus = SpectralLocus::new(&observer)?;
     let w = white_from("--white", &a.white, &a.observer)?;
-    let against = locus.against(w)?;
-    for_each_line(input, |line_no, fields| {
-        let at = format!("stdin line {line_no}");
-        let v = parse_fields(fields, false, 2, &at)?;
-        let xy = Xy::new(v[0], v[1]);
+    let against = locus
+        .against(w)
+        .map_err(|e| CliError::Usage(format!("--white {:?}: {e}", a.white)))?;
+    for_each_record(input, false, |at, fields| {
+        let xy = chromaticity(fields, at)?;
+        // The white is checked above: what fails now is the line's colour.
         let d = if a.complementary {
             against.complementary(xy)
         } else {
             against.dominant(xy)
         }
-        .map_err(|e| CliError::Usage(format!("{at}: {e}")))?;
+        .map_err(|e| at.error(format!("{}: {e}", point(xy))))?;
         let wl = if a.snapped { d.snapped } else { d.wavelength };
         writeln!(out, "{wl},{},{}", d.locus_point.x, d.locus_point.y)?;
         Ok(())
@@ -100,10 +137,8 @@ pub fn run_cct(a: CctArgs, input: impl BufRead, out: &mut impl Write) -> Result<
     }
     let locus = PlanckianLocus::cie1931_ohno();
     let table = (method == "ohno2013-table").then(|| ohno2013::table(&locus));
-    for_each_line(input, |line_no, fields| {
-        let at = format!("stdin line {line_no}");
-        let v = parse_fields(fields, false, 2, &at)?;
-        let xy = Xy::new(v[0], v[1]);
+    for_each_record(input, false, |at, fields| {
+        let xy = chromaticity(fields, at)?;
         let uv1960 = Uv1960::from_xy(xy);
         let uv = [uv1960.u, uv1960.v];
         let true_duv = || locus.nearest(uv).map(|(_, d)| d);
@@ -117,7 +152,7 @@ pub fn run_cct(a: CctArgs, input: impl BufRead, out: &mut impl Write) -> Result<
             "krystek1985" => krystek1985::cct(uv).and_then(|t| Ok((t, true_duv()?))),
             _ => cie_d::cct(xy).and_then(|t| Ok((t, true_duv()?))),
         };
-        let (t, d) = result.map_err(|e| CliError::Usage(format!("{at}: {e}")))?;
+        let (t, d) = result.map_err(|e| at.error(format!("{}: {e}", point(xy))))?;
         writeln!(out, "{t},{d}")?;
         Ok(())
     })

@@ -10,12 +10,12 @@ use tristimulus::difference::{self, Method};
 use tristimulus::models::convert::{Converter, Options, SPACES, Space};
 use tristimulus::models::hex;
 use tristimulus::models::lab::Lab;
-use tristimulus::models::ycbcr::{LumaWeights, Range};
+use tristimulus::models::ycbcr::{LumaWeights, Range, rgb_to_ycbcr};
 use tristimulus::models::yiq::YiqMatrix;
 use tristimulus::xyz::Xy;
 
 use crate::CliError;
-use crate::input::numbers;
+use crate::input::{At, for_each_record, numbers};
 
 /// `tristim convert` arguments.
 #[derive(Debug, Args)]
@@ -87,21 +87,42 @@ pub fn white(illuminant: &str, observer: &str) -> Result<Xy, CliError> {
 pub fn white_from(flag: &str, text: &str, observer: &str) -> Result<Xy, CliError> {
     if text.contains(',') {
         let v = numbers(text, flag)?;
-        return match v[..] {
-            [x, y] if y > 0.0 => Ok(Xy::new(x, y)),
-            _ => Err(CliError::Usage(format!(
-                "{flag} {text:?}: expected x,y with y > 0, or a name such as D65"
-            ))),
+        let [x, y] = v[..] else {
+            return Err(CliError::Usage(format!(
+                "{flag} {text:?}: expected x,y, or a name such as D65"
+            )));
         };
+        // A white has positive X, Y and Z: x > 0, y > 0, x + y < 1. (Lab,
+        // Luv and adaptation divide by each; the spectral locus, which holds
+        // every real white, lies inside that triangle.)
+        let z = 1.0 - x - y;
+        if !(x > 0.0 && y > 0.0 && z > 0.0) {
+            let (what, value) = if x <= 0.0 {
+                ("x", x)
+            } else if y <= 0.0 {
+                ("y", y)
+            } else {
+                ("1 - x - y", z)
+            };
+            return Err(CliError::Usage(format!(
+                "{flag} {text:?}: {what} = {value} is not positive; a white needs x > 0, \
+                 y > 0 and x + y < 1 (positive X, Y and Z), e.g. 0.3127,0.329 (D65)"
+            )));
+        }
+        return Ok(Xy::new(x, y));
     }
-    Ok(datasets::illuminant_xy(text, observer)?)
+    datasets::illuminant_xy(text, observer)
+        .map_err(|e| CliError::Usage(format!("{flag} {text:?}: {e}")))
 }
 
 fn options(a: &ConvertArgs) -> Result<Options, CliError> {
     let cat = if a.adaptation.trim().eq_ignore_ascii_case("none") {
         None
     } else {
-        Some(Cat::from_name(&a.adaptation)?)
+        Some(
+            Cat::from_name(&a.adaptation)
+                .map_err(|e| CliError::Usage(format!("--adaptation {:?}: {e}", a.adaptation)))?,
+        )
     };
     let (rgb_space, _) = space(&a.rgb)?;
     let rgb = rgb_space
@@ -119,7 +140,13 @@ fn options(a: &ConvertArgs) -> Result<Options, CliError> {
     let range = match a.ycbcr_range.trim().to_ascii_lowercase().as_str() {
         "full" => Range::Full,
         r => match r.strip_prefix("legal-").map(str::parse::<u32>) {
-            Some(Ok(bits)) => Range::Legal { bits },
+            Some(Ok(bits)) => {
+                let range = Range::Legal { bits };
+                // Checked here to name the flag (the converter checks too).
+                rgb_to_ycbcr([0.0; 3], LumaWeights::BT709, range)
+                    .map_err(|e| CliError::Usage(format!("--ycbcr-range {r:?}: {e}")))?;
+                range
+            }
             _ => {
                 return Err(CliError::Usage(format!(
                     "--ycbcr-range {r:?}: expected full or legal-BITS (legal-8, legal-10)"
@@ -132,7 +159,8 @@ fn options(a: &ConvertArgs) -> Result<Options, CliError> {
         cat,
         rgb,
         yiq,
-        ycbcr_weights: LumaWeights::named(&a.ycbcr_weights)?,
+        ycbcr_weights: LumaWeights::named(&a.ycbcr_weights)
+            .map_err(|e| CliError::Usage(format!("--ycbcr-weights {:?}: {e}", a.ycbcr_weights)))?,
         ycbcr_range: range,
     })
 }
@@ -166,29 +194,31 @@ fn shortened(text: &str) -> String {
     }
 }
 
-/// Parses the fields of one colour: numbers, or one hex string.
+/// Parses the fields of one colour: numbers, or one hex string; errors
+/// name `at` (and the field).
 pub fn parse_fields(
     fields: &[&str],
     hex_input: bool,
     n: usize,
-    at: &str,
+    at: At,
 ) -> Result<Vec<f64>, CliError> {
     if hex_input {
         return match fields {
-            [h] => Ok(hex::parse(h)
-                .map_err(|e| CliError::Usage(format!("{at}: {e}")))?
-                .to_vec()),
-            _ => Err(CliError::Usage(format!(
-                "{at}: hex takes one '#rrggbb' field, got {}",
+            [h] => Ok(hex::parse(h).map_err(|e| at.error(e))?.to_vec()),
+            _ => Err(at.error(format!(
+                "hex takes one '#rrggbb' field, got {}",
                 fields.len()
             ))),
         };
     }
     if fields.len() != n {
-        return Err(CliError::Usage(format!(
-            "{at}: expected {n} values, got {}",
-            fields.len()
-        )));
+        let hint = match fields {
+            [f] if f.trim().starts_with('#') && hex::parse(f).is_ok() => {
+                " (a hex colour: `tristim convert --from hex` reads those)"
+            }
+            _ => "",
+        };
+        return Err(at.error(format!("expected {n} values, got {}{hint}", fields.len())));
     }
     fields
         .iter()
@@ -199,11 +229,7 @@ pub fn parse_fields(
                 .ok()
                 .filter(|v| v.is_finite())
                 .ok_or_else(|| {
-                    CliError::Usage(format!(
-                        "{at}, field {}: {:?} is not a finite number",
-                        i + 1,
-                        shortened(t)
-                    ))
+                    at.field_error(i + 1, format!("{:?} is not a finite number", shortened(t)))
                 })
         })
         .collect()
@@ -214,17 +240,17 @@ fn emit(
     converter: &Converter,
     values: &[f64],
     hex_output: bool,
-    at: &str,
+    at: At,
 ) -> Result<(), CliError> {
-    let result = converter.convert(values)?;
+    let result = converter.convert(values).map_err(|e| at.error(e))?;
     if hex_output {
-        let h = hex::format([result[0], result[1], result[2]])
-            .map_err(|e| CliError::Usage(format!("{at}: {e}")))?;
+        let h = hex::format([result[0], result[1], result[2]]).map_err(|e| at.error(e))?;
         writeln!(out, "{h}")?;
     } else {
         if let Some(bad) = result.iter().find(|v| !v.is_finite()) {
-            return Err(CliError::Usage(format!(
-                "{at}: the result has a non-finite value ({bad}) in {}",
+            return Err(at.error(format!(
+                "the result has a non-finite value ({bad}) in {}; the values are too large \
+                 for the conversion",
                 converter.to().name()
             )));
         }
@@ -241,44 +267,25 @@ pub fn run_convert(
 ) -> Result<(), CliError> {
     let (from, hex_input) = space(&a.from)?;
     let (to, hex_output) = space(&a.to)?;
-    let converter = Converter::new(from, to, &options(&a)?)?;
+    let options = options(&a)?;
+    let converter = Converter::new(from, to, &options).map_err(|e| match e {
+        // The working white is --illuminant's (it is checked to have
+        // positive XYZ there; the library may refuse more).
+        tristimulus::Error::InvalidArgument { what: "white", .. } => {
+            CliError::Usage(format!("--illuminant {:?}: {e}", a.illuminant))
+        }
+        e => CliError::Library(e),
+    })?;
     let n = from.components();
     if !a.values.is_empty() {
         let fields = argument_fields(&a.values);
-        let values = parse_fields(&fields, hex_input, n, "arguments")?;
-        return emit(out, &converter, &values, hex_output, "arguments");
+        let values = parse_fields(&fields, hex_input, n, At::Arguments)?;
+        return emit(out, &converter, &values, hex_output, At::Arguments);
     }
-    for_each_line(input, |line_no, fields| {
-        let at = format!("stdin line {line_no}");
-        let values = parse_fields(fields, hex_input, n, &at)?;
-        emit(out, &converter, &values, hex_output, &at)
+    for_each_record(input, hex_input, |at, fields| {
+        let values = parse_fields(fields, hex_input, n, at)?;
+        emit(out, &converter, &values, hex_output, at)
     })
-}
-
-/// Calls `f` with each non-empty stdin line's comma-separated fields.
-pub fn for_each_line(
-    mut input: impl BufRead,
-    mut f: impl FnMut(u64, &[&str]) -> Result<(), CliError>,
-) -> Result<(), CliError> {
-    let mut line = String::new();
-    let mut line_no = 0u64;
-    loop {
-        line.clear();
-        if input
-            .read_line(&mut line)
-            .map_err(|e| CliError::Usage(format!("stdin line {}: {e}", line_no + 1)))?
-            == 0
-        {
-            return Ok(());
-        }
-        line_no += 1;
-        let text = line.trim_end_matches(['\n', '\r']);
-        if text.trim().is_empty() {
-            continue;
-        }
-        let fields: Vec<&str> = text.split(',').collect();
-        f(line_no, &fields)?;
-    }
 }
 
 /// `tristim delta-e` arguments.
@@ -330,16 +337,16 @@ pub fn run_delta_e(
             }
         };
     }
-    let one = |out: &mut dyn Write, v: &[f64], at: &str| -> Result<(), CliError> {
+    let one = |out: &mut dyn Write, v: &[f64], at: At| -> Result<(), CliError> {
         let d = difference::delta_e(
             Lab::new(v[0], v[1], v[2]),
             Lab::new(v[3], v[4], v[5]),
             method,
         );
         if !d.is_finite() {
-            return Err(CliError::Usage(format!(
-                "{at}: the colour difference is not finite ({d}); the Lab values are \
-                 too large for the formula"
+            return Err(at.error(format!(
+                "the colour difference is not finite ({d}); the Lab values are too large \
+                 for the formula"
             )));
         }
         writeln!(out, "{d}")?;
@@ -347,12 +354,11 @@ pub fn run_delta_e(
     };
     if !a.values.is_empty() {
         let fields = argument_fields(&a.values);
-        let v = parse_fields(&fields, false, 6, "arguments")?;
-        return one(out, &v, "arguments");
+        let v = parse_fields(&fields, false, 6, At::Arguments)?;
+        return one(out, &v, At::Arguments);
     }
-    for_each_line(input, |line_no, fields| {
-        let at = format!("stdin line {line_no}");
-        let v = parse_fields(fields, false, 6, &at)?;
-        one(out, &v, &at)
+    for_each_record(input, false, |at, fields| {
+        let v = parse_fields(fields, false, 6, at)?;
+        one(out, &v, at)
     })
 }

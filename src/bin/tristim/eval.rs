@@ -3,7 +3,8 @@
 //! Each stdin line is one request, `{"id": ..., "fn": "<name>", ...args}`;
 //! each stdout line the answer, `{"id": ..., "ok": <result>}` or
 //! `{"id": ..., "error": "<message>"}`, in order. A malformed line gets an
-//! error answer and the stream goes on. Numbers travel as JSON numbers in
+//! error answer and the stream goes on; a line longer than
+//! [`MAX_REQUEST_BYTES`] ends it with an error (exit 1). Numbers travel as JSON numbers in
 //! shortest round-trip form, so nothing is lost either way.
 //!
 //! Spectra travel as `{"wavelengths": [...], "values": [...]}` and shapes as
@@ -27,6 +28,14 @@ use tristimulus::spectrum::{Extrapolator, Interpolator, MultiSpectrum, SpectralS
 use tristimulus::xyz::{Xy, Xyz};
 
 use crate::CliError;
+use crate::input::{Lines, not_utf8};
+
+/// The longest request line, in bytes: 16 MiB. A request carries a few
+/// spectra or tables of some thousand samples (a CMF table at 1 nm is about
+/// 30 KB as JSON); the limit bounds the memory one line can take, and a
+/// longer line ends the stream with an error naming it (it cannot be
+/// answered, and skipping to its end could take without end).
+pub const MAX_REQUEST_BYTES: usize = 16 * 1024 * 1024;
 
 #[path = "eval_models.rs"]
 mod models;
@@ -185,18 +194,14 @@ pub const FUNCTIONS: &[(&str, &[&str])] = &[
     ),
 ];
 
-pub fn run(mut input: impl BufRead, out: &mut impl Write) -> Result<(), CliError> {
-    let mut buffer = Vec::new();
-    let mut line_no = 0u64;
-    loop {
-        buffer.clear();
-        if input.read_until(b'\n', &mut buffer)? == 0 {
-            return Ok(());
-        }
-        line_no += 1;
+pub fn run(input: impl BufRead, out: &mut impl Write) -> Result<(), CliError> {
+    let mut lines = Lines::new(input, MAX_REQUEST_BYTES);
+    while let Some((line_no, bytes)) = lines.next_bytes()? {
         // A line that is not UTF-8 is answered, like any malformed line.
-        let answer = match std::str::from_utf8(&buffer) {
-            Err(e) => json!({"id": null, "error": format!("line {line_no}: not UTF-8: {e}")}),
+        let answer = match std::str::from_utf8(bytes) {
+            Err(e) => {
+                json!({"id": null, "error": format!("line {line_no}: {}", not_utf8(bytes, &e))})
+            }
             Ok(line) if line.trim().is_empty() => continue,
             Ok(line) => match serde_json::from_str::<Value>(line) {
                 Ok(request) => {
@@ -213,6 +218,7 @@ pub fn run(mut input: impl BufRead, out: &mut impl Write) -> Result<(), CliError
         };
         writeln!(out, "{answer}")?;
     }
+    Ok(())
 }
 
 type Answer = Result<Value, String>;

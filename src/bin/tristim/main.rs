@@ -92,10 +92,18 @@ impl CliError {
         match self {
             CliError::Usage(_) => 2,
             CliError::Data(_) | CliError::Io(_) => 1,
+            // The library's errors about the content of a file it read (a
+            // CSV or .spd spectrum, a scene, a mesh) or about reading it are
+            // data; the rest concern the values the command passed, which
+            // come from its options.
             CliError::Library(e) => match e {
                 tristimulus::Error::Csv { .. }
                 | tristimulus::Error::EmptyInput { .. }
-                | tristimulus::Error::Io { .. } => 1,
+                | tristimulus::Error::Io { .. }
+                | tristimulus::Error::InvalidArgument {
+                    what: "scene file" | "Wavefront OBJ",
+                    ..
+                } => 1,
                 _ => 2,
             },
         }

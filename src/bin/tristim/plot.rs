@@ -551,13 +551,8 @@ pub fn run_gamut(
         }
         GamutCommand::Inside { name } => {
             let p = gamut_polygon(&name)?;
-            crate::convert::for_each_line(input, |line_no, fields| {
-                let v = crate::convert::parse_fields(
-                    fields,
-                    false,
-                    2,
-                    &format!("stdin line {line_no}"),
-                )?;
+            crate::input::for_each_record(input, false, |at, fields| {
+                let v = crate::convert::parse_fields(fields, false, 2, at)?;
                 let word = match p.contains(Xy::new(v[0], v[1])) {
                     Containment::Inside => "inside",
                     Containment::OnBoundary => "boundary",
@@ -570,11 +565,17 @@ pub fn run_gamut(
         GamutCommand::Clip { name, white: w } => {
             let p = gamut_polygon(&name)?;
             let white_xy = white_from("--white", &w, "cie1931-2")?;
-            crate::convert::for_each_line(input, |line_no, fields| {
-                let at = format!("stdin line {line_no}");
-                let v = crate::convert::parse_fields(fields, false, 2, &at)?;
-                let c = clip_to_gamut(Xy::new(v[0], v[1]), white_xy, &p)
-                    .map_err(|e| CliError::Usage(format!("{at}: {e}")))?;
+            if p.contains(white_xy) != Containment::Inside {
+                return Err(CliError::Usage(format!(
+                    "--white {w:?}: ({}, {}) is not inside the {name} gamut; clipping \
+                     moves colours toward a white inside it",
+                    white_xy.x, white_xy.y
+                )));
+            }
+            crate::input::for_each_record(input, false, |at, fields| {
+                let xy = crate::chromaticity::chromaticity(fields, at)?;
+                let c = clip_to_gamut(xy, white_xy, &p)
+                    .map_err(|e| at.error(format!("{}: {e}", crate::chromaticity::point(xy))))?;
                 writeln!(out, "{},{}", c.x, c.y)?;
                 Ok(())
             })

@@ -9,7 +9,7 @@ use tristimulus::colorimetry::photometry::{
 use tristimulus::colorimetry::{K_M, Method, Normalisation, Observer, sd_to_xyz};
 use tristimulus::datasets;
 use tristimulus::models::lab::xyz_to_lab;
-use tristimulus::spectrum::blackbody::{PlanckConstants, blackbody};
+use tristimulus::spectrum::blackbody::{PlanckConstants, blackbody, planck_law};
 use tristimulus::spectrum::daylight::{
     d_series_from_cct, d_series_from_nominal_cct, d_series_from_xy,
 };
@@ -164,7 +164,9 @@ pub fn run(command: SpectrumCommand, out: &mut impl Write) -> Result<(), CliErro
                 }
             };
             constants.n = n;
-            pairs(&blackbody(temperature, shape, &constants)?, out)
+            let sd = blackbody(temperature, shape, &constants)
+                .map_err(|e| blackbody_error(e, temperature, shape, &constants))?;
+            pairs(&sd, out)
         }
         SpectrumCommand::Xyz {
             illuminant,
@@ -257,7 +259,7 @@ fn show(source: &str, out: &mut impl Write) -> Result<(), CliError> {
     let (name, spectra) = input::spectra(source)?;
     let w = spectra.wavelengths();
     writeln!(out, "source:       {name}")?;
-    let is_file = std::path::Path::new(source).is_file();
+    let is_file = input::is_file_argument(source);
     if let Some(d) = datasets::find(source).ok().filter(|_| !is_file) {
         writeln!(out, "dataset:      {} ({})", d.name(), d.kind().name())?;
         writeln!(out, "title:        {}", d.title())?;
@@ -422,11 +424,14 @@ fn xyz(
             normalisation,
         )
         .map_err(|e| {
-            CliError::Usage(format!(
-                "{file}, spectrum {} ({}): {e}",
-                j + 1,
-                spectra.labels()[j]
-            ))
+            let text = format!("{file}, spectrum {} ({}): {e}", j + 1, spectra.labels()[j]);
+            // A file's spectrum is data; a dataset's is sound, and fails
+            // only with the options chosen.
+            if input::is_file_argument(file) {
+                CliError::Data(text)
+            } else {
+                CliError::Usage(text)
+            }
         })?;
         let line = match (output, white) {
             ("lab", Some(white)) => {
@@ -475,6 +480,42 @@ fn photometry(vision: &str, source: &str, out: &mut impl Write) -> Result<(), Cl
         )?;
     }
     Ok(())
+}
+
+/// A failed `spectrum blackbody` attributed to its flag: the temperature or
+/// `--n` out of their domain, or a temperature so high that the radiance
+/// overflows f64 (named with the first wavelength where it does).
+fn blackbody_error(
+    e: tristimulus::Error,
+    t: f64,
+    shape: tristimulus::spectrum::SpectralShape,
+    constants: &PlanckConstants,
+) -> CliError {
+    match e {
+        tristimulus::Error::InvalidArgument {
+            what: "Planck constants",
+            ..
+        } => CliError::Usage(format!("--n {}: {e}", constants.n)),
+        tristimulus::Error::InvalidArgument {
+            what: "temperature",
+            ..
+        } => CliError::Usage(format!("--temperature {}: {e}", format_f64(t))),
+        e => {
+            let overflow = shape.wavelengths().into_iter().find(|&w| {
+                !planck_law(w * 1e-9, t, constants).is_ok_and(|l| (l * 1e-9).is_finite())
+            });
+            match overflow {
+                Some(w) => CliError::Usage(format!(
+                    "--temperature {}: the spectral radiance overflows at {} nm (it exceeds \
+                     the largest f64, {} W·sr⁻¹·m⁻²·nm⁻¹); give a lower temperature",
+                    format_f64(t),
+                    format_f64(w),
+                    format_f64(f64::MAX)
+                )),
+                None => CliError::Usage(format!("--temperature {}: {e}", format_f64(t))),
+            }
+        }
+    }
 }
 
 /// Writes `wavelength,value` lines, no header.
