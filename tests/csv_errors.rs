@@ -6,7 +6,7 @@ use std::path::PathBuf;
 
 use tristimulus::Error;
 use tristimulus::spectrum::Spectrum;
-use tristimulus::spectrum::io::{parse_csv, read_csv};
+use tristimulus::spectrum::io::{MAX_TEXT_FILE_BYTES, parse_csv, read_csv, read_spd};
 
 /// The Display text of the error `parse_csv` gives for `text` read as `bad.csv`.
 fn fault(text: &str) -> String {
@@ -59,8 +59,8 @@ fn non_numeric_value_cell_names_line_and_column() {
 
 #[test]
 fn non_numeric_wavelength_cell_after_the_first_line_names_column_1() {
-    // On the first line a non-numeric first cell makes a header; after it,
-    // the same cell is a fault.
+    // After the first line a non-numeric cell is a fault whatever the others
+    // hold (on the first line a row of no numbers at all is a header).
     assert_eq!(
         fault("400,0.1\nabc,0.2\n"),
         "bad.csv line 2, column 1: wavelength \"abc\" is not a number"
@@ -328,4 +328,122 @@ fn exponent_notation_is_read() {
     let s = parse_csv("4e2,1e-300\n4.1E2,2.5e+10\n", "inline").unwrap();
     assert_eq!(s.wavelengths(), [400.0, 410.0]);
     assert_eq!(s.values(0).unwrap(), [1e-300, 2.5e10]);
+}
+
+// The header rule: a header has no numeric field.
+
+#[test]
+fn mistyped_first_row_is_an_error_naming_line_1_not_a_header() {
+    // `4OO` (letters O) for 400: the row is data, as 0.9 is a number, and
+    // the 400 nm sample is not silently dropped.
+    assert_eq!(
+        fault("4OO,0.9\n410,0.8\n"),
+        "bad.csv line 1, column 1: wavelength \"4OO\" is not a number, and the line is no \
+         header since column 2 (0.9) is a number; a header names every column"
+    );
+    // After comments the first row is still the one checked, by its line.
+    assert_eq!(location("# note\n\n4OO,0.9\n"), (3, Some(1)));
+}
+
+#[test]
+fn first_row_without_any_number_is_a_header() {
+    let s = parse_csv("nm,4OO\n400,0.9\n410,0.8\n", "ok.csv").unwrap();
+    assert_eq!(s.labels(), ["4OO"]);
+    assert_eq!(s.wavelengths(), [400.0, 410.0]);
+}
+
+// Files: only regular files, of bounded size, in UTF-8.
+
+/// A fresh directory under the system temporary directory, removed when dropped.
+struct TempDir(PathBuf);
+
+impl TempDir {
+    fn new(name: &str) -> TempDir {
+        let path = std::env::temp_dir().join(format!("tristim-csv-{}-{name}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&path);
+        std::fs::create_dir_all(&path).expect("create temporary directory");
+        TempDir(path)
+    }
+}
+
+impl Drop for TempDir {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+#[test]
+fn read_csv_of_a_device_is_refused_as_not_a_regular_file_before_reading() {
+    // /dev/zero would stream zeros without end; nothing of it is read.
+    let start = std::time::Instant::now();
+    let err = read_csv("/dev/zero").unwrap_err();
+    assert_eq!(err.to_string(), "cannot read /dev/zero: not a regular file");
+    assert!(matches!(err, Error::Io { action: "read", .. }), "{err:?}");
+    assert!(start.elapsed() < std::time::Duration::from_secs(5));
+}
+
+#[test]
+fn read_csv_of_a_directory_or_fifo_is_refused_without_blocking() {
+    let dir = TempDir::new("special");
+    let err = read_csv(&dir.0).unwrap_err().to_string();
+    assert_eq!(
+        err,
+        format!("cannot read {}: not a regular file", dir.0.display())
+    );
+    // A FIFO with no writer: opening it would block; it is refused first.
+    let fifo = dir.0.join("pipe.csv");
+    let made = std::process::Command::new("mkfifo").arg(&fifo).status();
+    if made.is_ok_and(|s| s.success()) {
+        let err = read_spd(&fifo).unwrap_err().to_string();
+        assert_eq!(
+            err,
+            format!("cannot read {}: not a regular file", fifo.display())
+        );
+    }
+}
+
+#[test]
+fn read_csv_of_a_file_over_the_size_limit_is_refused_naming_the_limit() {
+    let dir = TempDir::new("large");
+    let path = dir.0.join("huge.csv");
+    // Sparse: a claimed size one byte over the limit costs no disk.
+    let file = std::fs::File::create(&path).unwrap();
+    file.set_len(MAX_TEXT_FILE_BYTES + 1).unwrap();
+    drop(file);
+    let err = read_csv(&path).unwrap_err().to_string();
+    assert_eq!(
+        err,
+        format!(
+            "cannot read {}: {} bytes, more than the limit of 256 MiB for a text input",
+            path.display(),
+            MAX_TEXT_FILE_BYTES + 1
+        )
+    );
+}
+
+#[test]
+fn read_csv_of_a_file_that_is_not_utf8_names_the_line() {
+    let dir = TempDir::new("latin1");
+    let path = dir.0.join("latin1.csv");
+    // 0xb5 (µ in Latin-1) at byte offset 9 + 8 + 8 = 25 of the file.
+    std::fs::write(&path, b"nm,value\n400,0.1\n410,0.2 \xb5W\n").unwrap();
+    let err = read_csv(&path).unwrap_err().to_string();
+    assert_eq!(
+        err,
+        format!(
+            "cannot read {}: line 3 is not UTF-8 (byte 0xb5 at offset 25); save the file as UTF-8",
+            path.display()
+        )
+    );
+}
+
+#[test]
+fn read_spd_drops_a_byte_order_mark_as_read_csv_does() {
+    let dir = TempDir::new("bom");
+    let spd = dir.0.join("bom.spd");
+    std::fs::write(&spd, "\u{feff}400 1.5\n500 1.6\n").unwrap();
+    assert_eq!(read_spd(&spd).unwrap().wavelengths(), [400.0, 500.0]);
+    let csv = dir.0.join("bom.csv");
+    std::fs::write(&csv, "\u{feff}nm,a\n400,1\n").unwrap();
+    assert_eq!(read_csv(&csv).unwrap().labels(), ["a"]);
 }

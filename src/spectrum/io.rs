@@ -510,3 +510,30 @@ fn csv_cell(label: &str) -> String {
         label.to_string()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_file_of_exactly_the_limit_is_read_and_one_byte_more_is_refused() {
+        let dir = std::env::temp_dir().join(format!("tristim-io-{}-limit", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("ten.txt");
+        std::fs::write(&path, "0123456789").unwrap();
+        assert_eq!(read_text_file_within(&path, 10).unwrap(), "0123456789");
+        let err = read_text_file_within(&path, 9).unwrap_err().to_string();
+        assert!(
+            err.ends_with("10 bytes, more than the limit of 9 bytes for a text input"),
+            "{err}"
+        );
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn byte_sizes_are_named_in_the_largest_unit_that_divides_them() {
+        assert_eq!(byte_size(MAX_TEXT_FILE_BYTES), "256 MiB");
+        assert_eq!(byte_size(1 << 30), "1 GiB");
+        assert_eq!(byte_size(1000), "1000 bytes");
+    }
+}

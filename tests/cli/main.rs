@@ -1,6 +1,6 @@
 //! The `tristim` binary end to end: what it prints, that its numbers are the
-//! library's bit for bit, and that every error exits 2 with a
-//! `tristim: error: ...` line and no panic.
+//! library's bit for bit, and that every error exits 2 (usage) or 1 (data)
+//! with a `tristim: error: ...` line and no panic.
 
 #![cfg(feature = "cli")]
 
@@ -170,11 +170,11 @@ fn spectrum_resample_d65_at_1_nm_parses_back_with_481_rows() {
     }
 }
 
-// Errors: exit 2, `tristim: error: ...`, no panic.
+// Errors: exit 2 for usage, 1 for data, `tristim: error: ...`, no panic.
 
 #[test]
 fn unknown_dataset_exits_2_with_a_suggestion() {
-    let err = assert_clean_failure(&run(&["spectrum", "show", "D66"]));
+    let err = assert_usage_error(&run(&["spectrum", "show", "D66"]));
     assert!(err.contains("unknown dataset \"D66\""), "{err}");
     assert!(err.contains("did you mean"), "{err}");
 }
@@ -182,7 +182,7 @@ fn unknown_dataset_exits_2_with_a_suggestion() {
 #[test]
 fn bad_blackbody_range_exits_2() {
     for range in ["360,830", "a,b,c", "830,360,1", "360,830,0", "360,830,nan"] {
-        let err = assert_clean_failure(&run(&[
+        let err = assert_usage_error(&run(&[
             "spectrum",
             "blackbody",
             "--temperature",
@@ -199,7 +199,7 @@ fn bad_blackbody_range_exits_2() {
 
 #[test]
 fn bad_resample_range_exits_2() {
-    let err = assert_clean_failure(&run(&[
+    let err = assert_usage_error(&run(&[
         "spectrum",
         "resample",
         "--interval",
@@ -216,7 +216,7 @@ fn invalid_temperature_exits_2() {
     for t in ["0", "-1", "nan", "inf"] {
         // `--temperature=-1`: as a separate word clap would take -1 for a flag.
         let arg = format!("--temperature={t}");
-        let err = assert_clean_failure(&run(&["spectrum", "blackbody", &arg]));
+        let err = assert_usage_error(&run(&["spectrum", "blackbody", &arg]));
         assert!(err.contains("temperature"), "{t}: {err}");
     }
 }
@@ -232,7 +232,7 @@ fn nonexistent_csv_file_exits_2_naming_it() {
             args.extend(["--interval", "1"]);
         }
         args.push(path);
-        let err = assert_clean_failure(&run(&args));
+        let err = assert_usage_error(&run(&args));
         assert!(err.contains(path), "{command}: {err}");
     }
 }
@@ -246,15 +246,15 @@ fn show_missing_csv_names_the_file() {
         .stdin(Stdio::null())
         .output()
         .unwrap();
-    let err = assert_clean_failure(&out);
+    let err = assert_usage_error(&out);
     assert!(err.contains("\"missing.csv\""), "{err}");
 }
 
 #[test]
-fn malformed_csv_file_exits_2_naming_file_line_and_column() {
+fn malformed_csv_file_exits_1_naming_file_line_and_column() {
     let dir = TempDir::new("malformed");
     let path = dir.file("bad.csv", "# a comment\nnm,value\n400,0.1\n390,0.2\n");
-    let err = assert_clean_failure(&run(&["spectrum", "show", path.to_str().unwrap()]));
+    let err = assert_data_error(&run(&["spectrum", "show", path.to_str().unwrap()]));
     assert_eq!(
         err.trim_end(),
         format!(
@@ -265,7 +265,7 @@ fn malformed_csv_file_exits_2_naming_file_line_and_column() {
 }
 
 #[test]
-fn csv_file_with_nan_or_ragged_rows_exits_2() {
+fn csv_file_with_nan_or_ragged_rows_exits_1() {
     let dir = TempDir::new("faults");
     for (name, text, needle) in [
         (
@@ -281,7 +281,7 @@ fn csv_file_with_nan_or_ragged_rows_exits_2() {
         ("empty.csv", "", "no data rows"),
     ] {
         let path = dir.file(name, text);
-        let err = assert_clean_failure(&run(&[
+        let err = assert_data_error(&run(&[
             "spectrum",
             "resample",
             "--interval",
@@ -397,7 +397,7 @@ fn spectrum_xyz_prints_the_librarys_values_for_each_patch() {
 
 #[test]
 fn spectrum_xyz_refuses_what_does_not_apply_and_names_the_spectrum() {
-    let err = assert_clean_failure(&run(&[
+    let err = assert_usage_error(&run(&[
         "spectrum",
         "xyz",
         "--emissive",
@@ -412,7 +412,8 @@ fn spectrum_xyz_refuses_what_does_not_apply_and_names_the_spectrum() {
         text.push_str(&format!("{},0.5\n", 380 + 2 * i));
     }
     let file = dir.file("two-nm.csv", &text);
-    let err = assert_clean_failure(&run(&[
+    // The file's spectrum is what the method cannot take: a data error.
+    let err = assert_data_error(&run(&[
         "spectrum",
         "xyz",
         "--method",
@@ -423,7 +424,7 @@ fn spectrum_xyz_refuses_what_does_not_apply_and_names_the_spectrum() {
         err.contains("spectrum 1 (sample)") && err.contains("1, 5, 10 or 20 nm"),
         "{err}"
     );
-    let err = assert_clean_failure(&run(&[
+    let err = assert_usage_error(&run(&[
         "spectrum",
         "xyz",
         "--scale",
@@ -522,15 +523,17 @@ fn convert_batch_keeps_order_and_skips_blank_lines() {
 
 #[test]
 fn convert_batch_error_names_the_line_and_field() {
-    let err = assert_clean_failure_allowing_output(&run_with_stdin(
+    let out = run_with_stdin(
         &["convert", "--from", "srgb", "--to", "lab"],
         "1,0,0\n0,1,0\n0,abc,0\n",
-    ));
+    );
+    let err = assert_clean_failure_allowing_output(&out);
+    assert_eq!(out.status.code(), Some(1), "stdin's data: {err}");
     assert!(
         err.contains("line 3") && err.contains("field 2") && err.contains("abc"),
         "{err}"
     );
-    let err = assert_clean_failure_allowing_output(&run_with_stdin(
+    let err = assert_data_error(&run_with_stdin(
         &["convert", "--from", "srgb", "--to", "lab"],
         "1,0\n",
     ));
@@ -538,7 +541,7 @@ fn convert_batch_error_names_the_line_and_field() {
         err.contains("line 1") && err.contains("expected 3 values"),
         "{err}"
     );
-    let err = assert_clean_failure_allowing_output(&run_with_stdin(
+    let err = assert_data_error(&run_with_stdin(
         &["convert", "--from", "lab", "--to", "srgb"],
         "50,nan,0\n",
     ));
@@ -689,21 +692,21 @@ fn delta_e_from_arguments_and_stdin() {
         "delta-e", "--method", "cie1976", "50", "0", "0", "53", "4", "0",
     ]));
     assert_eq!(out.trim(), "5");
-    let err = assert_clean_failure(&run(&[
+    let err = assert_usage_error(&run(&[
         "delta-e", "--method", "cie2001", "1", "2", "3", "4", "5", "6",
     ]));
     assert!(err.contains("ciede2000"), "{err}");
-    let err = assert_clean_failure_allowing_output(&run_with_stdin(&["delta-e"], "1,2,3,4,5\n"));
+    let err = assert_data_error(&run_with_stdin(&["delta-e"], "1,2,3,4,5\n"));
     assert!(err.contains("line 1") && err.contains("6 values"), "{err}");
 }
 
 #[test]
 fn delta_e_weights_are_checked_per_method_and_results_must_be_finite() {
-    let err = assert_clean_failure(&run(&[
+    let err = assert_usage_error(&run(&[
         "delta-e", "--k", "0,1,1", "50", "1", "0", "50", "0", "0",
     ]));
     assert!(err.contains("positive"), "{err}");
-    let err = assert_clean_failure(&run(&[
+    let err = assert_usage_error(&run(&[
         "delta-e", "--method", "cie1976", "--k", "1,1,1", "50", "1", "0", "50", "0", "0",
     ]));
     assert!(err.contains("takes no weights"), "{err}");
@@ -714,7 +717,7 @@ fn delta_e_weights_are_checked_per_method_and_results_must_be_finite() {
         "delta-e", "--method", "cmc-1:1", "50", "1", "0", "50", "0", "0",
     ]));
     assert_eq!(cmc11, named);
-    let err = assert_clean_failure(&run(&["delta-e", "50", "1e45", "0", "50", "0", "0"]));
+    let err = assert_usage_error(&run(&["delta-e", "50", "1e45", "0", "50", "0", "0"]));
     assert!(err.contains("not finite"), "{err}");
 }
 
@@ -785,10 +788,9 @@ fn dominant_wavelength_and_cct_read_stdin_lines() {
         "0.3,0.5\n",
     ));
     assert!(snapped.starts_with("548,"), "{snapped}");
-    let err = assert_clean_failure_allowing_output(&run_with_stdin(
-        &["dominant-wavelength"],
-        "0.3,0.5\n0.3127,0.329\n",
-    ));
+    let out = run_with_stdin(&["dominant-wavelength"], "0.3,0.5\n0.3127,0.329\n");
+    let err = assert_clean_failure_allowing_output(&out);
+    assert_eq!(out.status.code(), Some(1), "stdin's data: {err}");
     assert!(
         err.contains("line 2") && err.contains("white point"),
         "{err}"
@@ -801,7 +803,7 @@ fn dominant_wavelength_and_cct_read_stdin_lines() {
         (v[0] - 6504.3).abs() < 0.1 && (v[1] - 0.0032).abs() < 1e-4,
         "{out}"
     );
-    let err = assert_clean_failure(&run_with_stdin(&["cct", "--method", "mccamy"], "0.3,0.3\n"));
+    let err = assert_usage_error(&run_with_stdin(&["cct", "--method", "mccamy"], "0.3,0.3\n"));
     assert!(err.contains("mccamy1992"), "{err}");
 }
 
@@ -875,7 +877,7 @@ fn gamut_area_coverage_inside_and_clip() {
     assert_eq!(out, "inside\noutside\nboundary\n");
     let out = assert_success(&run_with_stdin(&["gamut", "clip", "srgb"], "0.3,0.3\n"));
     assert_eq!(out, "0.3,0.3\n");
-    let err = assert_clean_failure(&run(&["gamut", "area", "srgbb"]));
+    let err = assert_usage_error(&run(&["gamut", "area", "srgbb"]));
     assert!(err.contains("display-p3"), "{err}");
 }
 
@@ -1157,7 +1159,7 @@ fn render_writes_an_exr_of_the_cornell_box_and_rejects_bad_scenes() {
         r#"<scene version="3.0.0"><shape type="sphere"><bsdf type="conductor"><string name="material" value="Unobtainium"/></bsdf></shape></scene>"#,
     )
     .unwrap();
-    let message = assert_clean_failure(&run(&[
+    let message = assert_data_error(&run(&[
         "render",
         bad.to_str().unwrap(),
         "-o",
@@ -1165,7 +1167,7 @@ fn render_writes_an_exr_of_the_cornell_box_and_rejects_bad_scenes() {
     ]));
     assert!(message.contains("Unobtainium"), "{message}");
     std::fs::write(&bad, "<scene version=\"3.0.0\"><shape type=\"sphere\">").unwrap();
-    assert_clean_failure(&run(&[
+    assert_data_error(&run(&[
         "render",
         bad.to_str().unwrap(),
         "-o",

@@ -95,18 +95,17 @@ pub fn white_from(flag: &str, text: &str, observer: &str) -> Result<Xy, CliError
         // A white has positive X, Y and Z: x > 0, y > 0, x + y < 1. (Lab,
         // Luv and adaptation divide by each; the spectral locus, which holds
         // every real white, lies inside that triangle.)
-        let z = 1.0 - x - y;
-        if !(x > 0.0 && y > 0.0 && z > 0.0) {
-            let (what, value) = if x <= 0.0 {
-                ("x", x)
+        if !(x > 0.0 && y > 0.0 && x + y < 1.0) {
+            let fault = if x <= 0.0 {
+                format!("x = {x} is not positive")
             } else if y <= 0.0 {
-                ("y", y)
+                format!("y = {y} is not positive")
             } else {
-                ("1 - x - y", z)
+                format!("x + y = {} is not below 1", x + y)
             };
             return Err(CliError::Usage(format!(
-                "{flag} {text:?}: {what} = {value} is not positive; a white needs x > 0, \
-                 y > 0 and x + y < 1 (positive X, Y and Z), e.g. 0.3127,0.329 (D65)"
+                "{flag} {text:?}: {fault}; a white needs x > 0, y > 0 and x + y < 1 \
+                 (positive X, Y and Z), e.g. 0.3127,0.329 (D65)"
             )));
         }
         return Ok(Xy::new(x, y));
