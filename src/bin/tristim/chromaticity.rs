@@ -81,7 +81,8 @@ pub fn run_dominant(
     input: impl BufRead,
     out: &mut impl Write,
 ) -> Result<(), CliError> {
-    let observer = Observer::named(&a.observer)?;
+    let observer =
+        Observer::named(&a.observer).map_err(crate::input::flag("--observer", &a.observer))?;
     let locus = SpectralLocus::new(&observer)?;
     let w = white_from("--white", &a.white, &a.observer)?;
     let against = locus

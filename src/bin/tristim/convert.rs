@@ -68,14 +68,15 @@ fn convert_help() -> String {
     )
 }
 
-/// A space argument: a library space, or hex (encoded sRGB as a string).
-fn space(name: &str) -> Result<(Space, bool), CliError> {
+/// A space argument of `flag`: a library space, or hex (encoded sRGB as a
+/// string).
+fn space(name: &str, flag: &str) -> Result<(Space, bool), CliError> {
     if name.trim().eq_ignore_ascii_case("hex") {
         return Ok((Space::Srgb, true));
     }
     Space::named(name)
         .map(|s| (s, false))
-        .map_err(|e| CliError::Usage(format!("{e} hex")))
+        .map_err(|e| CliError::Usage(format!("{flag}: {e} hex")))
 }
 
 /// The working white from a name or `x,y` (for `--illuminant`).
@@ -123,7 +124,7 @@ fn options(a: &ConvertArgs) -> Result<Options, CliError> {
                 .map_err(|e| CliError::Usage(format!("--adaptation {:?}: {e}", a.adaptation)))?,
         )
     };
-    let (rgb_space, _) = space(&a.rgb)?;
+    let (rgb_space, _) = space(&a.rgb, "--rgb")?;
     let rgb = rgb_space
         .rgb_space()
         .ok_or_else(|| CliError::Usage(format!("--rgb {:?}: not an RGB space", a.rgb)))?;
@@ -264,8 +265,8 @@ pub fn run_convert(
     input: impl BufRead,
     out: &mut impl Write,
 ) -> Result<(), CliError> {
-    let (from, hex_input) = space(&a.from)?;
-    let (to, hex_output) = space(&a.to)?;
+    let (from, hex_input) = space(&a.from, "--from")?;
+    let (to, hex_output) = space(&a.to, "--to")?;
     let options = options(&a)?;
     let converter = Converter::new(from, to, &options).map_err(|e| match e {
         // The working white is --illuminant's (it is checked to have
@@ -309,7 +310,7 @@ pub fn run_delta_e(
     input: impl BufRead,
     out: &mut impl Write,
 ) -> Result<(), CliError> {
-    let mut method = Method::named(&a.method)?;
+    let mut method = Method::named(&a.method).map_err(crate::input::flag("--method", &a.method))?;
     if let Some(text) = &a.k {
         let k = numbers(text, "--k")?;
         if k.iter().any(|&v| v <= 0.0) {

@@ -39,6 +39,13 @@ fn looks_like_path(arg: &str) -> bool {
     arg.contains(std::path::MAIN_SEPARATOR) || arg.ends_with(".csv") || arg.ends_with(".txt")
 }
 
+/// Attributes a library error to the flag whose value caused it: a usage
+/// error `{flag} {value}: {error}`.
+pub fn flag(name: &str, value: impl fmt::Display) -> impl FnOnce(tristimulus::Error) -> CliError {
+    let prefix = format!("{name} {value}");
+    move |e| CliError::Usage(format!("{prefix}: {e}"))
+}
+
 /// Parses `START,END,STEP` (nm) into a shape.
 pub fn shape(arg: &str, what: &str) -> Result<SpectralShape, CliError> {
     let parts = numbers(arg, what)?;

@@ -197,10 +197,14 @@ pub fn run(command: SpectrumCommand, out: &mut impl Write) -> Result<(), CliErro
             let round = !no_rounding;
             let shape = range.map(|r| input::shape(&r, "--range")).transpose()?;
             let sd = match (cct, nominal, xy) {
-                (Some(t), None, None) => d_series_from_cct(t, round, shape)?,
-                (None, Some(t), None) => d_series_from_nominal_cct(t, round, shape)?,
+                (Some(t), None, None) => {
+                    d_series_from_cct(t, round, shape).map_err(input::flag("--cct", t))?
+                }
+                (None, Some(t), None) => d_series_from_nominal_cct(t, round, shape)
+                    .map_err(input::flag("--nominal", t))?,
                 (None, None, Some(xy)) => match input::numbers(&xy, "--xy")?[..] {
-                    [x, y] => d_series_from_xy(Xy::new(x, y), round, shape)?,
+                    [x, y] => d_series_from_xy(Xy::new(x, y), round, shape)
+                        .map_err(input::flag("--xy", &xy))?,
                     _ => return Err(CliError::Usage(format!("--xy {xy:?}: expected X,Y"))),
                 },
                 _ => {
@@ -321,8 +325,11 @@ fn resample(
     out: &mut impl Write,
 ) -> Result<(), CliError> {
     let (_, spectra) = input::spectra(source)?;
-    let method = method.map(Interpolator::from_name).transpose()?;
-    let extrapolator = Extrapolator::from_name(extrapolator)?;
+    let method = method
+        .map(|m| Interpolator::from_name(m).map_err(input::flag("--method", m)))
+        .transpose()?;
+    let extrapolator = Extrapolator::from_name(extrapolator)
+        .map_err(input::flag("--extrapolator", extrapolator))?;
     let w = spectra.wavelengths();
     let (start, end) = match range {
         Some(r) => match input::numbers(r, "--range")?[..] {
@@ -335,7 +342,8 @@ fn resample(
         },
         None => (w[0], w[w.len() - 1]),
     };
-    let shape = tristimulus::spectrum::SpectralShape::new(start, end, interval)?;
+    let shape = tristimulus::spectrum::SpectralShape::new(start, end, interval)
+        .map_err(input::flag("--interval", interval))?;
     let resampled: MultiSpectrum = spectra.align(shape, method, Some(extrapolator))?;
     let w = resampled.wavelengths();
     let (first, last) = (w[0], w[w.len() - 1]);
@@ -370,8 +378,8 @@ fn xyz(
     file: &str,
     out: &mut impl Write,
 ) -> Result<(), CliError> {
-    let observer = Observer::named(observer)?;
-    let method = Method::from_name(method)?;
+    let observer = Observer::named(observer).map_err(input::flag("--observer", observer))?;
+    let method = Method::from_name(method).map_err(input::flag("--method", method))?;
     if scale != 1.0 && scale != 100.0 {
         return Err(CliError::Usage(format!(
             "--scale {scale}: expected 1 or 100"
@@ -392,7 +400,7 @@ fn xyz(
         (None, Normalisation::Absolute(K_M))
     } else {
         (
-            Some(Spectrum::named(illuminant)?),
+            Some(Spectrum::named(illuminant).map_err(input::flag("--illuminant", illuminant))?),
             Normalisation::PerfectDiffuser,
         )
     };
