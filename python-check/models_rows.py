@@ -1374,15 +1374,16 @@ def model_cli_rows(Row, binary, significant):
         compare(row, run(["delta-e", "--method", method], lines), want[:, None])
     rows.append(row)
 
-    row = Row("tristim convert / delta-e errors (CLI)", "exit status 2 and the message's words",
+    row = Row("tristim convert / delta-e errors (CLI)",
+              "exit status (1 bad data, 2 usage) and the message's words",
               EXACT, ["Space::named"],
-              note="a bad field on stdin line 3 names 'line 3' and 'field'; an unknown space "
-                   "lists the valid ones")
+              note="a bad field on stdin line 3 names 'line 3' and 'field' and exits 1; an "
+                   "unknown space lists the valid ones and exits 2")
 
-    def expect_error(proc, words, what):
+    def expect_error(proc, words, what, code=1):
         row.cli_cases = getattr(row, "cli_cases", 0) + 1
-        if proc.returncode != 2:
-            row.failures.append(f"{what}: exit {proc.returncode}, expected 2")
+        if proc.returncode != code:
+            row.failures.append(f"{what}: exit {proc.returncode}, expected {code}")
         missing = [w for w in words if w not in proc.stderr]
         if missing:
             row.failures.append(f"{what}: stderr lacks {missing}: {proc.stderr.strip()}")
@@ -1398,8 +1399,8 @@ def model_cli_rows(Row, binary, significant):
     expect_error(run(["delta-e", "--method", "cie1976"], ["50,0,0,60,0,0"] * 2 + ["50,0,0,x,0,0"]),
                  ["line 3", "field"], "delta-e bad field")
     proc = run(["convert", "--from", "srbg", "--to", "lab"], good)
-    expect_error(proc, [s for s in SPACES] + ["hex"], "unknown space")
+    expect_error(proc, [s for s in SPACES] + ["hex"], "unknown space", code=2)
     expect_error(run(["delta-e", "--method", "cie2001"], ["50,0,0,60,0,0"]),
-                 ["cie1976", "ciede2000"], "unknown method")
+                 ["cie1976", "ciede2000"], "unknown method", code=2)
     rows.append(row)
     return rows
