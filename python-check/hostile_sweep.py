@@ -2194,7 +2194,8 @@ def run_case(case: Case, binary: str, base: str, opts) -> Result:
             if name in case.outputs and b[0] == "file" and a[0] == "file":
                 continue  # an output the command may rewrite in place
             if b[0] == "file" and a[0] == "file" and name not in case.outputs:
-                flags.append(f"data-loss: input {name} modified")
+                how = "modified in place" if b[1] == a[1] else "replaced by a new file"
+                flags.append(f"data-loss: input {name} {how}")
             elif b[0] != a[0] or b[:2] != a[:2]:
                 if name in case.outputs and b[0] == "file":
                     continue
