@@ -369,3 +369,15 @@ fn render_refuses_a_mesh_or_spectrum_file_that_is_a_device_or_fifo() {
         assert!(start.elapsed() < Duration::from_secs(10));
     }
 }
+
+#[test]
+fn a_command_group_without_its_subcommand_is_a_usage_error_with_the_groups_help() {
+    for args in [&[][..], &["spectrum"], &["gamut"], &["radiometry"]] {
+        let err = assert_usage_error(&run(args));
+        assert!(
+            err.starts_with("tristim: error: a subcommand is required"),
+            "{args:?}: {err}"
+        );
+        assert!(err.contains("Usage:"), "{args:?}: {err}");
+    }
+}

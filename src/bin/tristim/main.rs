@@ -180,19 +180,19 @@ fn main() -> ExitCode {
 }
 
 /// Prints clap's help or version (exit 0) or its usage error under the one
-/// prefix, `tristim: error: ...` (exit 2).
+/// prefix, `tristim: error: ...` (exit 2). A command group given without its
+/// subcommand (`tristim`, `tristim spectrum`) is a usage error whose message
+/// is the group's help.
 fn clap_exit(e: clap::Error) -> ExitCode {
     use clap::error::ErrorKind;
     match e.kind() {
-        ErrorKind::DisplayHelp
-        | ErrorKind::DisplayVersion
-        | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+        ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
             let _ = e.print();
-            if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand {
-                ExitCode::from(2)
-            } else {
-                ExitCode::SUCCESS
-            }
+            ExitCode::SUCCESS
+        }
+        ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+            eprint!("tristim: error: a subcommand is required\n\n{}", e.render());
+            ExitCode::from(2)
         }
         _ => {
             let text = e.render().to_string();
