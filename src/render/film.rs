@@ -33,6 +33,115 @@ use crate::xyz::Xyz;
 /// f64.
 const MAX_SPECTRAL_VALUES: usize = 1 << 28;
 
+/// The most pixels a film holds: 2^28 (16384 × 16384), 8 GiB of
+/// accumulators. A render's memory is further bounded by
+/// [`DEFAULT_MEMORY_LIMIT`] (see [`render_bytes`]).
+pub const MAX_PIXELS: usize = 1 << 28;
+
+/// The bytes of one pixel's accumulator: X, Y, Z and Σw, four f64.
+pub const PIXEL_BYTES: u64 = 32;
+
+/// The bytes of one spectral bin of one pixel: an f64.
+pub const BIN_BYTES: u64 = 8;
+
+/// The bytes per pixel of the developed images the library makes from a
+/// film: [`Film::rgb`] collects the XYZ (3 f64) and then the RGB (3 f64),
+/// both alive at once in the worst case.
+pub const DEVELOP_BYTES: u64 = 48;
+
+/// The memory a render may use by default for its film, its tiles in
+/// flight and its developed images ([`render_bytes`]): 4 GiB, a sixth of
+/// the 24 GiB machine this was written on, so that a render leaves room
+/// for everything else running (raise it with `RenderOptions::max_memory`
+/// or `tristim render --max-film-memory`).
+pub const DEFAULT_MEMORY_LIMIT: u64 = 4 << 30;
+
+/// How many tiles a render keeps in flight per worker thread: tiles are
+/// rendered in batches of this many per thread and merged in tile order
+/// after each batch, so that the blocks held at once are bounded (and the
+/// image does not depend on the number of threads).
+pub const TILES_PER_THREAD: usize = 4;
+
+/// The widest Gaussian filter a film takes, σ in pixels: 16 (a support of
+/// 2·4σ + 1 = 129 pixels each way, 16,641 weights per sample; a wider one
+/// makes tiles' blocks and every sample's splat grow without bound).
+pub const MAX_FILTER_STDDEV: f64 = 16.0;
+
+/// The side of a render's square tiles, pixels.
+pub const TILE: usize = 16;
+
+/// The bytes of one tile's block: (side + 2·border)² pixels of
+/// [`PIXEL_BYTES`] and `bins` × [`BIN_BYTES`], where the border is the
+/// filter's radius rounded up.
+pub fn block_bytes(filter: Filter, bins: usize) -> u64 {
+    let border = filter.radius().ceil() as u64;
+    let side = TILE as u64 + 2 * border;
+    side.saturating_mul(side)
+        .saturating_mul(PIXEL_BYTES.saturating_add(BIN_BYTES.saturating_mul(bins as u64)))
+}
+
+/// The bytes of a `width` × `height` film's accumulators with `bins`
+/// spectral bins: ([`PIXEL_BYTES`] + `bins` × [`BIN_BYTES`]) per pixel.
+pub fn film_bytes(width: usize, height: usize, bins: usize) -> u64 {
+    (width as u64)
+        .saturating_mul(height as u64)
+        .saturating_mul(PIXEL_BYTES.saturating_add(BIN_BYTES.saturating_mul(bins as u64)))
+}
+
+/// The bytes a render of a `width` × `height` film with `bins` spectral
+/// bins (0 for none) holds at its peak, counted from what it allocates:
+/// the film's accumulators ([`PIXEL_BYTES`] + `bins` × [`BIN_BYTES`] per
+/// pixel), plus the larger of the tiles in flight (`threads` ×
+/// [`TILES_PER_THREAD`] blocks of [`block_bytes`]) and the developed
+/// images ([`DEVELOP_BYTES`] per pixel, and `bins` f64 per pixel more for
+/// [`Film::spectral`]). Saturates rather than overflows.
+pub fn render_bytes(width: usize, height: usize, filter: Filter, bins: usize, threads: usize) -> u64 {
+    let pixels = (width as u64).saturating_mul(height as u64);
+    let bins = bins as u64;
+    let film = film_bytes(width, height, bins as usize);
+    let tiles = (width.div_ceil(TILE) as u64).saturating_mul(height.div_ceil(TILE) as u64);
+    let in_flight = tiles.min((threads.max(1) as u64).saturating_mul(TILES_PER_THREAD as u64));
+    let blocks = in_flight.saturating_mul(block_bytes(filter, bins as usize));
+    let develop = pixels.saturating_mul(DEVELOP_BYTES.saturating_add(BIN_BYTES.saturating_mul(bins)));
+    film.saturating_add(blocks.max(develop))
+}
+
+/// `bytes` in the largest binary unit that keeps it ≥ 1, to two
+/// significant decimals (`9.1 GiB`, `512 MiB`, `100 B`).
+pub fn format_bytes(bytes: u64) -> String {
+    const UNITS: [&str; 6] = ["B", "KiB", "MiB", "GiB", "TiB", "PiB"];
+    let mut v = bytes as f64;
+    let mut unit = 0;
+    while v >= 1024.0 && unit + 1 < UNITS.len() {
+        v /= 1024.0;
+        unit += 1;
+    }
+    if unit == 0 {
+        format!("{bytes} B")
+    } else if v >= 10.0 {
+        format!("{} {}", v.round(), UNITS[unit])
+    } else {
+        format!("{} {}", (v * 10.0).round() / 10.0, UNITS[unit])
+    }
+}
+
+/// `n` copies of `value`, or an error naming `what` and the bytes when the
+/// allocation fails (never an abort).
+fn filled<T: Clone>(n: usize, value: T, what: &str) -> Result<Vec<T>> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(n).map_err(|_| {
+        Error::invalid(
+            "film",
+            format!(
+                "cannot allocate {} for {what}",
+                format_bytes((n as u64).saturating_mul(std::mem::size_of::<T>() as u64))
+            ),
+        )
+    })?;
+    v.resize(n, value);
+    Ok(v)
+}
+
 /// The most bins of a spectral film.
 const MAX_BINS: usize = 100_000;
 
@@ -351,9 +460,21 @@ pub struct Film {
 }
 
 impl Film {
-    /// An empty film of `width` × `height` pixels.
+    /// An empty film of `width` × `height` pixels; an error when a side is
+    /// 0, there are more than [`MAX_PIXELS`], a Gaussian filter's σ is not
+    /// in (0, [`MAX_FILTER_STDDEV`]], or the memory cannot be had.
     pub fn new(width: usize, height: usize, filter: Filter) -> Result<Self> {
-        if width == 0 || height == 0 || width.saturating_mul(height) > 1 << 28 {
+        if let Filter::Gaussian { stddev } = filter {
+            if !(stddev > 0.0 && stddev <= MAX_FILTER_STDDEV) {
+                return Err(Error::invalid(
+                    "film",
+                    format!(
+                        "a Gaussian filter of stddev {stddev} pixels; expected 0 < stddev ≤ {MAX_FILTER_STDDEV}"
+                    ),
+                ));
+            }
+        }
+        if width == 0 || height == 0 || width.saturating_mul(height) > MAX_PIXELS {
             return Err(Error::invalid(
                 "film",
                 format!("{width} × {height} pixels; each side ≥ 1 and at most 2^28 pixels"),
@@ -363,7 +484,7 @@ impl Film {
             width,
             height,
             filter,
-            pixels: vec![[0.0; 4]; width * height],
+            pixels: filled(width * height, [0.0; 4], "the film's pixels")?,
             spectral: None,
         })
     }
@@ -378,7 +499,7 @@ impl Film {
             Some(total) if total <= MAX_SPECTRAL_VALUES => {
                 self.spectral = Some(SpectralAccumulator {
                     bins,
-                    values: vec![0.0; total],
+                    values: filled(total, 0.0, "the film's spectral bins")?,
                 });
                 Ok(self)
             }
@@ -461,6 +582,58 @@ impl Film {
                 }
             }
         }
+    }
+
+    /// An error naming how many pixels hold a non-finite sum (X, Y, Z, Σw
+    /// or a spectral bin): finite samples whose sum overflowed f64, which
+    /// only an emitter far too bright for the pipeline (or a degenerate
+    /// geometry concentrating light) produces. A render checks its film so.
+    pub fn check_finite(&self) -> Result<()> {
+        let bad = self.pixels_beyond(f64::MAX);
+        if bad > 0 {
+            return Err(Error::invalid(
+                "render",
+                format!(
+                    "{bad} of {} pixels are not finite (their sums overflowed);                      the likely cause is an emitter far too bright (radiance or intensity                      near 1e300) or light concentrated by a degenerate shape",
+                    self.pixels.len()
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// How many pixels have a developed value (X, Y, Z, a spectral bin's
+    /// mean) that is not finite or exceeds `limit` in magnitude: with
+    /// `f32::MAX as f64`, the pixels that a 32-bit float image cannot hold.
+    pub fn pixels_beyond(&self, limit: f64) -> usize {
+        self.beyond(limit).filter(|b| *b).count()
+    }
+
+    /// For each pixel, row by row, whether it is one of
+    /// [`Film::pixels_beyond`]'s.
+    pub fn beyond_mask(&self, limit: f64) -> Vec<bool> {
+        self.beyond(limit).collect()
+    }
+
+    fn beyond(&self, limit: f64) -> impl Iterator<Item = bool> + '_ {
+        let n = self.spectral.as_ref().map_or(0, |s| s.bins.count);
+        let out = move |v: f64| !(v.abs() <= limit);
+        self.pixels
+            .iter()
+            .enumerate()
+            .map(move |(p, px)| {
+                if px.iter().any(|v| !v.is_finite()) {
+                    return true;
+                }
+                if px[3] <= 0.0 {
+                    return false;
+                }
+                px[..3].iter().any(|v| out(v / px[3]))
+                    || self
+                        .spectral
+                        .as_ref()
+                        .is_some_and(|s| s.values[p * n..(p + 1) * n].iter().any(|v| out(v / px[3])))
+            })
     }
 
     /// The developed XYZ of every pixel, row by row from the top (black

@@ -75,6 +75,8 @@ use super::scene::{
     Scene, Sensor, SensorKind, Shape, ShapeKind, SpectrumValue, Transform,
     fov_deg_from_focal_length_mm, named_ior,
 };
+use super::film::{MAX_FILTER_STDDEV, MAX_PIXELS, PIXEL_BYTES, format_bytes};
+use super::path::{MAX_DEPTH, MAX_EMISSION, MAX_SPP};
 use crate::error::{Error, Location, Result};
 
 /// How deeply objects may nest, references included (Mitsuba's own scenes
@@ -359,6 +361,25 @@ struct Parser<'a, 'i> {
 fn tokens(text: &str) -> impl Iterator<Item = &str> {
     text.split(|c: char| c == ',' || c.is_whitespace())
         .filter(|t| !t.is_empty())
+}
+
+/// The first negative part of a spectral value as written ("-25", "-0.1
+/// at 500 nm", "rgb -1, 0.5, 0.5", "a blackbody scaled by -2"), if any.
+fn negative_part(v: &SpectrumValue) -> Option<String> {
+    match v {
+        SpectrumValue::Uniform(x) if *x < 0.0 => Some(format!("{x}")),
+        SpectrumValue::Rgb(c) if c.iter().any(|x| *x < 0.0) => {
+            Some(format!("rgb {}, {}, {}", c[0], c[1], c[2]))
+        }
+        SpectrumValue::Spectrum(pairs) => pairs
+            .iter()
+            .find(|p| p.1 < 0.0)
+            .map(|(l, v)| format!("{v} at {l} nm")),
+        SpectrumValue::Blackbody { scale, .. } if *scale < 0.0 => {
+            Some(format!("a blackbody scaled by {scale}"))
+        }
+        _ => None,
+    }
 }
 
 fn is_object_element(node: Node) -> bool {
@@ -1304,15 +1325,78 @@ impl<'a, 'i> Parser<'a, 'i> {
     }
 
     /// A spectral value: a float or integer (uniform), an `<rgb>`, a
-    /// `<spectrum>`, or a nested spectrum plugin.
+    /// `<spectrum>`, or a nested spectrum plugin; an error with its line
+    /// when any of its values is negative (every spectral parameter the
+    /// loader reads is a radiance, an intensity, a reflectance or
+    /// transmittance, or a conductor's η or k, none of which can be).
     fn spectrum(
         &mut self,
         obj: &mut Object<'a, 'i>,
         name: &'static str,
     ) -> Result<Option<SpectrumValue>> {
+        Ok(self.spectrum_at(obj, name)?.map(|(v, _)| v))
+    }
+
+    /// An emitter's `radiance` or `intensity`, as [`Self::spectrum`], and
+    /// an error with its line when a value exceeds [`MAX_EMISSION`] (a
+    /// blackbody's is its scale times Planck's law at its peak in
+    /// 360–830 nm).
+    fn emission(
+        &mut self,
+        obj: &mut Object<'a, 'i>,
+        name: &'static str,
+    ) -> Result<Option<SpectrumValue>> {
+        let Some((value, node)) = self.spectrum_at(obj, name)? else {
+            return Ok(None);
+        };
+        let largest = match &value {
+            SpectrumValue::Uniform(v) => *v,
+            SpectrumValue::Rgb(c) => c.iter().cloned().fold(0.0, f64::max),
+            SpectrumValue::Spectrum(pairs) => pairs.iter().map(|p| p.1).fold(0.0, f64::max),
+            SpectrumValue::Blackbody {
+                temperature_k,
+                scale,
+            } => {
+                use crate::spectrum::dense::{Blackbody, SpectralFunction};
+                match Blackbody::new(
+                    *temperature_k,
+                    crate::spectrum::blackbody::PlanckConstants::CODATA_2018,
+                ) {
+                    Ok(bb) => {
+                        let steps = (UNIFORM_RANGE.1 - UNIFORM_RANGE.0) as usize;
+                        (0..=steps)
+                            .map(|i| scale * bb.evaluate(UNIFORM_RANGE.0 + i as f64))
+                            .fold(0.0, |a, b| if b.is_nan() { f64::INFINITY } else { a.max(b) })
+                    }
+                    Err(_) => f64::INFINITY,
+                }
+            }
+            // Read when the scene is rendered, and checked there.
+            SpectrumValue::File(_) => 0.0,
+        };
+        if !(largest <= MAX_EMISSION) {
+            return Err(self.fail(
+                node,
+                format!(
+                    "parameter \"{name}\" of {} reaches {largest}; the renderer takes emission up to \
+                     {MAX_EMISSION:e} (its images are 32-bit floats); scale the scene's units down",
+                    obj.describe()
+                ),
+            ));
+        }
+        Ok(Some(value))
+    }
+
+    /// [`Self::spectrum`] and the element that gave it.
+    fn spectrum_at(
+        &mut self,
+        obj: &mut Object<'a, 'i>,
+        name: &'static str,
+    ) -> Result<Option<(SpectrumValue, Node<'a, 'i>)>> {
         let Some(prop) = obj.take(name) else {
             return Ok(None);
         };
+        let node = prop.node;
         let value = match prop.value {
             Value::Float(v) => SpectrumValue::Uniform(v),
             Value::Integer(i) => SpectrumValue::Uniform(i as f64),
@@ -1325,7 +1409,16 @@ impl<'a, 'i> Parser<'a, 'i> {
                 return Err(self.type_error(obj, &prop, "a <float>, an <rgb> or a <spectrum>"));
             }
         };
-        Ok(Some(value))
+        if let Some(negative) = negative_part(&value) {
+            return Err(self.fail(
+                node,
+                format!(
+                    "parameter \"{name}\" of {} is {negative}; {name} cannot be negative",
+                    obj.describe()
+                ),
+            ));
+        }
+        Ok(Some((value, node)))
     }
 
     /// An index of refraction: a number, one of Mitsuba's names, or a
@@ -1352,6 +1445,18 @@ impl<'a, 'i> Parser<'a, 'i> {
                 }
             },
             Value::Spectrum(SpectrumValue::Uniform(v)) => Ior::Constant(v),
+            Value::Spectrum(SpectrumValue::Spectrum(pairs)) => {
+                if let Some((l, v)) = pairs.iter().find(|p| p.1 <= 0.0) {
+                    return Err(self.range_error(
+                        obj,
+                        node,
+                        name,
+                        format!("{v} at {l} nm"),
+                        "a positive index at every wavelength",
+                    ));
+                }
+                Ior::Dispersive(SpectrumValue::Spectrum(pairs))
+            }
             Value::Spectrum(s) => Ior::Dispersive(s),
             Value::Object(o) if o.tag == "spectrum" || o.tag == "texture" => {
                 match self.spectrum_plugin(*o)? {
@@ -1601,7 +1706,27 @@ impl<'a, 'i> Parser<'a, 'i> {
                 }
             }
         }
+        let node = obj.node;
         self.finish(obj, &["samples_per_pass", "timeout"])?;
+        match (max_depth, rr_depth) {
+            (Some(d), _) if d > i64::from(MAX_DEPTH) => self.warn(
+                node,
+                format!(
+                    "max_depth {d} is beyond the renderer's cap of {MAX_DEPTH} segments; \
+                     paths end there"
+                ),
+            ),
+            (d, Some(rr)) if rr >= i64::from(MAX_DEPTH) && d.is_none_or(|d| d < 0 || d > rr) => {
+                self.warn(
+                    node,
+                    format!(
+                        "rr_depth {rr} is beyond the renderer's cap of {MAX_DEPTH} segments: \
+                         Russian roulette never starts, and paths end at the cap"
+                    ),
+                )
+            }
+            _ => {}
+        }
         Ok(Integrator {
             max_depth: max_depth
                 .and_then(|v| i32::try_from(v).ok())
@@ -1780,6 +1905,18 @@ impl<'a, 'i> Parser<'a, 'i> {
             self.integer(&mut obj, "height", 1, i64::from(u32::MAX))?,
             d.height,
         );
+        let pixels = u64::from(width) * u64::from(height);
+        if pixels > MAX_PIXELS as u64 {
+            return Err(self.fail(
+                obj.node,
+                format!(
+                    "{} of {width} × {height} pixels needs {} for its accumulators alone; \
+                     a film holds at most 2^28 pixels (16384 × 16384)",
+                    obj.describe(),
+                    format_bytes(pixels.saturating_mul(PIXEL_BYTES))
+                ),
+            ));
+        }
         let pixel_format = match self
             .choice(
                 &mut obj,
@@ -1853,7 +1990,12 @@ impl<'a, 'i> Parser<'a, 'i> {
             "box" => Filter::Box,
             "gaussian" => Filter::Gaussian {
                 stddev: self
-                    .float_where(&mut obj, "stddev", |v| v > 0.0, "a positive width")?
+                    .float_where(
+                        &mut obj,
+                        "stddev",
+                        |v| v > 0.0 && v <= MAX_FILTER_STDDEV,
+                        &format!("a width in (0, {MAX_FILTER_STDDEV}] pixels"),
+                    )?
                     .unwrap_or(0.5),
             },
             _ => return Err(self.fail(obj.node, unsupported_kind(&obj, &["box", "gaussian"]))),
@@ -1867,7 +2009,7 @@ impl<'a, 'i> Parser<'a, 'i> {
             return Err(self.fail(obj.node, unsupported_kind(&obj, &MITSUBA_SAMPLERS)));
         }
         let count = self
-            .integer(&mut obj, "sample_count", 1, i64::from(u32::MAX))?
+            .integer(&mut obj, "sample_count", 1, i64::from(MAX_SPP))?
             .and_then(|v| u32::try_from(v).ok())
             .unwrap_or(4);
         let seed = self
@@ -1972,7 +2114,7 @@ impl<'a, 'i> Parser<'a, 'i> {
             ));
         }
         let radiance = self
-            .spectrum(&mut obj, "radiance")?
+            .emission(&mut obj, "radiance")?
             .unwrap_or(SpectrumValue::Uniform(1.0));
         self.finish(obj, &["sampling_weight"])?;
         Ok(AreaEmitter { radiance })
@@ -2000,12 +2142,12 @@ impl<'a, 'i> Parser<'a, 'i> {
                 }
                 Emitter::Point {
                     position,
-                    intensity: self.spectrum(&mut obj, "intensity")?.unwrap_or(one),
+                    intensity: self.emission(&mut obj, "intensity")?.unwrap_or(one),
                 }
             }
             "spot" => {
                 let to_world = self.transform(&mut obj, "to_world")?.unwrap_or_default();
-                let intensity = self.spectrum(&mut obj, "intensity")?.unwrap_or(one);
+                let intensity = self.emission(&mut obj, "intensity")?.unwrap_or(one);
                 let cutoff_angle_deg = self
                     .float_where(
                         &mut obj,
@@ -2034,7 +2176,7 @@ impl<'a, 'i> Parser<'a, 'i> {
                 }
             }
             "constant" => Emitter::Constant {
-                radiance: self.spectrum(&mut obj, "radiance")?.unwrap_or(one),
+                radiance: self.emission(&mut obj, "radiance")?.unwrap_or(one),
             },
             "area" => {
                 return Err(self.fail(obj.node, "an area emitter must be nested in a <shape>"));

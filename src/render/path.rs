@@ -18,6 +18,25 @@
 //! Determinism: every (pixel, sample) draws from its own SplitMix64 stream
 //! seeded from the scene's seed and its index, and tiles merge in a fixed
 //! order, so the image is the same whatever the number of threads.
+//!
+//! # Limits
+//! Every render terminates and stays within a stated memory:
+//! - A path has at most [`MAX_DEPTH`] (1024) segments, whatever
+//!   `max_depth` (−1 included) and `rr_depth` say; otherwise depth and
+//!   Russian roulette are Mitsuba's. A path cut by the cap rather than by
+//!   the scene is counted ([`Plan::capped_paths`]; `tristim render` warns),
+//!   and the loader warns of a scene that asks for deeper paths.
+//! - At most [`MAX_SPP`] samples per pixel and [`MAX_PATHS`] paths in all
+//!   (pixels × spp): about 2.4 hours at 2 million paths a second.
+//! - The film, the tiles in flight and the developed images fit in
+//!   [`RenderOptions::max_memory`] ([`super::film::render_bytes`]; 4 GiB by
+//!   default), checked before anything is allocated; the big buffers are
+//!   allocated fallibly, so that a failure is an error, not an abort.
+//! - Emitters' radiance and intensity are finite, non-negative and at most
+//!   [`MAX_EMISSION`]; a sample that is not finite anyway (a point light
+//!   almost touching a surface) is dropped and counted
+//!   ([`Plan::dropped_samples`]), and a film whose sums overflow is an
+//!   error, never an image of infinities.
 
 use std::f64::consts::PI;
 
@@ -26,7 +45,9 @@ use rayon::prelude::*;
 
 use super::bvh::Bvh;
 use super::camera::Camera;
-use super::film::Film;
+use super::film::{
+    DEFAULT_MEMORY_LIMIT, Film, FilmBlock, TILE, TILES_PER_THREAD, format_bytes, render_bytes,
+};
 use super::geometry::{self, Disk, Hit, Mesh, Ray, Rectangle, Sphere};
 use super::material::Material;
 use super::plan::{
@@ -43,6 +64,54 @@ use crate::models::rgb::RgbSpace;
 use crate::radiometry::hemisphere::{SplitMix64, sample_uniform_sphere};
 use crate::spectrum::dense::{DenselySampled, Interleaved};
 use crate::spectrum::sampling::{SampledWavelengths, WavelengthDensity};
+
+/// The most segments a path has, whatever the scene's `max_depth` and
+/// `rr_depth`: 1024. A diffuse surface of albedo 0.9 keeps 0.9^1024 ≈
+/// 1e-47 of a path's throughput by then, so the cap changes nothing visible
+/// in any scene that loses energy; in a closed box of albedo 1 without
+/// roulette it is what ends paths.
+pub const MAX_DEPTH: u32 = 1024;
+
+/// The most samples per pixel a render takes: 2^20.
+pub const MAX_SPP: u32 = 1 << 20;
+
+/// The most paths (pixels × samples per pixel) a render traces: 2^34,
+/// about 1.7e10 (a 3840 × 2160 image at 2048 spp; some 2.4 hours at the 2
+/// million paths a second two cores trace through the Cornell box).
+pub const MAX_PATHS: u64 = 1 << 34;
+
+/// The largest radiance or intensity value an emitter may have: 1e30.
+/// The film accumulates in f64 but the images written are 32-bit floats
+/// (at most 3.4e38); this leaves eight orders of magnitude for the
+/// estimator's weights (1/pdf of light and wavelength sampling, the
+/// filter's normalisation) before a pixel could overflow.
+pub const MAX_EMISSION: f64 = 1e30;
+
+/// The wavelengths at which an emitter's spectrum is checked against
+/// [`MAX_EMISSION`] and for negative values: every nm of the rendered
+/// range.
+fn emission_checked(spectrum: &RenderSpectrum, what: &str) -> Result<()> {
+    let steps = (RANGE.1 - RANGE.0) as usize;
+    for i in 0..=steps {
+        let lambda = RANGE.0 + i as f64;
+        let v = spectrum.eval(lambda);
+        if !(v.is_finite() && v.abs() <= MAX_EMISSION) {
+            return Err(Error::invalid(
+                "scene",
+                format!(
+                    "{what}: its emission is {v} at {lambda} nm; the renderer takes values up to                      {MAX_EMISSION:e} (its images are 32-bit floats); scale the scene's units down"
+                ),
+            ));
+        }
+        if v < 0.0 {
+            return Err(Error::invalid(
+                "scene",
+                format!("{what}: its emission is {v} at {lambda} nm; emission cannot be negative"),
+            ));
+        }
+    }
+    Ok(())
+}
 
 /// A light source as the integrator samples it.
 #[derive(Debug, Clone)]
@@ -135,6 +204,9 @@ pub struct World {
     /// Linear sRGB to XYZ (an RGB render's film input).
     xyz_from_rgb: [[f64; 3]; 3],
     max_depth: i32,
+    /// The depth paths stop at: `max_depth`, or [`MAX_DEPTH`] when that is
+    /// −1 or larger.
+    depth_cap: i32,
     rr_depth: u32,
     hide_emitters: bool,
     width: usize,
@@ -188,10 +260,9 @@ impl World {
             materials.push(Material::new(&s.bsdf, &spectra, &what)?);
             shape_light.push(match &s.emitter {
                 Some(a) => {
-                    lights.push(Light::Area {
-                        shape: i,
-                        radiance: spectra.illuminant(&a.radiance, &what)?,
-                    });
+                    let radiance = spectra.illuminant(&a.radiance, &what)?;
+                    emission_checked(&radiance, &what)?;
+                    lights.push(Light::Area { shape: i, radiance });
                     Some(lights.len() - 1)
                 }
                 None => None,
@@ -248,8 +319,20 @@ impl World {
                     }
                 }
             });
+            if let Some(light) = lights.last() {
+                emission_checked(light.spectrum(), &what)?;
+            }
         }
         let sensor = &scene.sensor;
+        if sensor.sample_count == 0 || sensor.sample_count > MAX_SPP {
+            return Err(Error::invalid(
+                "scene",
+                format!(
+                    "sample_count {}; expected 1 to {MAX_SPP} samples per pixel",
+                    sensor.sample_count
+                ),
+            ));
+        }
         let area: Vec<f64> = shapes.iter().map(|s| s.surface_area()).collect();
         let bvh = Bvh::new(shapes);
         let bounds = if bvh.shapes().is_empty() {
@@ -289,6 +372,10 @@ impl World {
                 std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]))
             },
             max_depth: scene.integrator.max_depth,
+            depth_cap: match scene.integrator.max_depth {
+                d if d < 0 || d as u32 > MAX_DEPTH => MAX_DEPTH as i32,
+                d => d,
+            },
             rr_depth: scene.integrator.rr_depth,
             hide_emitters: scene.integrator.hide_emitters,
             width: sensor.film.width as usize,
@@ -414,12 +501,14 @@ impl World {
     }
 
     /// Radiance along a camera ray at the wavelengths of `wl`, which the
-    /// path may reduce to its hero (a dispersive interface).
+    /// path may reduce to its hero (a dispersive interface); `capped` is
+    /// set when [`MAX_DEPTH`], not the scene, ended the path.
     fn radiance<const N: usize>(
         &self,
         mut ray: Ray,
         wl: &mut SampledWavelengths<N>,
         rng: &mut SplitMix64,
+        capped: &mut bool,
     ) -> [f64; N] {
         let lambdas = *wl.lambda();
         let emitted = Emitted::new(&self.lights, &lambdas);
@@ -467,7 +556,8 @@ impl World {
                     add(&mut l, &beta, w, &emitted.of(k));
                 }
             }
-            if self.max_depth >= 0 && depth + 1 >= self.max_depth {
+            if depth + 1 >= self.depth_cap {
+                *capped = self.depth_cap != self.max_depth;
                 break;
             }
             let material = &self.materials[hit.shape];
@@ -568,6 +658,7 @@ impl World {
     /// Renders with the given options and says how it sampled wavelengths.
     pub fn render_reported(&self, options: &RenderOptions<'_>) -> Result<(Film, Plan)> {
         let seed = options.seed.unwrap_or(self.seed);
+        self.check_limits(options)?;
         let plan = self.plan(options.wavelengths, seed)?;
         if self.transport == Transport::Rgb {
             if options.spectral.is_some() {
@@ -576,9 +667,10 @@ impl World {
                     "a spectral film needs a spectral render, not an RGB one",
                 ));
             }
-            return Ok((self.render_n::<3>(options, &plan.density)?, plan));
+            let (film, stats) = self.render_n::<3>(options, &plan.density)?;
+            return Ok((film, plan.with_stats(stats)));
         }
-        let film = match plan.wavelengths {
+        let (film, stats) = match plan.wavelengths {
             1 => self.render_n::<1>(options, &plan.density),
             2 => self.render_n::<2>(options, &plan.density),
             4 => self.render_n::<4>(options, &plan.density),
@@ -589,7 +681,7 @@ impl World {
                 format!("{n} per path; the renderer is built for 1, 2, 4, 8 or 16"),
             )),
         }?;
-        Ok((film, plan))
+        Ok((film, plan.with_stats(stats)))
     }
 
     /// The scene's emission spectrum E(λ) = Σ G L(λ) (see [`super::plan`]).
@@ -622,6 +714,8 @@ impl World {
                 pilot_noise: None,
                 spectral_variance: None,
                 dispersive: false,
+                capped_paths: 0,
+                dropped_samples: 0,
             });
         }
         let analysis = self.analysis()?;
@@ -675,6 +769,8 @@ impl World {
             wavelengths: count,
             pilot_noise: path_variance,
             spectral_variance,
+            capped_paths: 0,
+            dropped_samples: 0,
         })
     }
 
@@ -703,7 +799,7 @@ impl World {
             .map(|&(x, y)| {
                 let index = 2 * (y * self.width + x) as u64;
                 let axes_of = |i: u64| {
-                    let (_, wl, l) = self.sample::<N>(x, y, i, pilot_seed, density);
+                    let (_, wl, l, _) = self.sample::<N>(x, y, i, pilot_seed, density);
                     lab_axes(self.tristimulus(&wl, &l))
                 };
                 (axes_of(index), axes_of(index + 1))
@@ -751,8 +847,8 @@ impl World {
         f.map(|fk| wl.estimate(&fk) / self.int_y)
     }
 
-    /// One path through film pixel (x, y): its film position, wavelengths
-    /// and radiance. Stream `index` of `seed`.
+    /// One path through film pixel (x, y): its film position, wavelengths,
+    /// radiance and whether [`MAX_DEPTH`] cut it. Stream `index` of `seed`.
     fn sample<const N: usize>(
         &self,
         x: usize,
@@ -760,7 +856,7 @@ impl World {
         index: u64,
         seed: u64,
         density: &WavelengthDensity,
-    ) -> ([f64; 2], SampledWavelengths<N>, [f64; N]) {
+    ) -> ([f64; 2], SampledWavelengths<N>, [f64; N], bool) {
         let mut rng = SplitMix64::new(seed ^ index.wrapping_mul(0x9e37_79b9_7f4a_7c15));
         let pos = [x as f64 + rng.next_f64(), y as f64 + rng.next_f64()];
         let film_uv = [pos[0] / self.width as f64, pos[1] / self.height as f64];
@@ -780,23 +876,72 @@ impl World {
         } else {
             SampledWavelengths::<N>::sample(density, u)
         };
-        let l = self.radiance(ray, &mut wl, &mut rng);
-        (pos, wl, l)
+        let mut capped = false;
+        let l = self.radiance(ray, &mut wl, &mut rng, &mut capped);
+        (pos, wl, l, capped)
+    }
+
+    /// The samples per pixel of a render with `options`.
+    fn spp_of(&self, options: &RenderOptions<'_>) -> u32 {
+        options.spp.unwrap_or(self.spp)
+    }
+
+    /// Errors unless a render with `options` is within the [limits](self#limits):
+    /// samples per pixel, paths in all, and memory (before the plan's pilot
+    /// or anything else is allocated or traced).
+    pub fn check_limits(&self, options: &RenderOptions<'_>) -> Result<()> {
+        let spp = self.spp_of(options);
+        if spp == 0 || spp > MAX_SPP {
+            return Err(Error::invalid(
+                "spp",
+                format!("{spp} samples per pixel; expected 1 to {MAX_SPP}"),
+            ));
+        }
+        let pixels = (self.width as u64).saturating_mul(self.height as u64);
+        let paths = pixels.saturating_mul(u64::from(spp));
+        if paths > MAX_PATHS {
+            return Err(Error::invalid(
+                "spp",
+                format!(
+                    "{} × {} pixels at {spp} samples per pixel is {paths} paths; \
+                     a render traces at most 2^34 ({MAX_PATHS}); lower the samples or the film size",
+                    self.width, self.height
+                ),
+            ));
+        }
+        let bins = options.spectral.map_or(0, |b| b.count);
+        let threads = rayon::current_num_threads();
+        let need = render_bytes(self.width, self.height, self.filter, bins, threads);
+        let limit = options.max_memory.unwrap_or(DEFAULT_MEMORY_LIMIT);
+        if need > limit {
+            return Err(Error::invalid(
+                "film",
+                format!(
+                    "film {} × {} with {bins} spectral bins needs {} ({need} bytes: film, tiles \
+                     in flight on {threads} threads, developed images); the limit is {}",
+                    self.width,
+                    self.height,
+                    format_bytes(need),
+                    format_bytes(limit)
+                ),
+            ));
+        }
+        Ok(())
     }
 
     fn render_n<const N: usize>(
         &self,
         options: &RenderOptions<'_>,
         density: &WavelengthDensity,
-    ) -> Result<Film> {
-        let spp = options.spp.unwrap_or(self.spp).max(1);
+    ) -> Result<(Film, RenderStats)> {
+        self.check_limits(options)?;
+        let spp = self.spp_of(options);
         let seed = options.seed.unwrap_or(self.seed);
         let mut film = Film::new(self.width, self.height, self.filter)?;
         if let Some(bins) = options.spectral {
             film = film.with_spectral(bins)?;
         }
         let spectral = options.spectral.is_some();
-        const TILE: usize = 16;
         let tiles: Vec<(usize, usize)> = (0..self.height.div_ceil(TILE))
             .flat_map(|ty| (0..self.width.div_ceil(TILE)).map(move |tx| (tx * TILE, ty * TILE)))
             .collect();
@@ -804,50 +949,71 @@ impl World {
         if let Some(report) = options.progress {
             report(0, tiles.len());
         }
-        let blocks: Vec<_> = tiles
-            .par_iter()
-            .map(|&(x0, y0)| {
-                let (w, h) = (TILE.min(self.width - x0), TILE.min(self.height - y0));
-                let mut block = film.block(x0, y0, w, h);
-                for y in y0..y0 + h {
-                    for x in x0..x0 + w {
-                        for s in 0..spp {
-                            let index =
-                                ((y * self.width + x) as u64) * u64::from(spp) + u64::from(s);
-                            let (pos, wl, l) = self.sample::<N>(x, y, index, seed, density);
-                            let xyz = self.tristimulus(&wl, &l);
-                            if spectral {
-                                // Each wavelength's share of `estimate`:
-                                // L/(N p), nothing where p = 0 (as after
-                                // terminate_secondary).
-                                let n = N as f64;
-                                let pdf = wl.pdf();
-                                let values: [f64; N] = std::array::from_fn(|j| {
-                                    if pdf[j] > 0.0 {
-                                        l[j] / (n * pdf[j])
-                                    } else {
-                                        0.0
-                                    }
-                                });
-                                block.add_spectral(pos, xyz, wl.lambda(), &values);
-                            } else {
-                                block.add(pos, xyz);
+        let mut stats = RenderStats::default();
+        // Batches of tiles in flight, merged in tile order after each: the
+        // blocks held at once are bounded, and the sums are added in the
+        // same order whatever the number of threads.
+        let batch = (rayon::current_num_threads() * TILES_PER_THREAD).max(1);
+        for chunk in tiles.chunks(batch) {
+            let blocks: Vec<(FilmBlock, RenderStats)> = chunk
+                .par_iter()
+                .map(|&(x0, y0)| {
+                    let (w, h) = (TILE.min(self.width - x0), TILE.min(self.height - y0));
+                    let mut block = film.block(x0, y0, w, h);
+                    let mut stats = RenderStats::default();
+                    for y in y0..y0 + h {
+                        for x in x0..x0 + w {
+                            for s in 0..spp {
+                                let index =
+                                    ((y * self.width + x) as u64) * u64::from(spp) + u64::from(s);
+                                let (pos, wl, l, capped) =
+                                    self.sample::<N>(x, y, index, seed, density);
+                                stats.capped_paths += u64::from(capped);
+                                let xyz = self.tristimulus(&wl, &l);
+                                let added = if spectral {
+                                    // Each wavelength's share of `estimate`:
+                                    // L/(N p), nothing where p = 0 (as after
+                                    // terminate_secondary).
+                                    let n = N as f64;
+                                    let pdf = wl.pdf();
+                                    let values: [f64; N] = std::array::from_fn(|j| {
+                                        if pdf[j] > 0.0 {
+                                            l[j] / (n * pdf[j])
+                                        } else {
+                                            0.0
+                                        }
+                                    });
+                                    block.add_spectral(pos, xyz, wl.lambda(), &values)
+                                } else {
+                                    block.add(pos, xyz)
+                                };
+                                stats.dropped_samples += u64::from(!added);
                             }
                         }
                     }
-                }
-                if let Some(report) = options.progress {
-                    let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
-                    report(n, tiles.len());
-                }
-                block
-            })
-            .collect();
-        for b in &blocks {
-            film.merge(b);
+                    if let Some(report) = options.progress {
+                        let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+                        report(n, tiles.len());
+                    }
+                    (block, stats)
+                })
+                .collect();
+            for (b, s) in &blocks {
+                film.merge(b);
+                stats.capped_paths += s.capped_paths;
+                stats.dropped_samples += s.dropped_samples;
+            }
         }
-        Ok(film)
+        film.check_finite()?;
+        Ok((film, stats))
     }
+}
+
+/// What a render met that its image does not show.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+struct RenderStats {
+    capped_paths: u64,
+    dropped_samples: u64,
 }
 
 /// How many wavelengths each path carries and where they are drawn from.
@@ -894,6 +1060,22 @@ pub struct Plan {
     /// Whether some material is dispersive (paths through it keep only
     /// their hero wavelength from there on).
     pub dispersive: bool,
+    /// How many paths [`MAX_DEPTH`] cut short (the scene asked for deeper
+    /// ones): 0 from [`World::plan`], counted by a render.
+    pub capped_paths: u64,
+    /// How many samples were dropped as not finite (they add nothing to
+    /// the film): 0 from [`World::plan`], counted by a render.
+    pub dropped_samples: u64,
+}
+
+impl Plan {
+    fn with_stats(self, stats: RenderStats) -> Plan {
+        Plan {
+            capped_paths: stats.capped_paths,
+            dropped_samples: stats.dropped_samples,
+            ..self
+        }
+    }
 }
 
 /// How to render: [`World::render_with`].
@@ -911,6 +1093,9 @@ pub struct RenderOptions<'a> {
     pub spectral: Option<super::film::SpectralBins>,
     /// How many wavelengths per path, from which density.
     pub wavelengths: Wavelengths,
+    /// The most bytes the render may hold ([`super::film::render_bytes`]);
+    /// [`super::film::DEFAULT_MEMORY_LIMIT`] (4 GiB) when `None`.
+    pub max_memory: Option<u64>,
 }
 
 /// How many lights' spectra [`Emitted`] evaluates once per path.

@@ -129,6 +129,22 @@ impl RenderSpectrum {
     }
 }
 
+/// An error naming `what` and the wavelength where `s` (a `quantity`) is
+/// negative or not finite, checked at every nm of [`RANGE`].
+pub(crate) fn non_negative(s: &RenderSpectrum, what: &str, quantity: &str) -> Result<()> {
+    for i in 0..=((RANGE.1 - RANGE.0) as usize) {
+        let lambda = RANGE.0 + i as f64;
+        let v = s.eval(lambda);
+        if !(v >= 0.0 && v.is_finite()) {
+            return Err(Error::invalid(
+                "scene",
+                format!("{what}: its {quantity} is {v} at {lambda} nm; expected a finite value ≥ 0"),
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// The channel (0 red, 1 green, 2 blue) whose band holds `lambda`.
 #[inline]
 fn rgb_channel(lambda: f64) -> usize {
@@ -193,8 +209,15 @@ impl Spectra {
         self.transport == Transport::Rgb
     }
 
-    /// A reflectance (bounded by 1 where physical).
+    /// A reflectance (bounded by 1 where physical); an error when it is
+    /// negative or not finite anywhere in 360–830 nm.
     pub(crate) fn reflectance(&self, v: &SpectrumValue, what: &str) -> Result<RenderSpectrum> {
+        let s = self.reflectance_unchecked(v, what)?;
+        non_negative(&s, what, "reflectance")?;
+        Ok(s)
+    }
+
+    fn reflectance_unchecked(&self, v: &SpectrumValue, what: &str) -> Result<RenderSpectrum> {
         match (self.transport, v) {
             (Transport::Spectral, _) | (_, SpectrumValue::Uniform(_)) => {
                 self.reflectance_spectral(v, what)
@@ -221,8 +244,10 @@ impl Spectra {
 
     /// An unbounded value (an index of refraction η or k): constants and
     /// spectra as given, no normalisation.
+    /// An error when it is negative or not finite anywhere in 360–830 nm.
     pub(crate) fn unbounded(&self, v: &SpectrumValue, what: &str) -> Result<RenderSpectrum> {
         let s = self.unbounded_spectral(v, what)?;
+        non_negative(&s, what, "value")?;
         Ok(self.unbounded_for_transport(s))
     }
 

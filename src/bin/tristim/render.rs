@@ -31,6 +31,16 @@
 //!   by exposure then clamp: each linear Rec.709 channel is multiplied by
 //!   2^EV (`--exposure`, default 0), clamped to [0, 1] (NaN to 0), encoded
 //!   with the sRGB transfer function (IEC 61966-2-1) and rounded to 8 bits.
+//! - Limits, each checked before the scene is rendered (usage errors,
+//!   exit 2): `--spp` from 1 to 2^20 and at most 2^34 paths in all
+//!   (pixels × spp; `tristimulus::render::path::MAX_PATHS`, some hours of
+//!   rendering); `--threads` from 1 to 16 × the cores; the film, its tiles
+//!   in flight and the images written within `--max-film-memory` (default
+//!   4 GiB; the error gives the bytes needed, counted from what the film
+//!   and each output store per pixel). Paths end at 1024 segments whatever
+//!   the scene's `max_depth` (a warning says when the cap cut any), and an
+//!   image with a pixel that is not finite or beyond a 32-bit float is an
+//!   error (exit 1), never written.
 //! - A progress bar (tiles done, time elapsed and an estimate of the time
 //!   left) on stderr when stderr is a terminal, unless `--quiet`.
 //! - Every file is written only after rendering, each to `.NAME.tmp-PID`
@@ -48,9 +58,11 @@ use exr::prelude::{Encoding, ImageAttributes, IntegerBounds, LayerAttributes, Sm
 use indicatif::{ProgressBar, ProgressStyle};
 use resvg::tiny_skia;
 use tristimulus::models::rgb::RgbSpace;
-use tristimulus::render::film::{Film, SpectralBins};
+use tristimulus::render::film::{self, Film, SpectralBins, format_bytes};
 use tristimulus::render::mitsuba;
-use tristimulus::render::path::{DensityChoice, RenderOptions, Transport, Wavelengths, World};
+use tristimulus::render::path::{
+    DensityChoice, MAX_DEPTH, MAX_PATHS, MAX_SPP, RenderOptions, Transport, Wavelengths, World,
+};
 
 use crate::CliError;
 use crate::image::{Output, Staged, rgb_chromaticities_of};
@@ -77,9 +89,13 @@ pub struct RenderArgs {
     /// Seed of the sample streams (overrides the scene's).
     #[arg(long)]
     seed: Option<u64>,
-    /// Worker threads (default: all cores).
+    /// Worker threads, 1 to 16 × the cores (default: all cores).
     #[arg(long)]
     threads: Option<usize>,
+    /// The most memory the film, its tiles and the images written may
+    /// take: bytes, or a number with KiB, MiB, GiB or TiB [default: 4GiB].
+    #[arg(long, value_name = "SIZE")]
+    max_film_memory: Option<String>,
     /// Scene parameters NAME=VALUE, as `mitsuba -D`.
     #[arg(short = 'D', value_name = "NAME=VALUE")]
     define: Vec<String>,
@@ -183,9 +199,26 @@ pub fn run(a: RenderArgs) -> Result<(), CliError> {
             _ => Err(CliError::Usage(format!("-D {d:?}: expected NAME=VALUE"))),
         })
         .collect::<Result<Vec<_>, _>>()?;
-    if a.spp == Some(0) {
-        return Err(CliError::Usage("--spp 0: need at least one sample".into()));
+    if let Some(spp) = a.spp {
+        if spp == 0 || spp > MAX_SPP {
+            return Err(CliError::Usage(format!(
+                "--spp {spp}: expected 1 to {MAX_SPP} samples per pixel"
+            )));
+        }
     }
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let max_threads = MAX_THREADS_PER_CORE * cores;
+    if let Some(t) = a.threads {
+        if t == 0 || t > max_threads {
+            return Err(CliError::Usage(format!(
+                "--threads {t}: expected 1 to {max_threads} ({MAX_THREADS_PER_CORE} × the {cores} cores)"
+            )));
+        }
+    }
+    let max_memory = match &a.max_film_memory {
+        Some(text) => parse_bytes(text)?,
+        None => film::DEFAULT_MEMORY_LIMIT,
+    };
     if a.wavelengths == "adaptive" && a.density.is_some() {
         return Err(CliError::Usage(
             "--density: the adaptive choice picks its own density; give --wavelengths N too".into(),
@@ -212,11 +245,43 @@ pub fn run(a: RenderArgs) -> Result<(), CliError> {
     for w in warnings {
         eprintln!("tristim: warning: {w}");
     }
+    let threads = a.threads.unwrap_or(cores);
+    let (width, height) = (
+        scene.sensor.film.width as usize,
+        scene.sensor.film.height as usize,
+    );
+    let spp = a.spp.unwrap_or(scene.sensor.sample_count);
+    let paths = (width as u64 * height as u64).saturating_mul(u64::from(spp));
+    if paths > MAX_PATHS {
+        return Err(CliError::Usage(format!(
+            "--spp {spp}: {width} × {height} pixels at {spp} samples is {paths} paths; a render \
+             traces at most 2^34 ({MAX_PATHS}, some hours); lower --spp or the film size"
+        )));
+    }
+    let need = command_bytes(
+        width,
+        height,
+        scene.sensor.film.filter,
+        bins.map_or(0, |b| b.count),
+        threads,
+        a.xyz,
+        preview.is_some(),
+    );
+    if need > max_memory {
+        return Err(CliError::Usage(format!(
+            "film {width} × {height} with {} spectral bins needs {} ({need} bytes: its \
+             accumulators, tiles in flight on {threads} threads and the images written); the \
+             limit is {} (--max-film-memory)",
+            bins.map_or(0, |b| b.count),
+            format_bytes(need),
+            format_bytes(max_memory)
+        )));
+    }
     let world = World::with_transport(&scene, transport)?;
     let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(a.threads.unwrap_or(0))
+        .num_threads(threads)
         .build()
-        .map_err(|e| CliError::Usage(format!("--threads: {e}")))?;
+        .map_err(|e| CliError::Usage(format!("--threads {threads}: {e}")))?;
 
     let bar = progress_bar(a.quiet);
     let report = |done: usize, total: usize| {
@@ -233,12 +298,29 @@ pub fn run(a: RenderArgs) -> Result<(), CliError> {
         progress: Some(&report),
         spectral: bins,
         wavelengths,
+        max_memory: Some(max_memory),
     };
     let started = std::time::Instant::now();
     let rendered = pool.install(|| world.render_reported(&options));
     let seconds = started.elapsed().as_secs_f64();
     bar.finish_and_clear();
-    let (film, plan) = rendered?;
+    let (film, plan) = rendered.map_err(|e| CliError::Data(format!("{}: {e}", a.scene.display())))?;
+    if plan.capped_paths > 0 {
+        eprintln!(
+            "tristim: warning: {} paths reached the cap of {MAX_DEPTH} segments and were cut \
+             there (the scene's max_depth and rr_depth let them go on); the image lacks their \
+             further light",
+            plan.capped_paths
+        );
+    }
+    if plan.dropped_samples > 0 {
+        eprintln!(
+            "tristim: warning: {} samples were not finite and were dropped (as Mitsuba drops \
+             them); a point or spot light almost touching a surface, or an emitter near the \
+             limit of 1e30, is the likely cause",
+            plan.dropped_samples
+        );
+    }
     if !a.quiet {
         let mut note = if transport == Transport::Rgb {
             "tristim: rendering in linear sRGB (three channels per path)".to_string()
@@ -276,6 +358,7 @@ pub fn run(a: RenderArgs) -> Result<(), CliError> {
     // Every file complete on disk first, then all renamed.
     let srgb = RgbSpace::srgb().with_derived_matrices();
     let rgb = film.rgb(&srgb);
+    check_fits_f32(&film, &rgb)?;
     let hidden = ProgressBar::hidden();
     let mut staged: Vec<Staged<'_>> = Vec::new();
     staged.push(output.stage_exr(&rgb_exr(&film, &rgb, &srgb, a.xyz), &hidden)?);
@@ -291,6 +374,90 @@ pub fn run(a: RenderArgs) -> Result<(), CliError> {
     }
     for s in staged {
         s.commit()?;
+    }
+    Ok(())
+}
+
+/// `--threads` takes at most this many threads per core: more only add
+/// start-up time (each thread's stack) and contention.
+const MAX_THREADS_PER_CORE: usize = 16;
+
+/// The largest magnitude a 32-bit float EXR channel holds.
+const F32_MAX: f64 = f32::MAX as f64;
+
+/// The bytes the command holds at its peak for a film of `width` ×
+/// `height` with `bins` spectral bins (0: no --spectral-exr): the library's
+/// render ([`film::render_bytes`]), or, while the outputs are made, the
+/// film's accumulators ([`film::film_bytes`]), the developed RGB (3 f64)
+/// and the larger of OUT's channels (3 f32, and with --xyz the film's XYZ,
+/// 3 f64, and 3 f32 more), the spectral image's (the library's planes,
+/// `bins` f64, then `bins` + 3 f32) and the preview's (4 bytes, and as
+/// many for the PNG's pixmap), per pixel.
+fn command_bytes(
+    width: usize,
+    height: usize,
+    filter: tristimulus::render::scene::Filter,
+    bins: usize,
+    threads: usize,
+    xyz: bool,
+    preview: bool,
+) -> u64 {
+    let render = film::render_bytes(width, height, filter, bins, threads);
+    let out = 12 + if xyz { 24 + 12 } else { 0 };
+    let spectral = if bins > 0 { 12 * bins as u64 + 12 } else { 0 };
+    let png = if preview { 8 } else { 0 };
+    let per_pixel = 24u64.saturating_add(out.max(spectral).max(png));
+    let pixels = (width as u64).saturating_mul(height as u64);
+    let writing = film::film_bytes(width, height, bins).saturating_add(pixels.saturating_mul(per_pixel));
+    render.max(writing)
+}
+
+/// `--max-film-memory SIZE`: bytes, or a number with a binary unit.
+fn parse_bytes(text: &str) -> Result<u64, CliError> {
+    let bad = |why: &str| {
+        CliError::Usage(format!(
+            "--max-film-memory {text}: {why}; expected bytes or a number with KiB, MiB, GiB or \
+             TiB, as 4GiB"
+        ))
+    };
+    let t = text.trim();
+    let split = t
+        .find(|c: char| !(c.is_ascii_digit() || c == '.'))
+        .unwrap_or(t.len());
+    let (number, unit) = t.split_at(split);
+    let scale: u64 = match unit.trim().to_ascii_lowercase().as_str() {
+        "" | "b" => 1,
+        "kib" => 1 << 10,
+        "mib" => 1 << 20,
+        "gib" => 1 << 30,
+        "tib" => 1 << 40,
+        _ => return Err(bad("unknown unit")),
+    };
+    let v: f64 = number.parse().map_err(|_| bad("not a number"))?;
+    let bytes = v * scale as f64;
+    if !(bytes >= 1.0 && bytes < u64::MAX as f64) {
+        return Err(bad("out of range"));
+    }
+    Ok(bytes as u64)
+}
+
+/// An error (exit 1) naming how many pixels a 32-bit float image cannot
+/// hold: a developed value (X, Y, Z, R, G, B or a spectral bin) that is
+/// not finite or beyond f32's range; nothing is written then.
+fn check_fits_f32(film: &Film, rgb: &[[f64; 3]]) -> Result<(), CliError> {
+    let mask = film.beyond_mask(F32_MAX);
+    let bad = mask
+        .iter()
+        .zip(rgb)
+        .filter(|(m, p)| **m || p.iter().any(|c| !(c.abs() <= F32_MAX)))
+        .count();
+    if bad > 0 {
+        return Err(CliError::Data(format!(
+            "{bad} of {} pixels are not finite or beyond a 32-bit float (3.4e38) and nothing was \
+             written; the likely cause is an emitter far too bright or light concentrated by a \
+             degenerate shape",
+            rgb.len()
+        )));
     }
     Ok(())
 }
