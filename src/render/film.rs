@@ -95,14 +95,21 @@ pub fn film_bytes(width: usize, height: usize, bins: usize) -> u64 {
 /// [`TILES_PER_THREAD`] blocks of [`block_bytes`]) and the developed
 /// images ([`DEVELOP_BYTES`] per pixel, and `bins` f64 per pixel more for
 /// [`Film::spectral`]). Saturates rather than overflows.
-pub fn render_bytes(width: usize, height: usize, filter: Filter, bins: usize, threads: usize) -> u64 {
+pub fn render_bytes(
+    width: usize,
+    height: usize,
+    filter: Filter,
+    bins: usize,
+    threads: usize,
+) -> u64 {
     let pixels = (width as u64).saturating_mul(height as u64);
     let bins = bins as u64;
     let film = film_bytes(width, height, bins as usize);
     let tiles = (width.div_ceil(TILE) as u64).saturating_mul(height.div_ceil(TILE) as u64);
     let in_flight = tiles.min((threads.max(1) as u64).saturating_mul(TILES_PER_THREAD as u64));
     let blocks = in_flight.saturating_mul(block_bytes(filter, bins as usize));
-    let develop = pixels.saturating_mul(DEVELOP_BYTES.saturating_add(BIN_BYTES.saturating_mul(bins)));
+    let develop =
+        pixels.saturating_mul(DEVELOP_BYTES.saturating_add(BIN_BYTES.saturating_mul(bins)));
     film.saturating_add(blocks.max(develop))
 }
 
@@ -122,6 +129,18 @@ pub fn format_bytes(bytes: u64) -> String {
         format!("{} {}", v.round(), UNITS[unit])
     } else {
         format!("{} {}", (v * 10.0).round() / 10.0, UNITS[unit])
+    }
+}
+
+/// `v` in shortest form: as `{}` prints it (the fewest digits that read
+/// back as `v`), but with an exponent beyond 1e16 or below 1e-5 in
+/// magnitude, where `{}` would print hundreds of digits.
+pub fn short(v: f64) -> String {
+    let a = v.abs();
+    if a != 0.0 && a.is_finite() && !(1e-5..1e16).contains(&a) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
     }
 }
 
@@ -594,7 +613,9 @@ impl Film {
             return Err(Error::invalid(
                 "render",
                 format!(
-                    "{bad} of {} pixels are not finite (their sums overflowed);                      the likely cause is an emitter far too bright (radiance or intensity                      near 1e300) or light concentrated by a degenerate shape",
+                    "{bad} of {} pixels are not finite (their sums overflowed); \
+                     the likely cause is an emitter far too bright (radiance or intensity \
+                     near 1e300) or light concentrated by a degenerate shape",
                     self.pixels.len()
                 ),
             ));
@@ -618,22 +639,19 @@ impl Film {
     fn beyond(&self, limit: f64) -> impl Iterator<Item = bool> + '_ {
         let n = self.spectral.as_ref().map_or(0, |s| s.bins.count);
         let out = move |v: f64| !(v.abs() <= limit);
-        self.pixels
-            .iter()
-            .enumerate()
-            .map(move |(p, px)| {
-                if px.iter().any(|v| !v.is_finite()) {
-                    return true;
-                }
-                if px[3] <= 0.0 {
-                    return false;
-                }
-                px[..3].iter().any(|v| out(v / px[3]))
-                    || self
-                        .spectral
-                        .as_ref()
-                        .is_some_and(|s| s.values[p * n..(p + 1) * n].iter().any(|v| out(v / px[3])))
-            })
+        self.pixels.iter().enumerate().map(move |(p, px)| {
+            if px.iter().any(|v| !v.is_finite()) {
+                return true;
+            }
+            if px[3] <= 0.0 {
+                return false;
+            }
+            px[..3].iter().any(|v| out(v / px[3]))
+                || self
+                    .spectral
+                    .as_ref()
+                    .is_some_and(|s| s.values[p * n..(p + 1) * n].iter().any(|v| out(v / px[3])))
+        })
     }
 
     /// The developed XYZ of every pixel, row by row from the top (black
@@ -712,6 +730,78 @@ mod tests {
         }
     }
 
+    /// The bytes are counted from what is stored: 2^28 pixels of 32 B of
+    /// accumulators and 48 B developed are 20 GiB; bins add 8 + 8 B each.
+    #[test]
+    fn render_bytes_count_the_film_the_tiles_and_the_developed_images() {
+        let g = Filter::default();
+        assert_eq!(render_bytes(16384, 16384, g, 0, 2), 80 << 28);
+        assert_eq!(format_bytes(80 << 28), "20 GiB");
+        assert_eq!(
+            render_bytes(100, 100, g, 47, 1),
+            10_000 * (32 + 47 * 8 + 48 + 47 * 8)
+        );
+        // A one-pixel film on many threads: the tiles in flight dominate,
+        // bounded by the one tile there is: (16 + 2·2)² pixels of 32 B.
+        assert_eq!(render_bytes(1, 1, g, 0, 1000), 32 + 400 * 32);
+        assert_eq!(block_bytes(Filter::Box, 1), 18 * 18 * 40);
+        // Saturates instead of wrapping.
+        assert_eq!(
+            render_bytes(usize::MAX, usize::MAX, g, usize::MAX, 1),
+            u64::MAX
+        );
+        assert_eq!(format_bytes(100), "100 B");
+        assert_eq!(format_bytes(9_771_221_811), "9.1 GiB");
+    }
+
+    #[test]
+    fn short_numbers_take_an_exponent_only_where_digits_would_run_on() {
+        assert_eq!(short(1e300), "1e300");
+        assert_eq!(short(-25.0), "-25");
+        assert_eq!(short(0.5), "0.5");
+        assert_eq!(short(1e-300), "1e-300");
+        assert_eq!(short(0.0), "0");
+    }
+
+    /// Finite samples whose sum overflows make a film that is an error,
+    /// not an image of infinities; values a 32-bit float cannot hold are
+    /// counted.
+    #[test]
+    fn overflowing_sums_are_an_error_and_f32_overflow_is_counted() {
+        let mut film = Film::new(2, 1, Filter::Box).unwrap();
+        let mut b = film.block(0, 0, 2, 1);
+        assert!(b.add([0.5, 0.5], [1e39, 1.0, 1.0]));
+        film.merge(&b);
+        assert!(film.check_finite().is_ok());
+        assert_eq!(film.pixels_beyond(f32::MAX as f64), 1);
+        assert_eq!(film.beyond_mask(f32::MAX as f64), vec![true, false]);
+        let mut b = film.block(0, 0, 2, 1);
+        assert!(b.add([1.5, 0.5], [1e308, 1.0, 1.0]));
+        assert!(b.add([1.5, 0.5], [1e308, 1.0, 1.0]));
+        film.merge(&b);
+        let e = film.check_finite().unwrap_err().to_string();
+        assert!(e.contains("1 of 2 pixels are not finite"), "{e}");
+    }
+
+    #[test]
+    fn gaussian_filters_wider_than_the_limit_are_refused() {
+        for stddev in [0.0, -1.0, f64::NAN, MAX_FILTER_STDDEV * 1.01, 1e6] {
+            let e = Film::new(2, 2, Filter::Gaussian { stddev }).unwrap_err();
+            assert!(e.to_string().contains("stddev"), "{e}");
+        }
+        assert!(
+            Film::new(
+                2,
+                2,
+                Filter::Gaussian {
+                    stddev: MAX_FILTER_STDDEV
+                }
+            )
+            .is_ok()
+        );
+        assert!(Film::new(1 << 15, 1 << 14, Filter::Box).is_err());
+    }
+
     #[test]
     fn a_box_filter_keeps_samples_in_their_pixel() {
         let mut film = Film::new(4, 3, Filter::Box).unwrap();
@@ -757,14 +847,18 @@ mod tests {
 
     #[test]
     fn a_wide_filter_reaches_every_pixel_of_its_support() {
-        // σ = 20 pixels: a 161-pixel support, beyond the stack buffer.
-        let filter = Filter::Gaussian { stddev: 20.0 };
+        // σ = 16 pixels (the widest allowed): a 129-pixel support, beyond
+        // the stack buffer; the centres 36.5 to 163.5 lie within 4σ = 64 of
+        // the sample at 100.
+        let filter = Filter::Gaussian {
+            stddev: MAX_FILTER_STDDEV,
+        };
         let mut film = Film::new(200, 1, filter).unwrap();
         let mut b = film.block(0, 0, 200, 1);
         b.add([100.0, 0.5], [1.0; 3]);
         film.merge(&b);
         let lit = film.xyz().iter().filter(|p| p.y > 0.0).count();
-        assert_eq!(lit, 160);
+        assert_eq!(lit, 128);
     }
 
     #[test]

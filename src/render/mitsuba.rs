@@ -69,14 +69,14 @@ use std::path::{Path, PathBuf};
 
 use roxmltree::{Document, Node, NodeType};
 
+use super::film::{MAX_FILTER_STDDEV, MAX_PIXELS, PIXEL_BYTES, format_bytes, short};
+use super::path::{MAX_DEPTH, MAX_EMISSION, MAX_SPP};
 use super::scene::{
     AreaEmitter, Bsdf, ComponentFormat, ConductorIor, Emitter, Film, Filter, FovAxis, Integrator,
     Ior, MITSUBA_CONDUCTORS, MITSUBA_NAMED_IORS, MicrofacetDistribution, PixelFormat, Roughness,
     Scene, Sensor, SensorKind, Shape, ShapeKind, SpectrumValue, Transform,
     fov_deg_from_focal_length_mm, named_ior,
 };
-use super::film::{MAX_FILTER_STDDEV, MAX_PIXELS, PIXEL_BYTES, format_bytes};
-use super::path::{MAX_DEPTH, MAX_EMISSION, MAX_SPP};
 use crate::error::{Error, Location, Result};
 
 /// How deeply objects may nest, references included (Mitsuba's own scenes
@@ -367,16 +367,22 @@ fn tokens(text: &str) -> impl Iterator<Item = &str> {
 /// at 500 nm", "rgb -1, 0.5, 0.5", "a blackbody scaled by -2"), if any.
 fn negative_part(v: &SpectrumValue) -> Option<String> {
     match v {
-        SpectrumValue::Uniform(x) if *x < 0.0 => Some(format!("{x}")),
-        SpectrumValue::Rgb(c) if c.iter().any(|x| *x < 0.0) => {
-            Some(format!("rgb {}, {}, {}", c[0], c[1], c[2]))
+        SpectrumValue::Uniform(x) if *x < 0.0 => Some(short(*x)),
+        SpectrumValue::Rgb(c) if c.iter().any(|x| *x < 0.0) => Some(format!(
+            "rgb {}, {}, {}",
+            short(c[0]),
+            short(c[1]),
+            short(c[2])
+        )),
+        SpectrumValue::Spectrum(pairs) if pairs.iter().all(|p| p.1 == pairs[0].1) => {
+            pairs.first().filter(|p| p.1 < 0.0).map(|p| short(p.1))
         }
         SpectrumValue::Spectrum(pairs) => pairs
             .iter()
             .find(|p| p.1 < 0.0)
-            .map(|(l, v)| format!("{v} at {l} nm")),
+            .map(|(l, v)| format!("{} at {l} nm", short(*v))),
         SpectrumValue::Blackbody { scale, .. } if *scale < 0.0 => {
-            Some(format!("a blackbody scaled by {scale}"))
+            Some(format!("a blackbody scaled by {}", short(*scale)))
         }
         _ => None,
     }
@@ -1366,7 +1372,10 @@ impl<'a, 'i> Parser<'a, 'i> {
                         let steps = (UNIFORM_RANGE.1 - UNIFORM_RANGE.0) as usize;
                         (0..=steps)
                             .map(|i| scale * bb.evaluate(UNIFORM_RANGE.0 + i as f64))
-                            .fold(0.0, |a, b| if b.is_nan() { f64::INFINITY } else { a.max(b) })
+                            .fold(
+                                0.0,
+                                |a, b| if b.is_nan() { f64::INFINITY } else { a.max(b) },
+                            )
                     }
                     Err(_) => f64::INFINITY,
                 }
@@ -1378,9 +1387,10 @@ impl<'a, 'i> Parser<'a, 'i> {
             return Err(self.fail(
                 node,
                 format!(
-                    "parameter \"{name}\" of {} reaches {largest}; the renderer takes emission up to \
+                    "parameter \"{name}\" of {} reaches {}; the renderer takes emission up to \
                      {MAX_EMISSION:e} (its images are 32-bit floats); scale the scene's units down",
-                    obj.describe()
+                    obj.describe(),
+                    short(largest)
                 ),
             ));
         }

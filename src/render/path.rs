@@ -47,6 +47,7 @@ use super::bvh::Bvh;
 use super::camera::Camera;
 use super::film::{
     DEFAULT_MEMORY_LIMIT, Film, FilmBlock, TILE, TILES_PER_THREAD, format_bytes, render_bytes,
+    short,
 };
 use super::geometry::{self, Disk, Hit, Mesh, Ray, Rectangle, Sphere};
 use super::material::Material;
@@ -99,14 +100,19 @@ fn emission_checked(spectrum: &RenderSpectrum, what: &str) -> Result<()> {
             return Err(Error::invalid(
                 "scene",
                 format!(
-                    "{what}: its emission is {v} at {lambda} nm; the renderer takes values up to                      {MAX_EMISSION:e} (its images are 32-bit floats); scale the scene's units down"
+                    "{what}: its emission is {} at {lambda} nm; the renderer takes values up to \
+                     {MAX_EMISSION:e} (its images are 32-bit floats); scale the scene's units down",
+                    short(v)
                 ),
             ));
         }
         if v < 0.0 {
             return Err(Error::invalid(
                 "scene",
-                format!("{what}: its emission is {v} at {lambda} nm; emission cannot be negative"),
+                format!(
+                    "{what}: its emission is {} at {lambda} nm; emission cannot be negative",
+                    short(v)
+                ),
             ));
         }
     }
@@ -1147,6 +1153,92 @@ fn power(a: f64, b: f64) -> f64 {
 mod tests {
     use super::*;
     use crate::render::scene::{AreaEmitter, Bsdf, Shape, SpectrumValue, Transform};
+
+    /// A closed white box (albedo 1, no roulette before 100,000 bounces,
+    /// unlimited depth) ends every path at the cap and says how many.
+    #[test]
+    fn a_closed_white_box_without_roulette_ends_at_the_depth_cap() {
+        let mut scene = Scene::default();
+        scene.integrator.max_depth = -1;
+        scene.integrator.rr_depth = 100_000;
+        scene.sensor.film.width = 2;
+        scene.sensor.film.height = 2;
+        scene.sensor.sample_count = 1;
+        scene.shapes.push(Shape {
+            kind: ShapeKind::Sphere {
+                center: [0.0; 3],
+                radius: 1.0,
+            },
+            to_world: Transform::IDENTITY,
+            flip_normals: true,
+            bsdf: Bsdf::Diffuse {
+                reflectance: SpectrumValue::Uniform(1.0),
+            },
+            emitter: Some(AreaEmitter {
+                radiance: SpectrumValue::Uniform(1.0),
+            }),
+            id: None,
+        });
+        let world = World::new(&scene).unwrap();
+        let options = RenderOptions {
+            wavelengths: Wavelengths::Fixed {
+                count: 4,
+                density: DensityChoice::Visible,
+            },
+            ..RenderOptions::default()
+        };
+        let (film, plan) = world.render_reported(&options).unwrap();
+        assert_eq!(plan.capped_paths, 4);
+        assert_eq!(plan.dropped_samples, 0);
+        // Each path gathered about one unit of emission per segment.
+        let y = film.xyz()[0].y;
+        assert!(y > 100.0 && y.is_finite(), "{y}");
+        // The scene's own max_depth of exactly the cap is not "capped".
+        scene.integrator.max_depth = MAX_DEPTH as i32;
+        let (_, plan) = World::new(&scene)
+            .unwrap()
+            .render_reported(&options)
+            .unwrap();
+        assert_eq!(plan.capped_paths, 0);
+    }
+
+    /// Limits a hand-built scene meets where the loader is not there to
+    /// check: spp, paths, memory, and emission (negative or beyond 1e30).
+    #[test]
+    fn renders_beyond_the_limits_are_errors_before_rendering() {
+        let mut scene = Scene::default();
+        scene.sensor.film.width = 4;
+        scene.sensor.film.height = 4;
+        let world = World::new(&scene).unwrap();
+        let with = |spp: u32, max_memory: Option<u64>| RenderOptions {
+            spp: Some(spp),
+            max_memory,
+            ..RenderOptions::default()
+        };
+        let e = world.render_with(&with(MAX_SPP + 1, None)).unwrap_err();
+        assert!(e.to_string().contains("1048577 samples per pixel"), "{e}");
+        let e = world.render_with(&with(0, None)).unwrap_err();
+        assert!(e.to_string().contains("expected 1 to"), "{e}");
+        let e = world.render_with(&with(1, Some(1000))).unwrap_err();
+        assert!(e.to_string().contains("the limit is 1000 B"), "{e}");
+        scene.sensor.film.width = 1 << 14;
+        scene.sensor.film.height = 1 << 14;
+        let e = World::new(&scene)
+            .unwrap()
+            .render_with(&with(MAX_SPP, Some(u64::MAX)))
+            .unwrap_err();
+        assert!(e.to_string().contains("at most 2^34"), "{e}");
+        scene.sensor.film.width = 4;
+        scene.sensor.film.height = 4;
+        for (v, says) in [(1e31, "up to 1e30"), (-25.0, "cannot be negative")] {
+            scene.emitters = vec![Emitter::Point {
+                position: [0.0; 3],
+                intensity: SpectrumValue::Uniform(v),
+            }];
+            let e = World::new(&scene).err().expect("refused").to_string();
+            assert!(e.contains("emitter 1") && e.contains(says), "{e}");
+        }
+    }
 
     /// A closed diffuse sphere of albedo `rho` emitting Y = 1 everywhere,
     /// seen from its centre, rendered at 8 × 8 pixels and 64 spp; the mean

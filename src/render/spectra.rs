@@ -138,7 +138,9 @@ pub(crate) fn non_negative(s: &RenderSpectrum, what: &str, quantity: &str) -> Re
         if !(v >= 0.0 && v.is_finite()) {
             return Err(Error::invalid(
                 "scene",
-                format!("{what}: its {quantity} is {v} at {lambda} nm; expected a finite value ≥ 0"),
+                format!(
+                    "{what}: its {quantity} is {v} at {lambda} nm; expected a finite value ≥ 0"
+                ),
             ));
         }
     }
@@ -212,12 +214,6 @@ impl Spectra {
     /// A reflectance (bounded by 1 where physical); an error when it is
     /// negative or not finite anywhere in 360–830 nm.
     pub(crate) fn reflectance(&self, v: &SpectrumValue, what: &str) -> Result<RenderSpectrum> {
-        let s = self.reflectance_unchecked(v, what)?;
-        non_negative(&s, what, "reflectance")?;
-        Ok(s)
-    }
-
-    fn reflectance_unchecked(&self, v: &SpectrumValue, what: &str) -> Result<RenderSpectrum> {
         match (self.transport, v) {
             (Transport::Spectral, _) | (_, SpectrumValue::Uniform(_)) => {
                 self.reflectance_spectral(v, what)
@@ -244,10 +240,8 @@ impl Spectra {
 
     /// An unbounded value (an index of refraction η or k): constants and
     /// spectra as given, no normalisation.
-    /// An error when it is negative or not finite anywhere in 360–830 nm.
     pub(crate) fn unbounded(&self, v: &SpectrumValue, what: &str) -> Result<RenderSpectrum> {
         let s = self.unbounded_spectral(v, what)?;
-        non_negative(&s, what, "value")?;
         Ok(self.unbounded_for_transport(s))
     }
 
@@ -306,7 +300,21 @@ impl Spectra {
         RenderSpectrum::Rgb(rgb)
     }
 
+    /// The spectral form of a reflectance (an RGB render reduces it to
+    /// RGB after), checked: negative or non-finite values are errors (an
+    /// RGB reduction may be negative, out of the sRGB gamut; the
+    /// reflectance may not).
     fn reflectance_spectral(&self, v: &SpectrumValue, what: &str) -> Result<RenderSpectrum> {
+        let s = self.reflectance_spectral_unchecked(v, what)?;
+        non_negative(&s, what, "reflectance")?;
+        Ok(s)
+    }
+
+    fn reflectance_spectral_unchecked(
+        &self,
+        v: &SpectrumValue,
+        what: &str,
+    ) -> Result<RenderSpectrum> {
         match v {
             SpectrumValue::Uniform(x) => Ok(RenderSpectrum::Constant(*x)),
             SpectrumValue::Rgb(rgb) => Ok(RenderSpectrum::Sigmoid {

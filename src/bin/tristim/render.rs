@@ -94,7 +94,7 @@ pub struct RenderArgs {
     threads: Option<usize>,
     /// The most memory the film, its tiles and the images written may
     /// take: bytes, or a number with KiB, MiB, GiB or TiB [default: 4GiB].
-    #[arg(long, value_name = "SIZE")]
+    #[arg(long, value_name = "SIZE", allow_hyphen_values = true)]
     max_film_memory: Option<String>,
     /// Scene parameters NAME=VALUE, as `mitsuba -D`.
     #[arg(short = 'D', value_name = "NAME=VALUE")]
@@ -269,10 +269,13 @@ pub fn run(a: RenderArgs) -> Result<(), CliError> {
     );
     if need > max_memory {
         return Err(CliError::Usage(format!(
-            "film {width} × {height} with {} spectral bins needs {} ({need} bytes: its \
-             accumulators, tiles in flight on {threads} threads and the images written); the \
-             limit is {} (--max-film-memory)",
-            bins.map_or(0, |b| b.count),
+            "film {width} × {height} {} needs {} ({need} bytes: its accumulators, tiles in \
+             flight on {threads} threads and the images written); the limit is {} \
+             (--max-film-memory; or lower -D/--spectral-bins)",
+            match bins {
+                Some(b) => format!("with {} spectral bins", b.count),
+                None => "without spectral bins".to_string(),
+            },
             format_bytes(need),
             format_bytes(max_memory)
         )));
@@ -304,7 +307,8 @@ pub fn run(a: RenderArgs) -> Result<(), CliError> {
     let rendered = pool.install(|| world.render_reported(&options));
     let seconds = started.elapsed().as_secs_f64();
     bar.finish_and_clear();
-    let (film, plan) = rendered.map_err(|e| CliError::Data(format!("{}: {e}", a.scene.display())))?;
+    let (film, plan) =
+        rendered.map_err(|e| CliError::Data(format!("{}: {e}", a.scene.display())))?;
     if plan.capped_paths > 0 {
         eprintln!(
             "tristim: warning: {} paths reached the cap of {MAX_DEPTH} segments and were cut \
@@ -408,7 +412,8 @@ fn command_bytes(
     let png = if preview { 8 } else { 0 };
     let per_pixel = 24u64.saturating_add(out.max(spectral).max(png));
     let pixels = (width as u64).saturating_mul(height as u64);
-    let writing = film::film_bytes(width, height, bins).saturating_add(pixels.saturating_mul(per_pixel));
+    let writing =
+        film::film_bytes(width, height, bins).saturating_add(pixels.saturating_mul(per_pixel));
     render.max(writing)
 }
 
