@@ -638,7 +638,7 @@ impl Film {
 
     fn beyond(&self, limit: f64) -> impl Iterator<Item = bool> + '_ {
         let n = self.spectral.as_ref().map_or(0, |s| s.bins.count);
-        let out = move |v: f64| !(v.abs() <= limit);
+        let out = move |v: f64| v.is_nan() || v.abs() > limit;
         self.pixels.iter().enumerate().map(move |(p, px)| {
             if px.iter().any(|v| !v.is_finite()) {
                 return true;

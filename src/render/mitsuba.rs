@@ -1383,7 +1383,7 @@ impl<'a, 'i> Parser<'a, 'i> {
             // Read when the scene is rendered, and checked there.
             SpectrumValue::File(_) => 0.0,
         };
-        if !(largest <= MAX_EMISSION) {
+        if largest.is_nan() || largest > MAX_EMISSION {
             return Err(self.fail(
                 node,
                 format!(

@@ -454,7 +454,7 @@ fn check_fits_f32(film: &Film, rgb: &[[f64; 3]]) -> Result<(), CliError> {
     let bad = mask
         .iter()
         .zip(rgb)
-        .filter(|(m, p)| **m || p.iter().any(|c| !(c.abs() <= F32_MAX)))
+        .filter(|(m, p)| **m || p.iter().any(|c| c.is_nan() || c.abs() > F32_MAX))
         .count();
     if bad > 0 {
         return Err(CliError::Data(format!(
@@ -686,6 +686,42 @@ mod tests {
             let e = parse_bins(bad).unwrap_err().to_string();
             assert!(e.contains("--spectral-bins") && e.contains(bad), "{e}");
         }
+    }
+
+    #[test]
+    fn max_film_memory_takes_bytes_and_binary_units() {
+        assert_eq!(parse_bytes("4GiB").unwrap(), 4 << 30);
+        assert_eq!(parse_bytes("512 mib").unwrap(), 512 << 20);
+        assert_eq!(parse_bytes("1.5KiB").unwrap(), 1536);
+        assert_eq!(parse_bytes("100").unwrap(), 100);
+        for bad in ["", "GiB", "4 GB", "-1", "0", "1e30GiB", "99999999TiB"] {
+            assert!(parse_bytes(bad).is_err(), "{bad}");
+        }
+    }
+
+    /// A pixel a 32-bit float cannot hold, in the XYZ or only in the RGB,
+    /// is an error naming the count; nothing is written.
+    #[test]
+    fn pixels_beyond_f32_are_an_error_not_an_image_of_infinities() {
+        use tristimulus::render::scene::Filter;
+        let mut film = Film::new(3, 1, Filter::Box).unwrap();
+        let mut b = film.block(0, 0, 3, 1);
+        assert!(b.add([0.5, 0.5], [1e39, 1.0, 1.0]));
+        assert!(b.add([1.5, 0.5], [0.1, 0.2, 0.3]));
+        assert!(b.add([2.5, 0.5], [0.1, 0.2, 0.3]));
+        film.merge(&b);
+        let srgb = RgbSpace::srgb().with_derived_matrices();
+        let rgb = film.rgb(&srgb);
+        let e = check_fits_f32(&film, &rgb).unwrap_err().to_string();
+        assert!(e.contains("1 of 3 pixels"), "{e}");
+        let mut rgb = rgb;
+        rgb[0] = [0.0; 3];
+        rgb[1][2] = f64::NAN;
+        let e = check_fits_f32(&film, &rgb).unwrap_err().to_string();
+        assert!(e.contains("2 of 3 pixels"), "{e}");
+        rgb[1][2] = 0.0;
+        let fine = Film::new(3, 1, Filter::Box).unwrap();
+        assert!(check_fits_f32(&fine, &rgb).is_ok());
     }
 
     #[test]
