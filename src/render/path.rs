@@ -1202,6 +1202,56 @@ mod tests {
         assert_eq!(plan.capped_paths, 0);
     }
 
+    /// Tiles rendered in batches of 4 per thread merge in tile order: one
+    /// thread (batches of 4 of the 9 tiles) and three (one batch of 9)
+    /// give the same image bit for bit.
+    #[test]
+    fn batched_tiles_give_the_same_image_whatever_the_threads() {
+        let mut scene = Scene::default();
+        scene.integrator.max_depth = 3;
+        scene.sensor.film.width = 40;
+        scene.sensor.film.height = 40;
+        scene.sensor.sample_count = 2;
+        scene.shapes.push(Shape {
+            kind: ShapeKind::Sphere {
+                center: [0.0; 3],
+                radius: 1.0,
+            },
+            to_world: Transform::IDENTITY,
+            flip_normals: true,
+            bsdf: Bsdf::Diffuse {
+                reflectance: SpectrumValue::Uniform(0.5),
+            },
+            emitter: Some(AreaEmitter {
+                radiance: SpectrumValue::Uniform(1.0),
+            }),
+            id: None,
+        });
+        let world = World::new(&scene).unwrap();
+        let render = |threads: usize| {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            let options = RenderOptions {
+                wavelengths: Wavelengths::Fixed {
+                    count: 4,
+                    density: DensityChoice::Visible,
+                },
+                ..RenderOptions::default()
+            };
+            pool.install(|| world.render_with(&options)).unwrap().xyz()
+        };
+        let (one, three) = (render(1), render(3));
+        assert!(one.iter().any(|p| p.y > 0.0));
+        for (a, b) in one.iter().zip(&three) {
+            assert_eq!(
+                [a.x.to_bits(), a.y.to_bits(), a.z.to_bits()],
+                [b.x.to_bits(), b.y.to_bits(), b.z.to_bits()]
+            );
+        }
+    }
+
     /// Limits a hand-built scene meets where the loader is not there to
     /// check: spp, paths, memory, and emission (negative or beyond 1e30).
     #[test]
