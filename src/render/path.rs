@@ -27,7 +27,7 @@
 //!   the scene is counted ([`Plan::capped_paths`]; `tristim render` warns),
 //!   and the loader warns of a scene that asks for deeper paths.
 //! - At most [`MAX_SPP`] samples per pixel and [`MAX_PATHS`] paths in all
-//!   (pixels × spp): about 2.4 hours at 2 million paths a second.
+//!   (pixels × spp): some 8 hours on two cores (measured; see [`MAX_PATHS`]).
 //! - The film, the tiles in flight and the developed images fit in
 //!   [`RenderOptions::max_memory`] ([`super::film::render_bytes`]; 4 GiB by
 //!   default), checked before anything is allocated; the big buffers are
@@ -76,10 +76,12 @@ pub const MAX_DEPTH: u32 = 1024;
 /// The most samples per pixel a render takes: 2^20.
 pub const MAX_SPP: u32 = 1 << 20;
 
-/// The most paths (pixels × samples per pixel) a render traces: 2^34,
-/// about 1.7e10 (a 3840 × 2160 image at 2048 spp; some 2.4 hours at the 2
-/// million paths a second two cores trace through the Cornell box).
-pub const MAX_PATHS: u64 = 1 << 34;
+/// The most paths (pixels × samples per pixel) a render traces: 2^32,
+/// about 4.3e9 (a 1920 × 1080 image at 2048 spp). Measured: the Cornell
+/// box at 256 × 256 and 16 spp (1.05e6 paths) took 7.3 s on this project's
+/// shared two-core machine, some 143,000 paths a second, so 2^32 paths is
+/// about 8 hours there (less on more cores).
+pub const MAX_PATHS: u64 = 1 << 32;
 
 /// The largest radiance or intensity value an emitter may have: 1e30.
 /// The film accumulates in f64 but the images written are 32-bit floats
@@ -910,7 +912,7 @@ impl World {
                 "spp",
                 format!(
                     "{} × {} pixels at {spp} samples per pixel is {paths} paths; \
-                     a render traces at most 2^34 ({MAX_PATHS}); lower the samples or the film size",
+                     a render traces at most 2^32 ({MAX_PATHS}); lower the samples or the film size",
                     self.width, self.height
                 ),
             ));
@@ -1277,7 +1279,7 @@ mod tests {
             .unwrap()
             .render_with(&with(MAX_SPP, Some(u64::MAX)))
             .unwrap_err();
-        assert!(e.to_string().contains("at most 2^34"), "{e}");
+        assert!(e.to_string().contains("at most 2^32"), "{e}");
         scene.sensor.film.width = 4;
         scene.sensor.film.height = 4;
         for (v, says) in [(1e31, "up to 1e30"), (-25.0, "cannot be negative")] {

@@ -60,6 +60,8 @@ fn render_refuses_a_16384_squared_film_beyond_its_memory_limit_before_allocating
         "resx=16384",
         "-D",
         "resy=16384",
+        "--spp",
+        "1",
     ]));
     // Counted, not allocated: the film (32 B a pixel) and the developed
     // images (48 B) of 2^28 pixels are 20 GiB.
@@ -178,7 +180,7 @@ fn closed_white_box_with_unlimited_depth_and_huge_rr_depth_finishes_at_the_depth
 }
 
 #[test]
-fn render_refuses_spp_beyond_2_20_and_more_than_2_34_paths() {
+fn render_refuses_spp_beyond_2_20_and_more_than_2_32_paths() {
     let dir = TempDir::new("render-limits-spp");
     let out = dir.path().join("o.exr");
     let scene = cornell();
@@ -202,7 +204,7 @@ fn render_refuses_spp_beyond_2_20_and_more_than_2_34_paths() {
     // 256 × 256 pixels at 2^20 spp is 2^36 paths.
     let err = assert_usage_error(&render(&["--spp", "1048576"]));
     assert!(err.contains("68719476736 paths"), "{err}");
-    assert!(err.contains("at most 2^34"), "{err}");
+    assert!(err.contains("at most 2^32"), "{err}");
     // The scene's own sample count has the same limit, with its line.
     let err = assert_clean_failure(&render(&["-D", "spp=4294967295"]));
     assert!(

@@ -32,7 +32,7 @@
 //!   2^EV (`--exposure`, default 0), clamped to [0, 1] (NaN to 0), encoded
 //!   with the sRGB transfer function (IEC 61966-2-1) and rounded to 8 bits.
 //! - Limits, each checked before the scene is rendered (usage errors,
-//!   exit 2): `--spp` from 1 to 2^20 and at most 2^34 paths in all
+//!   exit 2): `--spp` from 1 to 2^20 and at most 2^32 paths in all
 //!   (pixels × spp; `tristimulus::render::path::MAX_PATHS`, some hours of
 //!   rendering); `--threads` from 1 to 16 × the cores; the film, its tiles
 //!   in flight and the images written within `--max-film-memory` (default
@@ -255,7 +255,7 @@ pub fn run(a: RenderArgs) -> Result<(), CliError> {
     if paths > MAX_PATHS {
         return Err(CliError::Usage(format!(
             "--spp {spp}: {width} × {height} pixels at {spp} samples is {paths} paths; a render \
-             traces at most 2^34 ({MAX_PATHS}, some hours); lower --spp or the film size"
+             traces at most 2^32 ({MAX_PATHS}, some hours); lower --spp or the film size"
         )));
     }
     let need = command_bytes(
