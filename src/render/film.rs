@@ -33,6 +33,134 @@ use crate::xyz::Xyz;
 /// f64.
 const MAX_SPECTRAL_VALUES: usize = 1 << 28;
 
+/// The most pixels a film holds: 2^28 (16384 × 16384), 8 GiB of
+/// accumulators. A render's memory is further bounded by
+/// [`DEFAULT_MEMORY_LIMIT`] (see [`render_bytes`]).
+pub const MAX_PIXELS: usize = 1 << 28;
+
+/// The bytes of one pixel's accumulator: X, Y, Z and Σw, four f64.
+pub const PIXEL_BYTES: u64 = 32;
+
+/// The bytes of one spectral bin of one pixel: an f64.
+pub const BIN_BYTES: u64 = 8;
+
+/// The bytes per pixel of the developed images the library makes from a
+/// film: [`Film::rgb`] collects the XYZ (3 f64) and then the RGB (3 f64),
+/// both alive at once in the worst case.
+pub const DEVELOP_BYTES: u64 = 48;
+
+/// The memory a render may use by default for its film, its tiles in
+/// flight and its developed images ([`render_bytes`]): 4 GiB, a sixth of
+/// the 24 GiB machine this was written on, so that a render leaves room
+/// for everything else running (raise it with `RenderOptions::max_memory`
+/// or `tristim render --max-film-memory`).
+pub const DEFAULT_MEMORY_LIMIT: u64 = 4 << 30;
+
+/// How many tiles a render keeps in flight per worker thread: tiles are
+/// rendered in batches of this many per thread and merged in tile order
+/// after each batch, so that the blocks held at once are bounded (and the
+/// image does not depend on the number of threads).
+pub const TILES_PER_THREAD: usize = 4;
+
+/// The widest Gaussian filter a film takes, σ in pixels: 16 (a support of
+/// 2·4σ + 1 = 129 pixels each way, 16,641 weights per sample; a wider one
+/// makes tiles' blocks and every sample's splat grow without bound).
+pub const MAX_FILTER_STDDEV: f64 = 16.0;
+
+/// The side of a render's square tiles, pixels.
+pub const TILE: usize = 16;
+
+/// The bytes of one tile's block: (side + 2·border)² pixels of
+/// [`PIXEL_BYTES`] and `bins` × [`BIN_BYTES`], where the border is the
+/// filter's radius rounded up.
+pub fn block_bytes(filter: Filter, bins: usize) -> u64 {
+    let border = filter.radius().ceil() as u64;
+    let side = TILE as u64 + 2 * border;
+    side.saturating_mul(side)
+        .saturating_mul(PIXEL_BYTES.saturating_add(BIN_BYTES.saturating_mul(bins as u64)))
+}
+
+/// The bytes of a `width` × `height` film's accumulators with `bins`
+/// spectral bins: ([`PIXEL_BYTES`] + `bins` × [`BIN_BYTES`]) per pixel.
+pub fn film_bytes(width: usize, height: usize, bins: usize) -> u64 {
+    (width as u64)
+        .saturating_mul(height as u64)
+        .saturating_mul(PIXEL_BYTES.saturating_add(BIN_BYTES.saturating_mul(bins as u64)))
+}
+
+/// The bytes a render of a `width` × `height` film with `bins` spectral
+/// bins (0 for none) holds at its peak, counted from what it allocates:
+/// the film's accumulators ([`PIXEL_BYTES`] + `bins` × [`BIN_BYTES`] per
+/// pixel), plus the larger of the tiles in flight (`threads` ×
+/// [`TILES_PER_THREAD`] blocks of [`block_bytes`]) and the developed
+/// images ([`DEVELOP_BYTES`] per pixel, and `bins` f64 per pixel more for
+/// [`Film::spectral`]). Saturates rather than overflows.
+pub fn render_bytes(
+    width: usize,
+    height: usize,
+    filter: Filter,
+    bins: usize,
+    threads: usize,
+) -> u64 {
+    let pixels = (width as u64).saturating_mul(height as u64);
+    let bins = bins as u64;
+    let film = film_bytes(width, height, bins as usize);
+    let tiles = (width.div_ceil(TILE) as u64).saturating_mul(height.div_ceil(TILE) as u64);
+    let in_flight = tiles.min((threads.max(1) as u64).saturating_mul(TILES_PER_THREAD as u64));
+    let blocks = in_flight.saturating_mul(block_bytes(filter, bins as usize));
+    let develop =
+        pixels.saturating_mul(DEVELOP_BYTES.saturating_add(BIN_BYTES.saturating_mul(bins)));
+    film.saturating_add(blocks.max(develop))
+}
+
+/// `bytes` in the largest binary unit that keeps it ≥ 1, to two
+/// significant decimals (`9.1 GiB`, `512 MiB`, `100 B`).
+pub fn format_bytes(bytes: u64) -> String {
+    const UNITS: [&str; 6] = ["B", "KiB", "MiB", "GiB", "TiB", "PiB"];
+    let mut v = bytes as f64;
+    let mut unit = 0;
+    while v >= 1024.0 && unit + 1 < UNITS.len() {
+        v /= 1024.0;
+        unit += 1;
+    }
+    if unit == 0 {
+        format!("{bytes} B")
+    } else if v >= 10.0 {
+        format!("{} {}", v.round(), UNITS[unit])
+    } else {
+        format!("{} {}", (v * 10.0).round() / 10.0, UNITS[unit])
+    }
+}
+
+/// `v` in shortest form: as `{}` prints it (the fewest digits that read
+/// back as `v`), but with an exponent beyond 1e16 or below 1e-5 in
+/// magnitude, where `{}` would print hundreds of digits.
+pub fn short(v: f64) -> String {
+    let a = v.abs();
+    if a != 0.0 && a.is_finite() && !(1e-5..1e16).contains(&a) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
+/// `n` copies of `value`, or an error naming `what` and the bytes when the
+/// allocation fails (never an abort).
+fn filled<T: Clone>(n: usize, value: T, what: &str) -> Result<Vec<T>> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(n).map_err(|_| {
+        Error::invalid(
+            "film",
+            format!(
+                "cannot allocate {} for {what}",
+                format_bytes((n as u64).saturating_mul(std::mem::size_of::<T>() as u64))
+            ),
+        )
+    })?;
+    v.resize(n, value);
+    Ok(v)
+}
+
 /// The most bins of a spectral film.
 const MAX_BINS: usize = 100_000;
 
@@ -351,9 +479,21 @@ pub struct Film {
 }
 
 impl Film {
-    /// An empty film of `width` × `height` pixels.
+    /// An empty film of `width` × `height` pixels; an error when a side is
+    /// 0, there are more than [`MAX_PIXELS`], a Gaussian filter's σ is not
+    /// in (0, [`MAX_FILTER_STDDEV`]], or the memory cannot be had.
     pub fn new(width: usize, height: usize, filter: Filter) -> Result<Self> {
-        if width == 0 || height == 0 || width.saturating_mul(height) > 1 << 28 {
+        if let Filter::Gaussian { stddev } = filter {
+            if !(stddev > 0.0 && stddev <= MAX_FILTER_STDDEV) {
+                return Err(Error::invalid(
+                    "film",
+                    format!(
+                        "a Gaussian filter of stddev {stddev} pixels; expected 0 < stddev ≤ {MAX_FILTER_STDDEV}"
+                    ),
+                ));
+            }
+        }
+        if width == 0 || height == 0 || width.saturating_mul(height) > MAX_PIXELS {
             return Err(Error::invalid(
                 "film",
                 format!("{width} × {height} pixels; each side ≥ 1 and at most 2^28 pixels"),
@@ -363,7 +503,7 @@ impl Film {
             width,
             height,
             filter,
-            pixels: vec![[0.0; 4]; width * height],
+            pixels: filled(width * height, [0.0; 4], "the film's pixels")?,
             spectral: None,
         })
     }
@@ -378,7 +518,7 @@ impl Film {
             Some(total) if total <= MAX_SPECTRAL_VALUES => {
                 self.spectral = Some(SpectralAccumulator {
                     bins,
-                    values: vec![0.0; total],
+                    values: filled(total, 0.0, "the film's spectral bins")?,
                 });
                 Ok(self)
             }
@@ -463,6 +603,57 @@ impl Film {
         }
     }
 
+    /// An error naming how many pixels hold a non-finite sum (X, Y, Z, Σw
+    /// or a spectral bin): finite samples whose sum overflowed f64, which
+    /// only an emitter far too bright for the pipeline (or a degenerate
+    /// geometry concentrating light) produces. A render checks its film so.
+    pub fn check_finite(&self) -> Result<()> {
+        let bad = self.pixels_beyond(f64::MAX);
+        if bad > 0 {
+            return Err(Error::invalid(
+                "render",
+                format!(
+                    "{bad} of {} pixels are not finite (their sums overflowed); \
+                     the likely cause is an emitter far too bright (radiance or intensity \
+                     near 1e300) or light concentrated by a degenerate shape",
+                    self.pixels.len()
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// How many pixels have a developed value (X, Y, Z, a spectral bin's
+    /// mean) that is not finite or exceeds `limit` in magnitude: with
+    /// `f32::MAX as f64`, the pixels that a 32-bit float image cannot hold.
+    pub fn pixels_beyond(&self, limit: f64) -> usize {
+        self.beyond(limit).filter(|b| *b).count()
+    }
+
+    /// For each pixel, row by row, whether it is one of
+    /// [`Film::pixels_beyond`]'s.
+    pub fn beyond_mask(&self, limit: f64) -> Vec<bool> {
+        self.beyond(limit).collect()
+    }
+
+    fn beyond(&self, limit: f64) -> impl Iterator<Item = bool> + '_ {
+        let n = self.spectral.as_ref().map_or(0, |s| s.bins.count);
+        let out = move |v: f64| v.is_nan() || v.abs() > limit;
+        self.pixels.iter().enumerate().map(move |(p, px)| {
+            if px.iter().any(|v| !v.is_finite()) {
+                return true;
+            }
+            if px[3] <= 0.0 {
+                return false;
+            }
+            px[..3].iter().any(|v| out(v / px[3]))
+                || self
+                    .spectral
+                    .as_ref()
+                    .is_some_and(|s| s.values[p * n..(p + 1) * n].iter().any(|v| out(v / px[3])))
+        })
+    }
+
     /// The developed XYZ of every pixel, row by row from the top (black
     /// where no sample reached).
     pub fn xyz(&self) -> Vec<Xyz> {
@@ -539,6 +730,78 @@ mod tests {
         }
     }
 
+    /// The bytes are counted from what is stored: 2^28 pixels of 32 B of
+    /// accumulators and 48 B developed are 20 GiB; bins add 8 + 8 B each.
+    #[test]
+    fn render_bytes_count_the_film_the_tiles_and_the_developed_images() {
+        let g = Filter::default();
+        assert_eq!(render_bytes(16384, 16384, g, 0, 2), 80 << 28);
+        assert_eq!(format_bytes(80 << 28), "20 GiB");
+        assert_eq!(
+            render_bytes(100, 100, g, 47, 1),
+            10_000 * (32 + 47 * 8 + 48 + 47 * 8)
+        );
+        // A one-pixel film on many threads: the tiles in flight dominate,
+        // bounded by the one tile there is: (16 + 2·2)² pixels of 32 B.
+        assert_eq!(render_bytes(1, 1, g, 0, 1000), 32 + 400 * 32);
+        assert_eq!(block_bytes(Filter::Box, 1), 18 * 18 * 40);
+        // Saturates instead of wrapping.
+        assert_eq!(
+            render_bytes(usize::MAX, usize::MAX, g, usize::MAX, 1),
+            u64::MAX
+        );
+        assert_eq!(format_bytes(100), "100 B");
+        assert_eq!(format_bytes(9_771_221_811), "9.1 GiB");
+    }
+
+    #[test]
+    fn short_numbers_take_an_exponent_only_where_digits_would_run_on() {
+        assert_eq!(short(1e300), "1e300");
+        assert_eq!(short(-25.0), "-25");
+        assert_eq!(short(0.5), "0.5");
+        assert_eq!(short(1e-300), "1e-300");
+        assert_eq!(short(0.0), "0");
+    }
+
+    /// Finite samples whose sum overflows make a film that is an error,
+    /// not an image of infinities; values a 32-bit float cannot hold are
+    /// counted.
+    #[test]
+    fn overflowing_sums_are_an_error_and_f32_overflow_is_counted() {
+        let mut film = Film::new(2, 1, Filter::Box).unwrap();
+        let mut b = film.block(0, 0, 2, 1);
+        assert!(b.add([0.5, 0.5], [1e39, 1.0, 1.0]));
+        film.merge(&b);
+        assert!(film.check_finite().is_ok());
+        assert_eq!(film.pixels_beyond(f32::MAX as f64), 1);
+        assert_eq!(film.beyond_mask(f32::MAX as f64), vec![true, false]);
+        let mut b = film.block(0, 0, 2, 1);
+        assert!(b.add([1.5, 0.5], [1e308, 1.0, 1.0]));
+        assert!(b.add([1.5, 0.5], [1e308, 1.0, 1.0]));
+        film.merge(&b);
+        let e = film.check_finite().unwrap_err().to_string();
+        assert!(e.contains("1 of 2 pixels are not finite"), "{e}");
+    }
+
+    #[test]
+    fn gaussian_filters_wider_than_the_limit_are_refused() {
+        for stddev in [0.0, -1.0, f64::NAN, MAX_FILTER_STDDEV * 1.01, 1e6] {
+            let e = Film::new(2, 2, Filter::Gaussian { stddev }).unwrap_err();
+            assert!(e.to_string().contains("stddev"), "{e}");
+        }
+        assert!(
+            Film::new(
+                2,
+                2,
+                Filter::Gaussian {
+                    stddev: MAX_FILTER_STDDEV
+                }
+            )
+            .is_ok()
+        );
+        assert!(Film::new(1 << 15, 1 << 14, Filter::Box).is_err());
+    }
+
     #[test]
     fn a_box_filter_keeps_samples_in_their_pixel() {
         let mut film = Film::new(4, 3, Filter::Box).unwrap();
@@ -584,14 +847,18 @@ mod tests {
 
     #[test]
     fn a_wide_filter_reaches_every_pixel_of_its_support() {
-        // σ = 20 pixels: a 161-pixel support, beyond the stack buffer.
-        let filter = Filter::Gaussian { stddev: 20.0 };
+        // σ = 16 pixels (the widest allowed): a 129-pixel support, beyond
+        // the stack buffer; the centres 36.5 to 163.5 lie within 4σ = 64 of
+        // the sample at 100.
+        let filter = Filter::Gaussian {
+            stddev: MAX_FILTER_STDDEV,
+        };
         let mut film = Film::new(200, 1, filter).unwrap();
         let mut b = film.block(0, 0, 200, 1);
         b.add([100.0, 0.5], [1.0; 3]);
         film.merge(&b);
         let lit = film.xyz().iter().filter(|p| p.y > 0.0).count();
-        assert_eq!(lit, 160);
+        assert_eq!(lit, 128);
     }
 
     #[test]
