@@ -364,17 +364,36 @@ def geometry_rows(Row):
 
 def uv_points(n=80):
     """(CCT, Duv) over 1,000–100,000 K and |Duv| ≤ 0.05, as uv on the locus
-    colour-science's Ohno 2013 uses."""
+    colour-science's Ohno 2013 uses, and the CCTs they were made at."""
     t = np.exp(RNG.uniform(np.log(1000), np.log(100000), n))
     duv = RNG.uniform(-0.05, 0.05, n)
     duv[:10] = 0.0
     duv[10:20] = RNG.uniform(-0.002, 0.002, 10)
-    return colour.temperature.CCT_to_uv_Ohno2013(np.column_stack([t, duv]), CMFS_OHNO)
+    return colour.temperature.CCT_to_uv_Ohno2013(np.column_stack([t, duv]), CMFS_OHNO), t
+
+
+#: The stated CCT domains (K) of the methods that tristimulus refuses to
+#: answer beyond (colour-science answers regardless): a point is compared
+#: only when the CCT it was made at is 0.1 % inside, where the method's own
+#: error cannot carry its answer across the edge; the points outside are
+#: cases where an error is expected.
+CCT_DOMAINS = {"robertson1968": (1e6 / 600, 1e6 / 10), "mccamy1992": (2000.0, 12500.0),
+               "hernandez1999": (3000.0, 800000.0)}
+
+
+def in_cct_domain(method, t):
+    lo, hi = CCT_DOMAINS[method]
+    return (t > lo * 1.001) & (t < hi / 1.001)
+
+
+def outside_cct_domain(method, t):
+    lo, hi = CCT_DOMAINS[method]
+    return (t < lo / 1.001) | (t > hi * 1.001)
 
 
 def temperature_rows(Row):
     rows = []
-    uv = uv_points()
+    uv, t_made = uv_points()
     xy = colour.UCS_uv_to_xy(uv)
     ohno = Row("ohno2013::cct_duv (colour-science's table and solution)",
                "colour.temperature.uv_to_CCT_Ohno2013 (CIE 1931 2°, 360–780 nm)",
@@ -435,8 +454,9 @@ def temperature_rows(Row):
 
     rob = Row("robertson1968::cct_duv", "colour.temperature.uv_to_CCT_Robertson1968",
               SAME_ALGORITHM, ["robertson1968::cct_duv"])
-    rob.case({"fn": "cct", "method": "robertson1968", "points": uv.tolist()},
-             colour.temperature.uv_to_CCT_Robertson1968(uv).tolist())
+    inside = in_cct_domain("robertson1968", t_made)
+    rob.case({"fn": "cct", "method": "robertson1968", "points": uv[inside].tolist()},
+             colour.temperature.uv_to_CCT_Robertson1968(uv[inside]).tolist())
     rows.append(rob)
     rob_inv = Row("robertson1968::uv_from_cct_duv", "colour.temperature.CCT_to_uv_Robertson1968",
                   SAME_ALGORITHM, ["robertson1968::uv_from_cct_duv"])
@@ -451,8 +471,22 @@ def temperature_rows(Row):
                               "Hernandez1999")]:
         row = Row(f"{method}::cct", f"colour.temperature.xy_to_CCT_{name}", SAME_ALGORITHM,
                   [f"{method}::cct"])
-        row.case({"fn": "cct", "method": method, "points": xy.tolist()}, fn(xy).tolist())
+        inside = in_cct_domain(method, t_made)
+        row.case({"fn": "cct", "method": method, "points": xy[inside].tolist()},
+                 fn(xy[inside]).tolist())
         rows.append(row)
+    # Beyond each method's stated domain colour-science answers (clamped or
+    # extrapolated); tristimulus must refuse, one point per case.
+    row = Row("CCT methods beyond their stated domains (errors expected)",
+              "Robertson 1968 (1,666.7–100,000 K), McCamy 1992 (2,000–12,500 K), "
+              "Hernández-Andrés 1999 (3,000–800,000 K); colour-science answers there",
+              EXACT, ["robertson1968::cct_duv", "mccamy1992::cct", "hernandez1999::cct"])
+    for method in CCT_DOMAINS:
+        points = uv if method == "robertson1968" else xy
+        outside = points[outside_cct_domain(method, t_made)][:5]
+        row.case({"fn": "cct", "method": method, "points": outside.tolist()},
+                 [1.0] * len(outside), lambda a: [1.0 if "error" in x else 0.0 for x in a])
+    rows.append(row)
 
     # The closed-form forward formulas, and their inverses against Nelder–Mead.
     t_kang = np.exp(RNG.uniform(np.log(1700), np.log(24000), 30))

@@ -7,8 +7,9 @@
 //! - CIE 015:2018 *Colorimetry*, 4th ed., §4.1.2. doi:10.25039/TR.015.2018
 
 use crate::error::{Error, Result};
+use crate::models::ucs::Uv1960;
 use crate::spectrum::daylight::{DAYLIGHT_CCT_DOMAIN, daylight_xy_from_cct};
-use crate::temperature::formulas::minimise_in_domain;
+use crate::temperature::formulas::{check_near_locus, minimise_in_domain, pair};
 use crate::xyz::Xy;
 
 /// xy of daylight at `cct` (errors outside 4,000–25,000 K).
@@ -17,7 +18,8 @@ pub fn xy(cct: f64) -> Result<Xy> {
 }
 
 /// The CCT whose daylight xy is nearest `xy`, within 4,000–25,000 K; an
-/// error when the nearest point lies beyond that range.
+/// error when the nearest point lies beyond that range or `xy` is farther
+/// than [`crate::temperature::MAX_ABS_DUV`] from the Planckian locus.
 pub fn cct(xy: Xy) -> Result<f64> {
     if !(xy.x.is_finite() && xy.y.is_finite()) {
         return Err(Error::invalid(
@@ -25,6 +27,14 @@ pub fn cct(xy: Xy) -> Result<f64> {
             format!("({}, {}) is not finite", xy.x, xy.y),
         ));
     }
+    let uv = Uv1960::from_xy(xy);
+    check_near_locus(
+        [uv.u, uv.v],
+        "xy",
+        &pair(xy.x, xy.y),
+        "CIE daylight locus (CIE 015)",
+        None,
+    )?;
     minimise_in_domain(
         |t| match daylight_xy_from_cct(t) {
             Ok(p) => (p.x - xy.x).hypot(p.y - xy.y),
@@ -32,5 +42,7 @@ pub fn cct(xy: Xy) -> Result<f64> {
         },
         DAYLIGHT_CCT_DOMAIN,
         "CIE daylight locus (CIE 015)",
+        "xy",
+        &pair(xy.x, xy.y),
     )
 }

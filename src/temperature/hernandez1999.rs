@@ -10,9 +10,22 @@
 //!   doi:10.1364/AO.38.005703
 
 use crate::error::{Error, Result};
+use crate::models::ucs::Uv1960;
+use crate::temperature::formulas::{check_near_locus, finite_answer, pair};
 use crate::xyz::Xy;
 
-/// CCT of `xy` (colour-science's `xy_to_CCT_Hernandez1999`).
+/// The stated domain, K: Hernández-Andrés et al. (1999) fit one set of
+/// constants for 3,000–50,000 K and a second for 50,000–800,000 K (Table 1),
+/// near the locus (|Duv| ≤ [`crate::temperature::MAX_ABS_DUV`]).
+pub const DOMAIN_K: (f64, f64) = (3000.0, 800_000.0);
+
+const METHOD: &str = "Hernández-Andrés et al. (1999)";
+
+/// CCT of `xy` (colour-science's `xy_to_CCT_Hernandez1999`). Errors where
+/// the point's true CCT (its nearest Planckian point) is outside
+/// [`DOMAIN_K`] or it is farther than [`crate::temperature::MAX_ABS_DUV`]
+/// from the locus, where colour-science answers with the sums regardless
+/// (590 K for a point whose true CCT is 1,499 K).
 pub fn cct(xy: Xy) -> Result<f64> {
     if !(xy.x.is_finite() && xy.y.is_finite()) || xy.y == 0.1735 {
         return Err(Error::invalid(
@@ -23,6 +36,9 @@ pub fn cct(xy: Xy) -> Result<f64> {
             ),
         ));
     }
+    let shown = pair(xy.x, xy.y);
+    let uv = Uv1960::from_xy(xy);
+    check_near_locus([uv.u, uv.v], "xy", &shown, METHOD, Some(DOMAIN_K))?;
     let n = (xy.x - 0.3366) / (xy.y - 0.1735);
     let cct = -949.86315
         + 6253.80338 * (-n / 0.92159).exp()
@@ -30,9 +46,11 @@ pub fn cct(xy: Xy) -> Result<f64> {
         + 4e-05 * (-n / 0.07125).exp();
     if cct > 50000.0 {
         let n = (xy.x - 0.3356) / (xy.y - 0.1691);
-        return Ok(36284.48953
-            + 0.00228 * (-n / 0.07861).exp()
-            + 5.4535e-36 * (-n / 0.01543).exp());
+        return finite_answer(
+            36284.48953 + 0.00228 * (-n / 0.07861).exp() + 5.4535e-36 * (-n / 0.01543).exp(),
+            &shown,
+            METHOD,
+        );
     }
-    Ok(cct)
+    finite_answer(cct, &shown, METHOD)
 }

@@ -8,7 +8,8 @@
 //!   41(6), 865–871.
 
 use crate::error::{Error, Result};
-use crate::temperature::formulas::minimise_in_domain;
+use crate::models::ucs::Uv1960;
+use crate::temperature::formulas::{check_near_locus, minimise_in_domain, pair};
 use crate::xyz::Xy;
 
 /// The stated domain, K.
@@ -48,7 +49,10 @@ fn formula(t: f64) -> Xy {
 }
 
 /// The CCT whose Kang xy is nearest `xy`, within [`DOMAIN_K`]
-/// (colour-science's `xy_to_CCT_Kang2002`).
+/// (colour-science's `xy_to_CCT_Kang2002`). Errors when that nearest point
+/// is at an end of the domain (the curve's nearest point lies beyond it) or
+/// `xy` is farther than [`crate::temperature::MAX_ABS_DUV`] from the
+/// Planckian locus.
 pub fn cct(xy: Xy) -> Result<f64> {
     if !(xy.x.is_finite() && xy.y.is_finite()) {
         return Err(Error::invalid(
@@ -56,6 +60,14 @@ pub fn cct(xy: Xy) -> Result<f64> {
             format!("({}, {}) is not finite", xy.x, xy.y),
         ));
     }
+    let uv = Uv1960::from_xy(xy);
+    check_near_locus(
+        [uv.u, uv.v],
+        "xy",
+        &pair(xy.x, xy.y),
+        "Kang et al. (2002)",
+        None,
+    )?;
     minimise_in_domain(
         |t| {
             let p = formula(t);
@@ -63,5 +75,7 @@ pub fn cct(xy: Xy) -> Result<f64> {
         },
         DOMAIN_K,
         "Kang et al. (2002)",
+        "xy",
+        &pair(xy.x, xy.y),
     )
 }

@@ -8,20 +8,24 @@
 //!   doi:10.1002/col.5080100109
 
 use crate::error::{Error, Result};
-use crate::temperature::formulas::minimise_in_domain;
+use crate::temperature::formulas::{check_near_locus, minimise_in_domain, pair};
 use crate::temperature::planck::Uv;
 
 /// The stated domain, K.
 pub const DOMAIN_K: (f64, f64) = (1000.0, 15000.0);
 
 /// uv at `cct` (colour-science's `CCT_to_uv_Krystek1985`, which does not
-/// check the domain; this evaluates any positive T).
+/// check the domain). Errors outside [`DOMAIN_K`], where the rational
+/// functions are not fitted to the locus (colour-science evaluates any T).
 pub fn uv(cct: f64) -> Result<Uv> {
-    if !(cct.is_finite() && cct > 0.0) {
-        return Err(Error::invalid(
-            "CCT",
-            format!("{cct} K must be positive and finite"),
-        ));
+    if !(DOMAIN_K.0..=DOMAIN_K.1).contains(&cct) {
+        return Err(Error::OutOfDomain {
+            what: "CCT (K)",
+            value: cct,
+            min: DOMAIN_K.0,
+            max: DOMAIN_K.1,
+            method: "Krystek (1985)",
+        });
     }
     Ok(formula(cct))
 }
@@ -35,11 +39,15 @@ fn formula(t: f64) -> Uv {
     [u, v]
 }
 
-/// The CCT whose Krystek uv is nearest `uv`, within [`DOMAIN_K`].
+/// The CCT whose Krystek uv is nearest `uv`, within [`DOMAIN_K`]. Errors
+/// when that nearest point is at an end of the domain (the curve's nearest
+/// point lies beyond it) or `uv` is farther than
+/// [`crate::temperature::MAX_ABS_DUV`] from the Planckian locus.
 pub fn cct(uv: Uv) -> Result<f64> {
     if !(uv[0].is_finite() && uv[1].is_finite()) {
         return Err(Error::invalid("uv", format!("{uv:?} is not finite")));
     }
+    check_near_locus(uv, "uv", &pair(uv[0], uv[1]), "Krystek (1985)", None)?;
     minimise_in_domain(
         |t| {
             let p = formula(t);
@@ -47,5 +55,7 @@ pub fn cct(uv: Uv) -> Result<f64> {
         },
         DOMAIN_K,
         "Krystek (1985)",
+        "uv",
+        &pair(uv[0], uv[1]),
     )
 }

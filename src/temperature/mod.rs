@@ -21,4 +21,5 @@ pub mod ohno2013;
 pub mod planck;
 pub mod robertson1968;
 
+pub use formulas::MAX_ABS_DUV;
 pub use planck::PlanckianLocus;

@@ -17,7 +17,10 @@
 //!   *LEUKOS* 10(1), 47–55. doi:10.1080/15502724.2014.839020
 
 use crate::error::{Error, Result};
+use crate::temperature::formulas::{MAX_ABS_DUV, pair};
 use crate::temperature::planck::{PlanckianLocus, Uv};
+
+const METHOD: &str = "Ohno (2013)";
 
 /// colour-science's table bounds and ratio (`CCT_MINIMAL_OHNO2013`,
 /// `CCT_MAXIMAL_OHNO2013`, `CCT_DEFAULT_SPACING_OHNO2013`).
@@ -63,7 +66,10 @@ pub fn table(locus: &PlanckianLocus) -> Vec<[f64; 3]> {
 /// CCT and Duv of `uv` by Ohno 2013 as colour-science computes it, on the
 /// rows of [`table`] (pass them in to reuse them). Valid for 1,000–100,000 K
 /// and |Duv| ≤ 0.05 (Ohno's domain); at the table's ends the neighbouring
-/// row is used, as colour-science does (with a warning there).
+/// row is used, as colour-science does (with a warning there). Errors when
+/// the answer is outside that domain — a CCT beyond the rows' temperatures
+/// or |Duv| > [`MAX_ABS_DUV`] — where colour-science extrapolates the
+/// parabola (−2,803 K for xy (0.45, 0.1)).
 pub fn cct_duv(uv: Uv, rows: &[[f64; 3]]) -> Result<(f64, f64)> {
     if !(uv[0].is_finite() && uv[1].is_finite()) {
         return Err(Error::invalid("uv", format!("{uv:?} is not finite")));
@@ -105,11 +111,27 @@ pub fn cct_duv(uv: Uv, rows: &[[f64; 3]]) -> Result<(f64, f64)> {
             / xx;
     let t_p = -b / (2.0 * a);
     let duv_p = (a * t_p * t_p + b * t_p + c) * sign;
-    Ok(if duv_t.abs() >= 0.002 {
+    let (t, duv) = if duv_t.abs() >= 0.002 {
         (t_p, duv_p)
     } else {
         (t_t, duv_t)
-    })
+    };
+    let (lo, hi) = rows
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), r| {
+            (lo.min(r[0]), hi.max(r[0]))
+        });
+    if !(t >= lo && t <= hi && duv.abs() <= MAX_ABS_DUV) {
+        return Err(Error::invalid(
+            "uv",
+            format!(
+                "{} is outside the domain of {METHOD}'s table solution (CCT {lo}–{hi} K \
+                 of its table within |Duv| ≤ {MAX_ABS_DUV} of the locus): it gives {t} K, Duv {duv}",
+                pair(uv[0], uv[1])
+            ),
+        ));
+    }
+    Ok((t, duv))
 }
 
 /// The true CCT and Duv of `uv`: the nearest point of `locus`
@@ -123,13 +145,25 @@ pub fn cct_duv_refined(uv: Uv, locus: &PlanckianLocus) -> Result<(f64, f64)> {
 /// (u, v) at `cct` and `duv`: the locus point offset along its normal
 /// (colour-science's `CCT_to_uv_Ohno2013`, which takes the normal from the
 /// chord to CCT + 0.01 K; this takes the exact normal: they differ by up to
-/// 6.7e-8 in uv at |Duv| = 0.05, measured by the harness).
+/// 6.7e-8 in uv at |Duv| = 0.05, measured by the harness). Errors outside
+/// Ohno's domain, CCT [`TABLE_START_K`]–[`TABLE_END_K`] and |Duv| ≤
+/// [`MAX_ABS_DUV`] (at 1 K Planck's law underflows to 0/0).
 pub fn uv_from_cct_duv(cct: f64, duv: f64, locus: &PlanckianLocus) -> Result<Uv> {
-    if !(cct.is_finite() && cct > 0.0 && duv.is_finite()) {
+    if !((TABLE_START_K..=TABLE_END_K).contains(&cct) && duv.abs() <= MAX_ABS_DUV) {
         return Err(Error::invalid(
             "CCT, Duv",
-            format!("({cct}, {duv}): CCT must be positive and both finite"),
+            format!(
+                "({cct} K, {duv}) is outside the domain of {METHOD}, \
+                 CCT {TABLE_START_K}–{TABLE_END_K} K and |Duv| ≤ {MAX_ABS_DUV}"
+            ),
         ));
     }
-    Ok(locus.uv_from(cct, duv))
+    let uv = locus.uv_from(cct, duv);
+    if !(uv[0].is_finite() && uv[1].is_finite()) {
+        return Err(Error::invalid(
+            "CCT, Duv",
+            format!("({cct} K, {duv}): the locus there is not finite ({uv:?})"),
+        ));
+    }
+    Ok(uv)
 }

@@ -3,10 +3,11 @@
 //! colour-science computes it (`uv_to_CCT_Robertson1968` /
 //! `CCT_to_uv_Robertson1968`).
 //!
-//! Outside the table (above 100,000 K, below 1,667 K) the answer clamps to
-//! its end lines, 100,000 K or 1,666.7 K, as colour-science's does; far from
-//! the locus it is up to hundreds of kelvin off (chart two). The table's uv
-//! are printed to 5 decimals.
+//! Outside the table (above 100,000 K, below 1,667 K) colour-science's
+//! answer clamps to its end lines, 100,000 K or 1,666.7 K; far from the
+//! locus it is up to hundreds of kelvin off (chart two). Here both are
+//! errors: [`cct_duv`] answers between its end lines, [`DOMAIN_K`], within
+//! |Duv| ≤ [`MAX_ABS_DUV`]. The table's uv are printed to 5 decimals.
 //!
 //! # References
 //! - Robertson, A. R. (1968). Computation of correlated color temperature
@@ -16,7 +17,17 @@
 //!   1(3.11) (the isotemperature lines).
 
 use crate::error::{Error, Result};
+use crate::temperature::formulas::{MAX_ABS_DUV, pair};
 use crate::temperature::planck::Uv;
+
+/// The CCTs between which [`cct_duv`] answers, K: the 600-mired line
+/// (1,666.7 K) up to the 10-mired one (100,000 K), where colour-science's
+/// interpolation stops (a point beyond the 10-mired line is given 100,000 K
+/// whatever its temperature). The inverse, [`uv_from_cct_duv`], reaches
+/// the 0-mired line (infinity).
+pub const DOMAIN_K: (f64, f64) = (1e6 / 600.0, 1e6 / 10.0);
+
+const METHOD: &str = "Robertson (1968)";
 
 /// (mired, u, v, slope t) of the 31 isotemperature lines, as colour-science
 /// holds `DATA_ISOTEMPERATURE_LINES_ROBERTSON1968`.
@@ -60,14 +71,43 @@ fn unit_direction(t: f64) -> (f64, f64) {
 }
 
 /// CCT and Duv of `uv` (colour-science's `uv_to_CCT_Robertson1968`).
+/// Errors for a point beyond the table's end lines (hotter than the
+/// 10-mired line or cooler than the 600-mired one: [`DOMAIN_K`]) or farther
+/// than [`MAX_ABS_DUV`] from the locus, where colour-science clamps to
+/// 100,000 K or 1,666.7 K or extrapolates the lines.
 pub fn cct_duv(uv: Uv) -> Result<(f64, f64)> {
     if !(uv[0].is_finite() && uv[1].is_finite()) {
         return Err(Error::invalid("uv", format!("{uv:?} is not finite")));
     }
     let dir: Vec<(f64, f64)> = LINES.iter().map(|l| unit_direction(l[3])).collect();
     let dt = |j: usize| -(uv[0] - LINES[j][1]) * dir[j].1 + (uv[1] - LINES[j][2]) * dir[j].0;
-    // The first line (from the second on) with dt ≤ 0, else the last.
-    let i = (1..31).find(|&j| dt(j) <= 0.0).unwrap_or(30);
+    let refuse = |why: String| {
+        Error::invalid(
+            "uv",
+            format!(
+                "{} is outside the domain of {METHOD} (CCT {}–{} K within |Duv| ≤ \
+                 {MAX_ABS_DUV} of the locus): {why}",
+                pair(uv[0], uv[1]),
+                DOMAIN_K.0,
+                DOMAIN_K.1
+            ),
+        )
+    };
+    // The first line (from the second on) with dt ≤ 0; none: the point is
+    // beyond the last (600-mired) line; the second with dt < 0: beyond the
+    // 10-mired one.
+    let Some(i) = (1..31).find(|&j| dt(j) <= 0.0) else {
+        return Err(refuse(format!(
+            "it lies beyond the {}-mired line, below {} K",
+            LINES[30][0], DOMAIN_K.0
+        )));
+    };
+    if i == 1 && dt(1) < 0.0 {
+        return Err(refuse(format!(
+            "it lies beyond the {}-mired line, above {} K",
+            LINES[1][0], DOMAIN_K.1
+        )));
+    }
     let dt_current = -dt(i).min(0.0);
     let dt_previous = dt(i - 1);
     let f = if i == 1 {
@@ -85,19 +125,29 @@ pub fn cct_duv(uv: Uv) -> Result<(f64, f64)> {
     let length = du.hypot(dv);
     du /= length;
     dv /= length;
-    let d_uv = (uv[0] - u_i) * du + (uv[1] - v_i) * dv;
-    Ok((cct, -d_uv))
+    let duv = -((uv[0] - u_i) * du + (uv[1] - v_i) * dv);
+    if !(duv.abs() <= MAX_ABS_DUV) {
+        return Err(refuse(format!("it gives {cct} K at Duv {duv}")));
+    }
+    Ok((cct, duv))
 }
 
 /// (u, v) at `cct` and `duv` (colour-science's `CCT_to_uv_Robertson1968`).
+/// Errors below the 600-mired line (1,666.7 K), where colour-science
+/// extrapolates the last two lines, and for |Duv| > [`MAX_ABS_DUV`]; an
+/// infinite CCT is the 0-mired line.
 pub fn uv_from_cct_duv(cct: f64, duv: f64) -> Result<Uv> {
-    if !(cct.is_finite() && cct > 0.0 && duv.is_finite()) {
+    let r = 1e6 / cct;
+    if !(cct > 0.0 && (0.0..=LINES[30][0]).contains(&r) && duv.abs() <= MAX_ABS_DUV) {
         return Err(Error::invalid(
             "CCT, Duv",
-            format!("({cct}, {duv}): CCT must be positive and both finite"),
+            format!(
+                "({cct} K, {duv}) is outside the domain of {METHOD}, CCT ≥ {} K \
+                 (0–{} mired) and |Duv| ≤ {MAX_ABS_DUV}",
+                DOMAIN_K.0, LINES[30][0]
+            ),
         ));
     }
-    let r = 1e6 / cct;
     let i = (0..30).find(|&j| r < LINES[j + 1][0]).unwrap_or(29);
     let f = (LINES[i + 1][0] - r) / (LINES[i + 1][0] - LINES[i][0]);
     let (d0, d1) = (unit_direction(LINES[i][3]), unit_direction(LINES[i + 1][3]));
