@@ -142,12 +142,21 @@ impl<Q: Radiometric> Spectral<Q> {
 /// The photometric value of monochromatic radiation of `q` at `lambda_nm`:
 /// K_m V(λ) q (683 lm for 1 W at 555 nm, exactly 683 lm/W at 540 THz ≈
 /// 555.016 nm by the SI's definition of the candela). An error outside
-/// V(λ)'s table or for a wavelength that is not finite.
+/// V(λ)'s table, for a wavelength that is not finite, for a negative or
+/// non-finite `q` (radiation has no negative power) and where the product
+/// overflows.
 pub fn monochromatic<Q: Radiometric>(
     q: Q,
     lambda_nm: f64,
     vision: Vision,
 ) -> Result<Q::Photometric> {
+    let power = q.si();
+    if !(power.is_finite() && power >= 0.0) {
+        return Err(Error::invalid(
+            "power",
+            format!("{power}; radiation's power must be finite and non-negative"),
+        ));
+    }
     let v = vision.efficiency_function();
     let (lo, hi) = (v.wavelengths()[0], *v.wavelengths().last().unwrap_or(&0.0));
     if !(lambda_nm.is_finite() && lambda_nm >= lo && lambda_nm <= hi) {
@@ -156,9 +165,14 @@ pub fn monochromatic<Q: Radiometric>(
             format!("{lambda_nm} nm; V(λ) is tabulated from {lo} to {hi} nm"),
         ));
     }
-    Ok(Q::photometric(
-        vision.k_m() * v.value_at(lambda_nm)? * q.si(),
-    ))
+    let value = vision.k_m() * v.value_at(lambda_nm)? * power;
+    if !value.is_finite() {
+        return Err(Error::invalid(
+            "power",
+            format!("{power} at {lambda_nm} nm: K_m V(λ) times it overflows a double"),
+        ));
+    }
+    Ok(Q::photometric(value))
 }
 
 #[cfg(test)]
@@ -192,6 +206,24 @@ mod tests {
             SpectralFlux::new(zero)
                 .luminous_efficacy(Vision::Photopic)
                 .is_err()
+        );
+    }
+
+    #[test]
+    fn monochromatic_refuses_negative_power_and_overflow() {
+        for p in [-1.0, f64::NAN, f64::INFINITY, -0.0 - 1e-308] {
+            assert!(
+                monochromatic(RadiantFlux::new(p), 555.0, Vision::Photopic).is_err(),
+                "{p}"
+            );
+        }
+        // 683 × 1e308 overflows.
+        assert!(monochromatic(RadiantFlux::new(1e308), 555.0, Vision::Photopic).is_err());
+        assert_eq!(
+            monochromatic(RadiantFlux::new(0.0), 555.0, Vision::Photopic)
+                .unwrap()
+                .value(),
+            0.0
         );
     }
 }

@@ -91,3 +91,100 @@ fn cct_mccamy1992_refuses_beyond_12500_k() {
         "{err}"
     );
 }
+
+/// `tristim radiometry ARGS...` split on spaces, as typed.
+fn radiometry(args: &str) -> Output {
+    let mut all = vec!["radiometry"];
+    all.extend(args.split(' '));
+    run(&all)
+}
+
+/// The number a successful `tristim radiometry` printed.
+fn radiometry_value(args: &str) -> f64 {
+    let out = assert_success(&radiometry(args));
+    out.trim()
+        .parse()
+        .unwrap_or_else(|_| panic!("{args}: {out}"))
+}
+
+/// Two evaluations of one closed form that differ only in rounding.
+const ROUNDING: f64 = 1e-15;
+
+#[test]
+fn radiometry_disk_of_huge_or_tiny_radius_is_not_nan() {
+    // π L r²/(r² + d²): πL for r ≫ d, πL/2 at r = d (was NaN for both).
+    let big = radiometry_value("disk --radiance 1 --radius 1e155 --distance 2");
+    assert!((big - std::f64::consts::PI).abs() < 4.0 * ROUNDING, "{big}");
+    let tiny = radiometry_value("disk --radiance 1 --radius 1e-300 --distance 1e-300");
+    assert!(
+        (tiny - std::f64::consts::FRAC_PI_2).abs() < 4.0 * ROUNDING,
+        "{tiny}"
+    );
+}
+
+#[test]
+fn radiometry_solid_angle_of_a_huge_rectangle_is_not_zero() {
+    // 4 arcsin(1/√5) = 4 atan(1/2) = 1.8546 (was 0).
+    let o = radiometry_value("solid-angle rectangle --width 1e155 --height 1 --distance 1");
+    assert!((o - 4.0 * 0.5f64.atan()).abs() < 8.0 * ROUNDING, "{o}");
+}
+
+#[test]
+fn radiometry_illuminance_that_overflows_is_an_error_not_inf() {
+    let err = assert_usage_error(&radiometry("illuminance --intensity 100 --distance 1e-155"));
+    assert!(
+        err.contains("--distance") && err.contains("overflows"),
+        "{err}"
+    );
+}
+
+#[test]
+fn radiometry_refuses_negative_intensity_power_and_radiance() {
+    for (args, flag) in [
+        ("illuminance --intensity=-1 --distance 1", "--intensity -1"),
+        ("monochromatic --power=-1 --wavelength 555", "--power -1"),
+        (
+            "disk --radiance=-1 --radius 1 --distance 1",
+            "--radiance -1",
+        ),
+        (
+            "sphere --radiance=-1 --radius 1 --distance 2",
+            "--radiance -1",
+        ),
+        ("exitance --radiance=-1", "--radiance -1"),
+    ] {
+        let err = assert_usage_error(&radiometry(args));
+        assert!(
+            err.contains(flag) && err.contains("non-negative"),
+            "{args}: {err}"
+        );
+    }
+}
+
+#[test]
+fn radiometry_incidence_of_1000_degrees_is_refused_not_wrapped() {
+    let err = assert_usage_error(&radiometry(
+        "illuminance --intensity 1 --distance 1 --incidence-deg 1000",
+    ));
+    assert!(
+        err.contains("--incidence-deg 1000") && err.contains("[0, 180] degrees"),
+        "{err}"
+    );
+    let err = assert_usage_error(&radiometry("solid-angle cone --half-angle-deg 200"));
+    assert!(
+        err.contains("--half-angle-deg 200") && err.contains("degrees"),
+        "{err}"
+    );
+    // 60°: cos = 1/2.
+    let e = radiometry_value("illuminance --intensity 100 --distance 2 --incidence-deg 60");
+    assert!((e - 12.5).abs() < 8.0 * ROUNDING * 12.5, "{e}");
+}
+
+#[test]
+fn radiometry_exitance_that_overflows_is_an_error_not_inf() {
+    let err = assert_usage_error(&radiometry("exitance --radiance 1e308"));
+    assert!(
+        err.contains("--radiance 1e308") && err.contains("overflows"),
+        "{err}"
+    );
+}

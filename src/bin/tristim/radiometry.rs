@@ -137,6 +137,42 @@ fn finite(what: &str, v: f64) -> Result<f64, CliError> {
     }
 }
 
+/// `v` if finite and non-negative (a radiance, an intensity, a power).
+fn non_negative(what: &str, v: f64) -> Result<f64, CliError> {
+    if finite(what, v)? >= 0.0 {
+        Ok(v)
+    } else {
+        Err(CliError::Usage(format!(
+            "{what} {}: must be non-negative (no physical source emits negative power)",
+            format_f64(v)
+        )))
+    }
+}
+
+/// `v` (degrees) if it lies in [0, `max`] degrees.
+fn degrees(what: &str, v: f64, max: f64) -> Result<f64, CliError> {
+    if (0.0..=max).contains(&finite(what, v)?) {
+        Ok(v)
+    } else {
+        Err(CliError::Usage(format!(
+            "{what} {}: must be in [0, {max}] degrees",
+            format_f64(v)
+        )))
+    }
+}
+
+/// `v` if positive and finite (a length).
+fn positive(what: &str, v: f64) -> Result<f64, CliError> {
+    if finite(what, v)? > 0.0 {
+        Ok(v)
+    } else {
+        Err(CliError::Usage(format!(
+            "{what} {}: must be positive",
+            format_f64(v)
+        )))
+    }
+}
+
 fn need(what: &str, shape: &str, v: Option<f64>) -> Result<f64, CliError> {
     finite(
         what,
@@ -171,6 +207,13 @@ fn luminous(
     Ok(())
 }
 
+/// A library error from the checks the flags above do not repeat (an
+/// answer that overflows or underflows), named for the `flags` it comes
+/// from.
+fn overflow(e: tristimulus::Error, flags: &str) -> CliError {
+    CliError::Usage(format!("{flags}: {e}"))
+}
+
 pub fn run(command: RadiometryCommand, out: &mut impl Write) -> Result<(), CliError> {
     let value = match command {
         RadiometryCommand::Illuminance {
@@ -178,10 +221,11 @@ pub fn run(command: RadiometryCommand, out: &mut impl Write) -> Result<(), CliEr
             distance,
             incidence_deg,
         } => solid_angle::point_source_illuminance(
-            LuminousIntensity::new(finite("--intensity", intensity)?),
-            finite("--distance", distance)?,
-            finite("--incidence-deg", incidence_deg)?.to_radians(),
-        )?
+            LuminousIntensity::new(non_negative("--intensity", intensity)?),
+            positive("--distance", distance)?,
+            degrees("--incidence-deg", incidence_deg, 180.0)?.to_radians(),
+        )
+        .map_err(|e| overflow(e, "--intensity and --distance"))?
         .value(),
         RadiometryCommand::SolidAngle {
             shape,
@@ -208,13 +252,14 @@ pub fn run(command: RadiometryCommand, out: &mut impl Write) -> Result<(), CliEr
             match shape.as_str() {
                 "cone" => {
                     let a = need("--half-angle-deg", "cone", half_angle_deg)?;
-                    solid_angle::cone(a.to_radians())?.value()
+                    solid_angle::cone(degrees("--half-angle-deg", a, 180.0)?.to_radians())?.value()
                 }
                 "rectangle" => solid_angle::rectangle(
-                    need("--width", "rectangle", width)?,
-                    need("--height", "rectangle", height)?,
-                    need("--distance", "rectangle", distance)?,
-                )?
+                    positive("--width", need("--width", "rectangle", width)?)?,
+                    positive("--height", need("--height", "rectangle", height)?)?,
+                    positive("--distance", need("--distance", "rectangle", distance)?)?,
+                )
+                .map_err(|e| overflow(e, "--width, --height and --distance"))?
                 .value(),
                 "triangle" => {
                     let text = vertices.ok_or_else(|| {
@@ -248,23 +293,47 @@ pub fn run(command: RadiometryCommand, out: &mut impl Write) -> Result<(), CliEr
             radius,
             distance,
         } => solid_angle::disk_irradiance(
-            Radiance::new(finite("--radiance", radiance)?),
-            radius,
-            distance,
-        )?
+            Radiance::new(non_negative("--radiance", radiance)?),
+            positive("--radius", radius)?,
+            non_negative("--distance", distance)?,
+        )
+        .map_err(|e| overflow(e, "--radiance, --radius and --distance"))?
         .value(),
         RadiometryCommand::Sphere {
             radiance,
             radius,
             distance,
-        } => solid_angle::sphere_irradiance(
-            Radiance::new(finite("--radiance", radiance)?),
-            radius,
-            distance,
-        )?
-        .value(),
+        } => {
+            let (r, d) = (
+                positive("--radius", radius)?,
+                positive("--distance", distance)?,
+            );
+            if d < r {
+                return Err(CliError::Usage(format!(
+                    "--distance {} is less than --radius {}: the distance is to the \
+                     sphere's centre, outside it",
+                    format_f64(d),
+                    format_f64(r)
+                )));
+            }
+            solid_angle::sphere_irradiance(
+                Radiance::new(non_negative("--radiance", radiance)?),
+                r,
+                d,
+            )
+            .map_err(|e| overflow(e, "--radiance, --radius and --distance"))?
+            .value()
+        }
         RadiometryCommand::Exitance { radiance } => {
-            solid_angle::lambertian_exitance(Radiance::new(finite("--radiance", radiance)?)).value()
+            let l = non_negative("--radiance", radiance)?;
+            let m = solid_angle::lambertian_exitance(Radiance::new(l)).value();
+            if !m.is_finite() {
+                return Err(CliError::Usage(format!(
+                    "--radiance {}: πL overflows a double (above 1.8e308)",
+                    format_f64(l)
+                )));
+            }
+            m
         }
         RadiometryCommand::Luminous {
             quantity,
@@ -276,12 +345,20 @@ pub fn run(command: RadiometryCommand, out: &mut impl Write) -> Result<(), CliEr
             wavelength,
             vision: v,
         } => monochromatic(
-            RadiantFlux::new(finite("--power", power)?),
-            wavelength,
+            RadiantFlux::new(non_negative("--power", power)?),
+            finite("--wavelength", wavelength)?,
             vision(&v)?,
-        )?
+        )
+        .map_err(|e| overflow(e, "--power"))?
         .value(),
     };
+    // Every library function above refuses a non-finite answer; this holds
+    // the promise of no exit 0 with one for any that may be added.
+    if !value.is_finite() {
+        return Err(CliError::Usage(format!(
+            "the result {value} is not finite; the flags' values are beyond what a double holds"
+        )));
+    }
     writeln!(out, "{}", format_f64(value))?;
     Ok(())
 }
