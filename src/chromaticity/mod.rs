@@ -108,6 +108,41 @@ impl SpectralLocus {
         })
     }
 
+    /// The CIE 1931 2° locus (360–830 nm), built once and shared.
+    pub fn cie1931_2() -> &'static SpectralLocus {
+        static LOCUS: std::sync::OnceLock<SpectralLocus> = std::sync::OnceLock::new();
+        LOCUS.get_or_init(|| {
+            SpectralLocus::new(&Observer::cie1931_2())
+                .expect("the CIE 1931 observer has a chromaticity at every sample")
+        })
+    }
+
+    /// `white` if it is finite and strictly inside this locus: a white
+    /// point must be a real colour (one on or beyond the locus makes Lab's
+    /// and Luv's ratios to it meaningless: L* of −1,357,347 for a white of
+    /// (1e-9, 1e-9), b* of 3.6e12 for the 700 nm point). `what` names the
+    /// white in the error (e.g. `working white`).
+    pub fn check_white(&self, what: &'static str, white: Xy) -> Result<Xy> {
+        let shown = || {
+            use crate::spectrum::io::format_f64 as g;
+            format!("({}, {})", g(white.x), g(white.y))
+        };
+        if !(white.x.is_finite() && white.y.is_finite()) {
+            return Err(Error::invalid(what, format!("{} is not finite", shown())));
+        }
+        if self.polygon.contains(white) != Containment::Inside {
+            return Err(Error::invalid(
+                what,
+                format!(
+                    "{} is not strictly inside the spectral locus; a white must be a real \
+                     colour, such as D65 (0.3127, 0.329)",
+                    shown()
+                ),
+            ));
+        }
+        Ok(white)
+    }
+
     /// The sampled wavelengths, nm.
     pub fn wavelengths(&self) -> &[f64] {
         &self.wavelengths

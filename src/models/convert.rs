@@ -32,6 +32,7 @@
 use nalgebra::{Matrix3, Vector3};
 
 use crate::adaptation::{Cat, apply};
+use crate::chromaticity::SpectralLocus;
 use crate::error::{Error, Result};
 use crate::models::cmy::{cmy_to_cmyk, cmy_to_rgb, cmyk_to_cmy, rgb_to_cmy};
 use crate::models::hsv::{Hsl, Hsv, hsl_to_rgb, hsv_to_rgb, rgb_to_hsl, rgb_to_hsv};
@@ -286,15 +287,12 @@ fn rgb_side(space: &RgbSpace, encoded: bool, white: Xy, cat: Option<Cat>, to_xyz
 
 impl Converter {
     /// The conversion `from` → `to` under `options`. Errors if the working
-    /// white has y = 0 or is not finite, or the Y′CbCr range is invalid.
+    /// white is not finite or not strictly inside the CIE 1931 2° spectral
+    /// locus ([`SpectralLocus::check_white`]: a white of x = 0, of
+    /// (1e-9, 1e-9) or on the locus gives no meaningful Lab or Luv), or the
+    /// Y′CbCr range is invalid.
     pub fn new(from: Space, to: Space, options: &Options) -> Result<Converter> {
-        let w = options.white;
-        if !(w.x.is_finite() && w.y.is_finite() && w.y > 0.0) {
-            return Err(Error::invalid(
-                "white",
-                format!("the working white ({}, {}) needs a finite y > 0", w.x, w.y),
-            ));
-        }
+        let w = SpectralLocus::cie1931_2().check_white("working white", options.white)?;
         // Validate the range once here so convert() cannot fail on it.
         rgb_to_ycbcr([0.0; 3], options.ycbcr_weights, options.ycbcr_range)?;
         let white = w.to_xyz();
