@@ -72,6 +72,21 @@ pub fn daylight_xy_from_cct(cct_k: f64) -> Result<Xy> {
     Ok(Xy::new(x, daylight_locus_y(x)))
 }
 
+/// The x of the CIE daylight locus at 25,000 K and at 4,000 K (the ends of
+/// [`DAYLIGHT_CCT_DOMAIN`]): the x range of the D series, widened by
+/// [`X_ROUNDING`] so that an x computed elsewhere from the same cubic (by
+/// colour-science's `CCT_to_xy_CIE_D` at exactly 4,000 K) is inside.
+pub fn daylight_x_range() -> (f64, f64) {
+    let (lo, hi) = DAYLIGHT_CCT_DOMAIN;
+    let x = |t| daylight_xy_from_cct(t).map_or(f64::NAN, |p| p.x);
+    (x(hi) - X_ROUNDING, x(lo) + X_ROUNDING)
+}
+
+/// The rounding of another evaluation of the daylight locus's cubic, far
+/// above its few ulps (4e-17 at x ≈ 0.38) and far below any change of
+/// temperature that matters (1e-12 in x is 4e-8 K at 4,000 K).
+pub const X_ROUNDING: f64 = 1e-12;
+
 /// The CIE daylight locus: `y = −3.000 x² + 2.870 x − 0.275`.
 pub fn daylight_locus_y(x: f64) -> f64 {
     -3.000 * x * x + 2.870 * x - 0.275
@@ -90,8 +105,13 @@ pub fn daylight_locus_y(x: f64) -> f64 {
 /// are smooth where the combination is not.
 ///
 /// `round_m1_m2` rounds M1 and M2 to three decimals (ties to even, as
-/// `numpy.around`), as CIE 015 does. Errors for non-finite xy or where
-/// `M = 0.0241 + 0.2562 x − 0.7341 y` vanishes.
+/// `numpy.around`), as CIE 015 does. Errors outside the D-series' domain,
+/// where colour-science returns the combination regardless: for
+/// non-finite xy, where `M = 0.0241 + 0.2562 x − 0.7341 y` vanishes or M1
+/// and M2 are not finite, for x beyond the daylight locus's 4,000–25,000 K
+/// ([`daylight_x_range`]), and where the combination is negative at some
+/// wavelength (no illuminant emits negative power: (0.31, 0) gives −0.33 at
+/// 300 nm).
 pub fn d_series_from_xy(
     xy: Xy,
     round_m1_m2: bool,
@@ -113,6 +133,22 @@ pub fn d_series_from_xy(
     }
     let mut m1 = (-1.3515 - 1.7703 * x + 5.9114 * y) / m;
     let mut m2 = (0.0300 - 31.4424 * x + 30.0717 * y) / m;
+    if !(m1.is_finite() && m2.is_finite()) {
+        return Err(Error::invalid(
+            "chromaticity",
+            format!("({x}, {y}) gives the D-series weights M1 = {m1}, M2 = {m2}"),
+        ));
+    }
+    let (x_min, x_max) = daylight_x_range();
+    if !(x_min..=x_max).contains(&x) {
+        return Err(Error::invalid(
+            "chromaticity",
+            format!(
+                "({x}, {y}): x is outside the CIE daylight locus's {x_min}–{x_max} \
+                 (4000–25000 K), where the D series is defined"
+            ),
+        ));
+    }
     if round_m1_m2 {
         m1 = (m1 * 1000.0).round_ties_even() / 1000.0;
         m2 = (m2 * 1000.0).round_ties_even() / 1000.0;
@@ -128,9 +164,20 @@ pub fn d_series_from_xy(
             .ok_or_else(|| Error::invalid("dataset", "d-series-basis lacks S0, S1 or S2"))
     };
     let (s0, s1, s2) = (column(0)?, column(1)?, column(2)?);
-    let values = (0..s0.len())
+    let values: Vec<f64> = (0..s0.len())
         .map(|i| s0[i] + m1 * s1[i] + m2 * s2[i])
         .collect();
+    if let Some(i) = values.iter().position(|v| *v < 0.0) {
+        return Err(Error::invalid(
+            "chromaticity",
+            format!(
+                "({x}, {y}) is too far from the daylight locus: its D-series spectrum is \
+                 {} at {} nm, and no illuminant emits negative power",
+                values[i],
+                basis.wavelengths()[i]
+            ),
+        ));
+    }
     Ok(
         Spectrum::new(basis.wavelengths().to_vec(), values)?
             .with_interpolator(Interpolator::Linear),
