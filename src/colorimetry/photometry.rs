@@ -60,8 +60,48 @@ pub(crate) fn trapezoid(y: &[f64], x: &[f64]) -> f64 {
         .sum()
 }
 
-/// V(λ)·Φ(λ) integrated over the spectrum's wavelengths.
+/// The checks every photometric value makes of its spectrum, as
+/// [`crate::colorimetry::sd_to_xyz`] makes them of a sample: no negative
+/// value (radiation has no negative power), and wavelengths that overlap
+/// V(λ)'s table (a spectrum in metres, 4e-7 to 7e-7, gives 0 lm there, not
+/// an answer).
+fn check_spectrum(spectrum: &Spectrum, vision: Vision) -> Result<()> {
+    super::check_non_negative("spectrum", spectrum.wavelengths(), spectrum.values())?;
+    let v = vision.efficiency_function();
+    let (lo, hi) = (
+        v.wavelengths()[0],
+        v.wavelengths()[v.wavelengths().len() - 1],
+    );
+    let w = spectrum.wavelengths();
+    let (first, last) = (w[0], w[w.len() - 1]);
+    if last < lo || first > hi {
+        return Err(Error::invalid(
+            "spectrum",
+            format!(
+                "its wavelengths {first}–{last} nm lie outside V(λ)'s {lo}–{hi} nm; \
+                 wavelengths are in nanometres"
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// `v`, or an error where the integral overflowed f64.
+fn finite(v: f64, what: &str) -> Result<f64> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(Error::invalid(
+            "spectrum",
+            format!("its {what} is {v}: the values overflow f64; scale the spectrum down"),
+        ))
+    }
+}
+
+/// V(λ)·Φ(λ) integrated over the spectrum's wavelengths (after
+/// [`check_spectrum`]), finite.
 fn weighted(spectrum: &Spectrum, vision: Vision) -> Result<f64> {
+    check_spectrum(spectrum, vision)?;
     let v = vision
         .efficiency_function()
         .sample(spectrum.wavelengths())?;
@@ -70,27 +110,40 @@ fn weighted(spectrum: &Spectrum, vision: Vision) -> Result<f64> {
         .zip(spectrum.values())
         .map(|(v, s)| v * s)
         .collect();
-    Ok(trapezoid(&product, spectrum.wavelengths()))
+    finite(
+        trapezoid(&product, spectrum.wavelengths()),
+        "V(λ)-weighted integral",
+    )
 }
 
 /// Luminous flux, lm when the spectrum is a radiant flux per nm (W/nm):
 /// `k_m · ∫ V Φ dλ` with `k_m` usually [`Vision::k_m`]; colour-science's
 /// `luminous_flux(sd, lef, K_m)`.
+///
+/// Errors for a negative value, wavelengths outside V(λ)'s table (not in
+/// nm), a non-finite `k_m` and a flux that overflows.
 pub fn luminous_flux(spectrum: &Spectrum, vision: Vision, k_m: f64) -> Result<f64> {
-    Ok(k_m * weighted(spectrum, vision)?)
+    if !k_m.is_finite() {
+        return Err(Error::invalid("K_m", format!("{k_m} lm/W is not finite")));
+    }
+    finite(k_m * weighted(spectrum, vision)?, "luminous flux")
 }
 
 /// Luminous efficiency `∫ V Φ dλ / ∫ Φ dλ`, 0–1; colour-science's
 /// `luminous_efficiency`. Errors when ∫ Φ dλ = 0 (a single sample, or no power).
 pub fn luminous_efficiency(spectrum: &Spectrum, vision: Vision) -> Result<f64> {
-    let total = trapezoid(spectrum.values(), spectrum.wavelengths());
+    let weighted = weighted(spectrum, vision)?;
+    let total = finite(
+        trapezoid(spectrum.values(), spectrum.wavelengths()),
+        "integral",
+    )?;
     if total == 0.0 {
         return Err(Error::invalid(
             "spectrum",
             "its integral is 0, so it has no luminous efficiency",
         ));
     }
-    Ok(weighted(spectrum, vision)? / total)
+    Ok(weighted / total)
 }
 
 /// Luminous efficacy of radiation, lm/W: 683 lm/W × the efficiency (for

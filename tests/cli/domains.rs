@@ -188,3 +188,66 @@ fn radiometry_exitance_that_overflows_is_an_error_not_inf() {
         "{err}"
     );
 }
+
+#[test]
+fn convert_refuses_a_white_outside_the_spectral_locus() {
+    // Was L* = −1,357,347 and b* = 3.6e12.
+    for white in ["1e-9,1e-9", "0.73469,0.26531", "0,0.33"] {
+        let err = assert_clean_failure(&run(&[
+            "convert",
+            "--from",
+            "srgb",
+            "--to",
+            "lab",
+            "--illuminant",
+            white,
+            "0.5",
+            "0.2",
+            "0.1",
+        ]));
+        assert!(
+            err.contains("white") && err.contains("inside the spectral locus"),
+            "{white}: {err}"
+        );
+    }
+}
+
+#[test]
+fn spectrum_daylight_refuses_xy_whose_spectrum_is_negative() {
+    let err = assert_clean_failure(&run(&["spectrum", "daylight", "--xy", "0.31,0"]));
+    assert!(
+        err.contains("(0.31, 0)") && err.contains("negative"),
+        "{err}"
+    );
+    let err = assert_clean_failure(&run(&["spectrum", "daylight", "--xy", "0.2,0.3"]));
+    assert!(err.contains("4000–25000 K"), "{err}");
+    // Off the locus but a real daylight-like spectrum: still answered.
+    assert_success(&run(&["spectrum", "daylight", "--xy", "0.3,0.3"]));
+}
+
+#[test]
+fn photometry_and_luminous_refuse_what_spectrum_xyz_refuses() {
+    let dir = TempDir::new("domains-photometry");
+    let negative = dir.file("neg.csv", "500,1\n550,-80\n600,1\n");
+    let metres = dir.file("m.csv", "4e-7,1\n5e-7,1\n6e-7,1\n");
+    let huge = dir.file("big.csv", "500,1e308\n550,1e308\n600,1e308\n");
+    for (file, why) in [
+        (&negative, "negative"),
+        (&metres, "nanometres"),
+        (&huge, "overflow"),
+    ] {
+        let f = file.to_str().unwrap();
+        for args in [
+            vec!["spectrum", "photometry", f],
+            vec!["radiometry", "luminous", f],
+        ] {
+            let err = assert_data_error(&run(&args));
+            assert!(
+                err.contains(f) && err.contains("spectrum 1") && err.contains(why),
+                "{args:?}: {err}"
+            );
+        }
+        // spectrum xyz refuses it too.
+        assert_clean_failure(&run(&["spectrum", "xyz", f]));
+    }
+}

@@ -186,23 +186,35 @@ fn luminous(
     source: &str,
     out: &mut impl Write,
 ) -> Result<(), CliError> {
-    fn value<Q: Radiometric>(s: Spectral<Q>, vision: Vision) -> Result<f64, CliError> {
+    fn value<Q: Radiometric>(s: Spectral<Q>, vision: Vision) -> tristimulus::Result<f64> {
         Ok(Q::photometric_value(s.luminous(vision)?))
     }
     let (_, spectra) = input::spectra(source)?;
-    for (s, label) in spectra.to_spectra().into_iter().zip(spectra.labels()) {
+    // Every spectrum is checked (by the library's one validation of a
+    // photometric spectrum) before anything is printed.
+    let mut lines = Vec::new();
+    for (j, (s, label)) in spectra
+        .to_spectra()
+        .into_iter()
+        .zip(spectra.labels())
+        .enumerate()
+    {
         let v = match quantity {
-            "flux" => value(SpectralFlux::new(s), vision)?,
-            "irradiance" => value(SpectralIrradiance::new(s), vision)?,
-            "intensity" => value(SpectralIntensity::new(s), vision)?,
-            "radiance" => value(SpectralRadiance::new(s), vision)?,
+            "flux" => value(SpectralFlux::new(s), vision),
+            "irradiance" => value(SpectralIrradiance::new(s), vision),
+            "intensity" => value(SpectralIntensity::new(s), vision),
+            "radiance" => value(SpectralRadiance::new(s), vision),
             other => {
                 return Err(CliError::Usage(format!(
                     "--quantity {other:?}: expected flux, irradiance, intensity or radiance"
                 )));
             }
-        };
-        writeln!(out, "{label},{}", format_f64(v))?;
+        }
+        .map_err(|e| crate::spectrum::in_spectrum(source, j, label, e))?;
+        lines.push(format!("{label},{}", format_f64(v)));
+    }
+    for line in lines {
+        writeln!(out, "{line}")?;
     }
     Ok(())
 }

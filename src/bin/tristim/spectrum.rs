@@ -461,20 +461,37 @@ fn photometry(vision: &str, source: &str, out: &mut impl Write) -> Result<(), Cl
         }
     };
     let (_, spectra) = input::spectra(source)?;
+    // Every spectrum is checked (by the library's one validation of a
+    // photometric spectrum) before anything is printed.
+    let mut lines = Vec::new();
+    for (j, (s, label)) in spectra
+        .to_spectra()
+        .iter()
+        .zip(spectra.labels())
+        .enumerate()
+    {
+        let at = |e| in_spectrum(source, j, label, e);
+        lines.push(format!(
+            "{label},{},{},{}",
+            format_f64(luminous_flux(s, vision, vision.k_m()).map_err(at)?),
+            format_f64(luminous_efficiency(s, vision).map_err(at)?),
+            format_f64(luminous_efficacy(s, vision).map_err(at)?)
+        ));
+    }
     writeln!(
         out,
         "spectrum,luminous_flux,luminous_efficiency,luminous_efficacy_683_lm_per_w"
     )?;
-    for (s, label) in spectra.to_spectra().iter().zip(spectra.labels()) {
-        writeln!(
-            out,
-            "{label},{},{},{}",
-            format_f64(luminous_flux(s, vision, vision.k_m())?),
-            format_f64(luminous_efficiency(s, vision)?),
-            format_f64(luminous_efficacy(s, vision)?)
-        )?;
+    for line in lines {
+        writeln!(out, "{line}")?;
     }
     Ok(())
+}
+
+/// A library error about spectrum `j` (0-based) of `source`, named as
+/// `source, spectrum N (label)`: bad data (exit 1).
+pub(crate) fn in_spectrum(source: &str, j: usize, label: &str, e: tristimulus::Error) -> CliError {
+    CliError::Data(format!("{source}, spectrum {} ({label}): {e}", j + 1))
 }
 
 /// Writes `wavelength,value` lines, no header.
