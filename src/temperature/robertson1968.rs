@@ -126,7 +126,7 @@ pub fn cct_duv(uv: Uv) -> Result<(f64, f64)> {
     du /= length;
     dv /= length;
     let duv = -((uv[0] - u_i) * du + (uv[1] - v_i) * dv);
-    if !(duv.abs() <= MAX_ABS_DUV) {
+    if duv.is_nan() || duv.abs() > MAX_ABS_DUV {
         return Err(refuse(format!("it gives {cct} K at Duv {duv}")));
     }
     Ok((cct, duv))
