@@ -74,6 +74,146 @@ pub struct Scene {
     pub emitters: Vec<Emitter>,
 }
 
+impl Scene {
+    /// Every file the scene refers to, in the order the scene lists them,
+    /// each once: the OBJ meshes ([`ShapeKind::Obj`]) and the spectrum files
+    /// ([`SpectrumValue::File`]) of emitters and materials, as the loader
+    /// resolved them (relative to the scene file's directory). The scene
+    /// file itself is not among them. A program that writes files next to a
+    /// render uses this to refuse to overwrite one of its inputs.
+    ///
+    /// ```
+    /// use std::path::PathBuf;
+    /// use tristimulus::render::scene::{
+    ///     AreaEmitter, Bsdf, Scene, Shape, ShapeKind, SpectrumValue, Transform,
+    /// };
+    /// let mesh = PathBuf::from("meshes/box.obj");
+    /// let light = PathBuf::from("data/led.spd");
+    /// let mut scene = Scene::default();
+    /// for _ in 0..2 {
+    ///     scene.shapes.push(Shape {
+    ///         kind: ShapeKind::Obj { path: mesh.clone(), face_normals: false },
+    ///         to_world: Transform::IDENTITY,
+    ///         flip_normals: false,
+    ///         bsdf: Bsdf::TwoSided(Box::new(Bsdf::default())),
+    ///         emitter: Some(AreaEmitter { radiance: SpectrumValue::File(light.clone()) }),
+    ///         id: None,
+    ///     });
+    /// }
+    /// // Each file once, though two shapes name both.
+    /// assert_eq!(scene.input_files(), [mesh, light]);
+    /// ```
+    pub fn input_files(&self) -> Vec<PathBuf> {
+        let mut files = Vec::new();
+        for shape in &self.shapes {
+            if let ShapeKind::Obj { path, .. } = &shape.kind {
+                files.push(path.clone());
+            }
+            bsdf_files(&shape.bsdf, &mut files);
+            if let Some(e) = &shape.emitter {
+                spectrum_file(&e.radiance, &mut files);
+            }
+        }
+        for emitter in &self.emitters {
+            match emitter {
+                Emitter::Point { intensity, .. } | Emitter::Spot { intensity, .. } => {
+                    spectrum_file(intensity, &mut files);
+                }
+                Emitter::Constant { radiance } => spectrum_file(radiance, &mut files),
+            }
+        }
+        let mut seen = std::collections::HashSet::new();
+        files.retain(|f| seen.insert(f.clone()));
+        files
+    }
+}
+
+/// Adds the file of `value` to `files`, if it is one.
+fn spectrum_file(value: &SpectrumValue, files: &mut Vec<PathBuf>) {
+    match value {
+        SpectrumValue::File(path) => files.push(path.clone()),
+        SpectrumValue::Uniform(_)
+        | SpectrumValue::Rgb(_)
+        | SpectrumValue::Spectrum(_)
+        | SpectrumValue::Blackbody { .. } => {}
+    }
+}
+
+/// Adds the spectrum files of an index of refraction to `files`.
+fn ior_files(ior: &Ior, files: &mut Vec<PathBuf>) {
+    match ior {
+        Ior::Constant(_) => {}
+        Ior::Dispersive(value) => spectrum_file(value, files),
+    }
+}
+
+/// Adds the spectrum files of a conductor's index to `files`.
+fn conductor_files(ior: &ConductorIor, files: &mut Vec<PathBuf>) {
+    match ior {
+        ConductorIor::Named(_) => {}
+        ConductorIor::Explicit { eta, k } => {
+            spectrum_file(eta, files);
+            spectrum_file(k, files);
+        }
+    }
+}
+
+/// Adds the spectrum files of a material to `files`. Every variant is
+/// matched by name, so that a new field is not forgotten here.
+fn bsdf_files(bsdf: &Bsdf, files: &mut Vec<PathBuf>) {
+    match bsdf {
+        Bsdf::Diffuse { reflectance } => spectrum_file(reflectance, files),
+        Bsdf::Conductor {
+            ior,
+            specular_reflectance,
+        }
+        | Bsdf::RoughConductor {
+            ior,
+            specular_reflectance,
+            distribution: _,
+            alpha: _,
+            sample_visible: _,
+        } => {
+            conductor_files(ior, files);
+            spectrum_file(specular_reflectance, files);
+        }
+        Bsdf::Plastic {
+            diffuse_reflectance,
+            specular_reflectance,
+            int_ior,
+            ext_ior,
+            nonlinear: _,
+        }
+        | Bsdf::RoughPlastic {
+            diffuse_reflectance,
+            specular_reflectance,
+            int_ior,
+            ext_ior,
+            distribution: _,
+            alpha: _,
+            nonlinear: _,
+            sample_visible: _,
+        } => {
+            spectrum_file(diffuse_reflectance, files);
+            spectrum_file(specular_reflectance, files);
+            ior_files(int_ior, files);
+            ior_files(ext_ior, files);
+        }
+        Bsdf::Dielectric {
+            int_ior,
+            ext_ior,
+            specular_reflectance,
+            specular_transmittance,
+        } => {
+            ior_files(int_ior, files);
+            ior_files(ext_ior, files);
+            spectrum_file(specular_reflectance, files);
+            spectrum_file(specular_transmittance, files);
+        }
+        Bsdf::TwoSided(inner) => bsdf_files(inner, files),
+    }
+}
+
 /// Path-tracing settings, as Mitsuba 3's `path` integrator takes them
 /// (`src/integrators/path.cpp`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -1061,6 +1201,58 @@ mod tests {
         assert_eq!(named_ior("polypropylene"), Some(1.49));
         assert_eq!(named_ior("diamond"), Some(2.419));
         assert_eq!(named_ior(""), None);
+    }
+
+    #[test]
+    fn input_files_lists_meshes_and_every_spectrum_file_once() {
+        let file = |n: &str| SpectrumValue::File(PathBuf::from(n));
+        let shape = |kind: ShapeKind, bsdf: Bsdf| Shape {
+            kind,
+            to_world: Transform::IDENTITY,
+            flip_normals: false,
+            bsdf,
+            emitter: None,
+            id: None,
+        };
+        let scene = Scene {
+            shapes: vec![
+                shape(
+                    ShapeKind::Obj {
+                        path: PathBuf::from("m.obj"),
+                        face_normals: false,
+                    },
+                    Bsdf::Dielectric {
+                        int_ior: Ior::Dispersive(file("glass.spd")),
+                        ext_ior: Ior::Constant(1.0),
+                        specular_reflectance: SpectrumValue::Uniform(1.0),
+                        specular_transmittance: file("t.spd"),
+                    },
+                ),
+                shape(
+                    ShapeKind::Cube,
+                    Bsdf::TwoSided(Box::new(Bsdf::RoughConductor {
+                        distribution: MicrofacetDistribution::Ggx,
+                        alpha: Roughness::Isotropic(0.2),
+                        ior: ConductorIor::Explicit {
+                            eta: file("eta.spd"),
+                            k: file("k.spd"),
+                        },
+                        specular_reflectance: file("t.spd"),
+                        sample_visible: true,
+                    })),
+                ),
+            ],
+            emitters: vec![Emitter::Constant {
+                radiance: file("sky.spd"),
+            }],
+            ..Scene::default()
+        };
+        let names: Vec<PathBuf> = ["m.obj", "glass.spd", "t.spd", "eta.spd", "k.spd", "sky.spd"]
+            .iter()
+            .map(PathBuf::from)
+            .collect();
+        assert_eq!(scene.input_files(), names);
+        assert!(Scene::default().input_files().is_empty());
     }
 
     #[test]

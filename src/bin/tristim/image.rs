@@ -17,13 +17,27 @@
 //!   ProPhoto's D50, DCI-P3, C, E) is adapted to and from D65 with
 //!   `--adaptation`, so that `image convert` and `convert` agree colour for
 //!   colour.
-//! - The output is written to `.NAME.tmp-PID` beside it and renamed over
-//!   `OUT` when complete, so `OUT` is never half-written; on an error the
-//!   temporary file is removed. `IN` and `OUT` may be the same file.
+//! - `OUT` must end in `.exr` and be another file than `IN` (compared by
+//!   device and inode, so not through another name or a link either). It is
+//!   written as every output of `tristim` is (see `output.rs`): a regular
+//!   file (or a new one) to `.NAME.tmp-PID` beside it, renamed over `OUT`
+//!   when complete, so `OUT` is never half-written, and removed on an error
+//!   or on SIGINT, SIGTERM or SIGHUP; a symbolic link is written through to
+//!   its target (never replaced); a FIFO or character device is written
+//!   through; a directory, block device or socket is refused.
+//! - `IN` must be a regular file. Before any pixel is read its headers are
+//!   checked: at most `--max-pixels` pixels (default [`MAX_PIXELS`], over
+//!   all layers and resolution levels), an offset table whose chunks lie in
+//!   the file without overlapping, and memory for the samples that can be
+//!   had (asked for up front, so that a failure is an error rather than an
+//!   abort). A header that the OpenEXR writer would not write back (such as
+//!   a custom attribute under a reserved name) is reported as `IN`'s
+//!   fault, before converting. Reading errors name `IN` and writing errors
+//!   `OUT` (exit 1).
 
 use std::collections::BTreeMap;
-use std::fs::{self, File};
-use std::io::IsTerminal;
+use std::fs::File;
+use std::io::{BufReader, IsTerminal};
 use std::path::{Path, PathBuf};
 
 use clap::{Args, Subcommand};
@@ -32,8 +46,10 @@ use exr::image::read::layers::ReadChannels;
 use exr::image::write::WritableImage;
 use exr::image::{AnyChannel, AnyImage, FlatSamples, Levels};
 use exr::math::Vec2;
-use exr::meta::MetaData;
-use exr::meta::attribute::Chromaticities;
+use exr::io::{PeekRead, Tracking};
+use exr::meta::attribute::{Chromaticities, LevelMode};
+use exr::meta::header::Header;
+use exr::meta::{BlockDescription, MetaData, Requirements, mip_map_levels, rip_map_levels};
 use exr::prelude::f16;
 use indicatif::{ProgressBar, ProgressStyle};
 use tristimulus::adaptation::Cat;
@@ -43,6 +59,7 @@ use tristimulus::models::rgb::RgbSpace;
 use tristimulus::xyz::Xy;
 
 use crate::CliError;
+use crate::output::{Output, has_extension};
 
 /// Pixels converted per step, in whole rows: large enough for the bulk path
 /// to run on all cores, small enough that the progress bar moves.
@@ -53,6 +70,17 @@ const PROGRESS_PIXELS: usize = 1 << 20;
 
 /// Steps of the bar while reading and writing (exr reports a fraction).
 const IO_STEPS: u64 = 1000;
+
+/// The default `--max-pixels`: 2^28 pixels (16384 × 16384, or a 16K
+/// panorama of 32768 × 8192), 3 GiB of RGB floats, the largest image a
+/// workstation converts comfortably; a header claiming more is refused
+/// unless `--max-pixels` is raised.
+pub const MAX_PIXELS: u64 = 1 << 28;
+
+/// The fewest bytes an OpenEXR chunk takes: its block coordinate and its
+/// data size, 4 bytes each (multi-part and tiled chunks take more). Chunks
+/// closer together than this overlap.
+const MIN_CHUNK_BYTES: u64 = 8;
 
 /// Chromaticities attributes within this of a space's (in x and y; the
 /// attribute is f32 and published primaries have 4 decimals) name that space.
@@ -72,8 +100,9 @@ pub enum ImageCommand {
 pub struct ConvertArgs {
     /// The OpenEXR image to read.
     input: PathBuf,
-    /// The OpenEXR image to write (replaced whole when complete; may be the
-    /// input).
+    /// The OpenEXR image to write, FILE.exr: another file than IN, replaced
+    /// whole when complete (a link is written through to its target, a FIFO
+    /// or character device written through).
     output: PathBuf,
     /// The space of the input's R, G, B channels: an RGB space (see below)
     /// or xyz.
@@ -93,6 +122,10 @@ pub struct ConvertArgs {
     /// Encode the output with --to's transfer function.
     #[arg(long)]
     encode: bool,
+    /// The most pixels (over all layers and resolution levels) an input may
+    /// claim before it is read [default: 268435456 = 2^28].
+    #[arg(long, value_name = "N", default_value_t = MAX_PIXELS)]
+    max_pixels: u64,
 }
 
 fn convert_help() -> String {
@@ -100,7 +133,12 @@ fn convert_help() -> String {
         "Spaces: {} xyz\n\nRGB is linear light (as OpenEXR holds it) unless --decode/--encode. \
          xyz is CIE XYZ with Y = 1 for the D65 white, as in `tristim convert`; RGB spaces with \
          another white are adapted to it with --adaptation. Other channels (alpha, depth) are \
-         copied unchanged; half channels stay half, float stays float.",
+         copied unchanged; half channels stay half, float stays float.\n\nOUT must end in .exr and \
+         be another file than IN. It is written to .OUT.tmp-PID beside it and renamed over OUT \
+         when complete (removed on an error or an interrupt); a symbolic link is written through \
+         to its target, a FIFO or character device is written through, a directory, block device \
+         or socket is refused. IN must be a regular file of at most --max-pixels pixels whose \
+         chunk offsets are sound; reading errors name IN, writing errors OUT (exit 1).",
         RgbSpace::names().join(" ")
     )
 }
@@ -198,12 +236,24 @@ fn run_convert(a: &ConvertArgs) -> Result<(), CliError> {
         )
     };
     let steps = plan(&from, &to, cat, a.decode, a.encode);
-    let output = Output::new(&a.output)?;
+    if a.max_pixels == 0 {
+        return Err(CliError::Usage(
+            "--max-pixels 0: an image has at least one pixel".into(),
+        ));
+    }
+    let output = Output::new(&a.output, "OUT")?;
+    if !has_extension(&a.output, &["exr"]) {
+        return Err(CliError::Usage(format!(
+            "OUT {}: image convert writes OpenEXR; name it FILE.exr",
+            a.output.display()
+        )));
+    }
+    output.refuse_input(&a.input, "IN")?;
 
-    // Read the header first: a cheap check that IN is an EXR, and its size.
-    let meta = MetaData::read_from_file(&a.input, false).map_err(|e| read_error(&a.input, e))?;
-    let pixels: usize = meta.headers.iter().map(|h| h.layer_size.area()).sum();
-    let bar = progress_bar(pixels);
+    // The headers first: a cheap check that IN is an EXR whose claims can
+    // be believed, before memory is allocated for its pixels.
+    let pixels = check_input(&a.input, a.max_pixels)?;
+    let bar = progress_bar(usize::try_from(pixels).unwrap_or(usize::MAX));
 
     bar.set_message("reading");
     bar.set_length(IO_STEPS);
@@ -221,6 +271,14 @@ fn run_convert(a: &ConvertArgs) -> Result<(), CliError> {
         .from_file(&a.input)
         .map_err(|e| read_error(&a.input, e))?;
 
+    // The writer checks the headers strictly; what it would refuse is the
+    // input's fault, said now and of IN.
+    MetaData::validate(&image.write().infer_meta_data(), true).map_err(|e| {
+        CliError::Data(format!(
+            "{}: its OpenEXR header cannot be written back ({e}); the file is malformed",
+            a.input.display()
+        ))
+    })?;
     if let (Side::Rgb(space), Some(declared)) = (&from, &image.attributes.chromaticities) {
         warn_if_other_chromaticities(&a.input, space, declared);
     }
@@ -240,9 +298,168 @@ fn run_convert(a: &ConvertArgs) -> Result<(), CliError> {
     bar.set_message("writing");
     bar.set_length(IO_STEPS);
     bar.set_position(0);
-    let result = output.write(&image, &bar);
+    let on_write = {
+        let bar = bar.clone();
+        move |f: f64| bar.set_position(io_position(f))
+    };
+    let result = output
+        .stage_exr(&image, on_write)
+        .and_then(|staged| staged.commit());
     bar.finish_and_clear();
     result
+}
+
+/// Checks `IN`'s headers before its pixels are read (see the module docs)
+/// and returns its pixel count over all layers and levels.
+fn check_input(input: &Path, max_pixels: u64) -> Result<u64, CliError> {
+    let p = input.display();
+    let file = File::open(input).map_err(|e| CliError::Data(format!("cannot read {p}: {e}")))?;
+    let len = file
+        .metadata()
+        .map_err(|e| CliError::Data(format!("cannot read {p}: {e}")))?;
+    if !len.is_file() {
+        return Err(CliError::Data(format!(
+            "{p}: not a regular file; image convert reads OpenEXR files (not pipes or devices)"
+        )));
+    }
+    let len = len.len();
+    let mut read = PeekRead::new(Tracking::new(BufReader::new(file)));
+    let headers = (|| {
+        exr::meta::magic_number::validate_exr(&mut read)?;
+        let requirements = Requirements::read(&mut read)?;
+        requirements.validate()?;
+        let headers = Header::read_all(&mut read, &requirements, true)?;
+        MetaData::validate(&headers, false)?;
+        Ok(headers)
+    })()
+    .map_err(|e| read_error(input, e))?;
+
+    let pixels: u128 = headers.iter().map(level_pixels).sum();
+    if pixels > u128::from(max_pixels) {
+        let sizes: Vec<String> = headers
+            .iter()
+            .map(|h| format!("{} × {}", h.layer_size.width(), h.layer_size.height()))
+            .collect();
+        return Err(CliError::Data(format!(
+            "{p}: its header claims {} pixels ({pixels} in all), more than --max-pixels              {max_pixels}; if the image is real, raise --max-pixels (it needs about {} of memory)",
+            sizes.join(", "),
+            gib(sample_bytes(&headers))
+        )));
+    }
+
+    let tables = MetaData::read_offset_tables(&mut read, &headers).map_err(|e| {
+        CliError::Data(format!(
+            "{p}: not a valid OpenEXR file (the chunk offset table: {})",
+            exr_message(e)
+        ))
+    })?;
+    let start = read.byte_position() as u64;
+    let mut offsets: Vec<u64> = tables.into_iter().flatten().collect();
+    offsets.sort_unstable();
+    let bad = |why: String| {
+        CliError::Data(format!(
+            "{p}: not a valid OpenEXR file (its chunk offset table is corrupt: {why})"
+        ))
+    };
+    if let (Some(&first), Some(&last)) = (offsets.first(), offsets.last()) {
+        if first < start {
+            return Err(bad(format!(
+                "a chunk at byte {first}, inside the header, which ends at byte {start}"
+            )));
+        }
+        if last.saturating_add(MIN_CHUNK_BYTES) > len {
+            return Err(bad(format!(
+                "a chunk at byte {last}, beyond the file's {len} bytes"
+            )));
+        }
+    }
+    if let Some(w) = offsets.windows(2).find(|w| w[1] - w[0] < MIN_CHUNK_BYTES) {
+        return Err(bad(if w[0] == w[1] {
+            format!("two chunks at byte {}", w[0])
+        } else {
+            format!("chunks at bytes {} and {} overlap", w[0], w[1])
+        }));
+    }
+
+    let bytes = sample_bytes(&headers);
+    reserve_probe(bytes).map_err(|()| {
+        CliError::Data(format!(
+            "{p}: cannot allocate {} for its {pixels} pixels; free memory or convert a smaller              image",
+            gib(bytes)
+        ))
+    })?;
+    Ok(pixels as u64)
+}
+
+/// The pixels of a header over all its resolution levels.
+fn level_pixels(h: &Header) -> u128 {
+    level_sizes(h, h.layer_size)
+        .iter()
+        .map(|&(w, hgt)| w as u128 * hgt as u128)
+        .sum()
+}
+
+/// The sizes of the resolution levels of an image of `size` laid out as
+/// `h` says.
+fn level_sizes(h: &Header, size: Vec2<usize>) -> Vec<(usize, usize)> {
+    match h.blocks {
+        BlockDescription::ScanLines => vec![(size.width(), size.height())],
+        BlockDescription::Tiles(t) => match t.level_mode {
+            LevelMode::Singular => vec![(size.width(), size.height())],
+            LevelMode::MipMap => mip_map_levels(t.rounding_mode, size)
+                .map(|(_, s)| (s.width(), s.height()))
+                .collect(),
+            LevelMode::RipMap => rip_map_levels(t.rounding_mode, size)
+                .map(|(_, s)| (s.width(), s.height()))
+                .collect(),
+        },
+    }
+}
+
+/// The bytes the samples of `headers` take in memory once read (u32
+/// channels twice: they are turned into f32 beside the original).
+fn sample_bytes(headers: &[Header]) -> u128 {
+    headers
+        .iter()
+        .flat_map(|h| {
+            h.channels.list.iter().map(move |c| {
+                let size = c.subsampled_resolution(h.layer_size);
+                let samples: u128 = level_sizes(h, size)
+                    .iter()
+                    .map(|&(w, hgt)| w as u128 * hgt as u128)
+                    .sum();
+                let copies = if c.sample_type == exr::meta::attribute::SampleType::U32 {
+                    2
+                } else {
+                    1
+                };
+                samples * c.sample_type.bytes_per_sample() as u128 * copies
+            })
+        })
+        .sum()
+}
+
+/// Asks the allocator for `bytes` and gives them back: whether that much
+/// could be had now, so that a read that would abort on a failed
+/// allocation is refused with an error instead.
+fn reserve_probe(bytes: u128) -> Result<(), ()> {
+    let bytes = usize::try_from(bytes).map_err(|_| ())?;
+    Vec::<u8>::new().try_reserve_exact(bytes).map_err(|_| ())
+}
+
+/// `bytes` in GiB, in shortest form to three significant digits.
+fn gib(bytes: u128) -> String {
+    let g = bytes as f64 / f64::from(1u32 << 30);
+    format!("{} GiB", format!("{g:.3e}").parse::<f64>().unwrap_or(g))
+}
+
+/// An exr error's message without the crate's wrapping.
+fn exr_message(e: exr::error::Error) -> String {
+    match e {
+        exr::error::Error::Io(source) => source.to_string(),
+        exr::error::Error::Invalid(m) | exr::error::Error::NotSupported(m) => m.to_string(),
+        exr::error::Error::Aborted => "aborted".into(),
+    }
 }
 
 /// A bar on stderr for a large image on a terminal; hidden otherwise.
@@ -260,18 +477,21 @@ fn io_position(fraction: f64) -> u64 {
     (fraction.clamp(0.0, 1.0) * IO_STEPS as f64) as u64
 }
 
-/// An exr error while reading `path`, naming the file.
+/// An exr error while reading `path`, naming the file (exit 1).
 fn read_error(path: &Path, e: exr::error::Error) -> CliError {
     let p = path.display();
     match e {
-        exr::error::Error::Io(source) => CliError::Usage(format!("cannot read {p}: {source}")),
-        exr::error::Error::Invalid(m) => {
-            CliError::Usage(format!("{p}: not a valid OpenEXR file ({m})"))
+        exr::error::Error::Io(source) if source.kind() == std::io::ErrorKind::UnexpectedEof => {
+            CliError::Data(format!("{p}: not a valid OpenEXR file (it ends early)"))
         }
-        exr::error::Error::NotSupported(m) => CliError::Usage(format!(
+        exr::error::Error::Io(source) => CliError::Data(format!("cannot read {p}: {source}")),
+        exr::error::Error::Invalid(m) => {
+            CliError::Data(format!("{p}: not a valid OpenEXR file ({m})"))
+        }
+        exr::error::Error::NotSupported(m) => CliError::Data(format!(
             "{p}: an OpenEXR feature the reader does not support ({m})"
         )),
-        exr::error::Error::Aborted => CliError::Usage(format!("{p}: reading was aborted")),
+        exr::error::Error::Aborted => CliError::Data(format!("{p}: reading was aborted")),
     }
 }
 
@@ -368,7 +588,7 @@ fn rgb_groups(input: &Path, image: &AnyImage) -> Result<Vec<Group>, CliError> {
                         .collect::<Vec<_>>()
                         .join(", ")
                 };
-                return Err(CliError::Usage(format!(
+                return Err(CliError::Data(format!(
                     "{where_}: channels {} but no {}; a colour needs {prefix}R, {prefix}G \
                      and {prefix}B",
                     names(have),
@@ -383,7 +603,7 @@ fn rgb_groups(input: &Path, image: &AnyImage) -> Result<Vec<Group>, CliError> {
                     .collect()
             };
             if sizes(r) != sizes(g) || sizes(r) != sizes(b) {
-                return Err(CliError::Usage(format!(
+                return Err(CliError::Data(format!(
                     "{where_}: channels {prefix}R, {prefix}G, {prefix}B are sampled \
                      differently (sampling {:?}, {:?}, {:?}); cannot convert",
                     r.sampling, g.sampling, b.sampling
@@ -402,7 +622,7 @@ fn rgb_groups(input: &Path, image: &AnyImage) -> Result<Vec<Group>, CliError> {
             .iter()
             .flat_map(|l| l.channel_data.list.iter().map(|c| c.name.to_string()))
             .collect();
-        return Err(CliError::Usage(format!(
+        return Err(CliError::Data(format!(
             "{p}: no R, G, B channels to convert (the channels are: {})",
             names.join(", ")
         )));
@@ -516,119 +736,4 @@ fn convert_group(
         }
     }
     Ok(())
-}
-
-/// The destination: `OUT` and the temporary file beside it.
-pub(crate) struct Output {
-    path: PathBuf,
-    temp: PathBuf,
-}
-
-impl Output {
-    /// Checks that `OUT`'s directory exists and names the temporary file.
-    pub(crate) fn new(path: &Path) -> Result<Output, CliError> {
-        let name = path.file_name().ok_or_else(|| {
-            CliError::Usage(format!("output {}: not a file name", path.display()))
-        })?;
-        let dir = match path.parent() {
-            Some(d) if !d.as_os_str().is_empty() => d,
-            _ => Path::new("."),
-        };
-        if !dir.is_dir() {
-            return Err(CliError::Usage(format!(
-                "output directory {} does not exist (for {})",
-                dir.display(),
-                path.display()
-            )));
-        }
-        let mut temp_name = std::ffi::OsString::from(".");
-        temp_name.push(name);
-        temp_name.push(format!(".tmp-{}", std::process::id()));
-        Ok(Output {
-            path: path.to_path_buf(),
-            temp: dir.join(temp_name),
-        })
-    }
-
-    /// The path written to.
-    pub(crate) fn path(&self) -> &Path {
-        &self.path
-    }
-
-    fn io_error(&self, e: std::io::Error) -> CliError {
-        CliError::Usage(format!(
-            "cannot write {} (temporary file {}): {e}",
-            self.path.display(),
-            self.temp.display()
-        ))
-    }
-
-    /// Writes `image` to the temporary file, flushes it to disk and renames
-    /// it over `OUT`; on any error removes the temporary file.
-    pub(crate) fn write(&self, image: &AnyImage, bar: &ProgressBar) -> Result<(), CliError> {
-        self.stage_exr(image, bar)?.commit()
-    }
-
-    /// Writes `image` to the temporary file and flushes it, leaving the
-    /// rename to [`Staged::commit`].
-    pub(crate) fn stage_exr(
-        &self,
-        image: &AnyImage,
-        bar: &ProgressBar,
-    ) -> Result<Staged<'_>, CliError> {
-        self.stage(|file| {
-            let on_write = {
-                let bar = bar.clone();
-                move |f: f64| bar.set_position(io_position(f))
-            };
-            image
-                .write()
-                .on_progress(on_write)
-                .to_unbuffered(file)
-                .map_err(|e| match e {
-                    exr::error::Error::Io(e) => self.io_error(e),
-                    e => CliError::Usage(format!("cannot write {}: {e}", self.path.display())),
-                })
-        })
-    }
-
-    /// Writes the temporary file with `write` and flushes it to disk; the
-    /// returned [`Staged`] renames it over `OUT` when committed and removes
-    /// it when dropped uncommitted (so several outputs can be written first
-    /// and renamed together). On any error the temporary file is removed.
-    pub(crate) fn stage(
-        &self,
-        write: impl FnOnce(&mut File) -> Result<(), CliError>,
-    ) -> Result<Staged<'_>, CliError> {
-        let mut file = File::create_new(&self.temp).map_err(|e| self.io_error(e))?;
-        let staged = Staged(Some(self));
-        write(&mut file)?;
-        file.sync_all().map_err(|e| self.io_error(e))?;
-        Ok(staged)
-    }
-}
-
-/// A complete temporary file waiting to be renamed over its `OUT`; removed
-/// when dropped uncommitted (on an error or a panic).
-pub(crate) struct Staged<'a>(Option<&'a Output>);
-
-impl Staged<'_> {
-    /// Renames the temporary file over `OUT`.
-    pub(crate) fn commit(mut self) -> Result<(), CliError> {
-        let Some(output) = self.0 else {
-            return Ok(());
-        };
-        // Removed by drop if the rename fails.
-        fs::rename(&output.temp, &output.path).map_err(|e| output.io_error(e))?;
-        self.0 = None;
-        Ok(())
-    }
-}
-
-impl Drop for Staged<'_> {
-    fn drop(&mut self) {
-        if let Some(output) = self.0 {
-            let _ = fs::remove_file(&output.temp);
-        }
-    }
 }

@@ -13,6 +13,7 @@ mod convert;
 mod eval;
 mod image;
 mod input;
+mod output;
 mod plot;
 mod radiometry;
 mod render;

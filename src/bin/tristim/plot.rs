@@ -2,6 +2,13 @@
 //! PNG — the spectral locus with wavelength ticks, the line of purples,
 //! gamut triangles, points with their dominant-wavelength construction, and
 //! a legend.
+//!
+//! `-o FILE.svg` or `-o FILE.png` picks the format by the name's extension
+//! (any other is refused). The file is written as every output of
+//! `tristim` is (see `output.rs`): to `.NAME.tmp-PID` beside it and renamed
+//! over it when complete (removed on an error or an interrupt), through a
+//! symbolic link to its target, or straight into a FIFO or character
+//! device; a directory, block device or socket is refused.
 
 use std::path::PathBuf;
 
@@ -14,6 +21,7 @@ use tristimulus::xyz::{Xy, XyY};
 use crate::CliError;
 use crate::convert::white_from;
 use crate::input::numbers;
+use crate::output::{Output, has_extension};
 
 /// `tristim plot` subcommands.
 #[derive(Debug, Subcommand)]
@@ -39,8 +47,10 @@ pub struct ChromaticityArgs {
     /// The white of the constructions: an illuminant name or x,y.
     #[arg(long, default_value = "D65")]
     white: String,
-    /// Output file, .svg or .png.
-    #[arg(short, long)]
+    /// Output file, FILE.svg or FILE.png (the extension picks the format); a
+    /// link is written through to its target, a FIFO or character device
+    /// written through.
+    #[arg(short, long, value_name = "FILE.svg|FILE.png")]
     output: PathBuf,
 }
 
@@ -115,39 +125,22 @@ fn chromaticity(a: ChromaticityArgs) -> Result<(), CliError> {
         })
         .collect::<Result<Vec<_>, _>>()?;
     let svg = draw(&locus, &against, w, &gamuts, &points, &a.observer)?;
-    let ext = a
-        .output
-        .extension()
-        .map(|e| e.to_string_lossy().to_ascii_lowercase());
-    let tmp = a.output.with_extension(format!(
-        "{}.tmp-{}",
-        ext.as_deref().unwrap_or("out"),
-        std::process::id()
-    ));
-    let write = || -> Result<(), CliError> {
-        match ext.as_deref() {
-            Some("svg") => std::fs::write(&tmp, &svg)
-                .map_err(|e| CliError::Usage(format!("writing {}: {e}", a.output.display())))?,
-            Some("png") => png(&svg, &tmp)?,
-            _ => {
-                return Err(CliError::Usage(format!(
-                    "-o {}: the file must end in .svg or .png",
-                    a.output.display()
-                )));
-            }
-        }
-        std::fs::rename(&tmp, &a.output)
-            .map_err(|e| CliError::Usage(format!("writing {}: {e}", a.output.display())))?;
-        Ok(())
+    let output = Output::new(&a.output, "-o")?;
+    let bytes = if has_extension(&a.output, &["svg"]) {
+        svg.into_bytes()
+    } else if has_extension(&a.output, &["png"]) {
+        png(&svg)?
+    } else {
+        return Err(CliError::Usage(format!(
+            "-o {}: the file must end in .svg or .png",
+            a.output.display()
+        )));
     };
-    let result = write();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    result
+    output.stage_bytes(&bytes)?.commit()
 }
 
-fn png(svg: &str, path: &std::path::Path) -> Result<(), CliError> {
+/// The diagram rasterised at twice its size, as PNG bytes.
+fn png(svg: &str) -> Result<Vec<u8>, CliError> {
     use resvg::{tiny_skia, usvg};
     let mut options = usvg::Options::default();
     // Text needs a font from the system; the diagram names Helvetica and
@@ -179,8 +172,8 @@ fn png(svg: &str, path: &std::path::Path) -> Result<(), CliError> {
         &mut pixmap.as_mut(),
     );
     pixmap
-        .save_png(path)
-        .map_err(|e| CliError::Usage(format!("writing {}: {e}", path.display())))
+        .encode_png()
+        .map_err(|e| CliError::Data(format!("encoding the diagram as PNG: {e}")))
 }
 
 fn draw(

@@ -36,9 +36,18 @@
 //! - Every file is written only after rendering, each to `.NAME.tmp-PID`
 //!   beside it; when all are complete they are renamed over their names.
 //!   An error or an interruption during the render leaves no file; on an
-//!   error while writing, the temporary files are removed.
+//!   error while writing, or SIGINT, SIGTERM or SIGHUP, the temporary files
+//!   are removed. As every output of `tristim` (see `output.rs`): a
+//!   symbolic link is written through to its target (never replaced), a
+//!   FIFO or character device is written through, and a directory, block
+//!   device or socket is refused.
+//! - `OUT` and `--spectral-exr` must end in `.exr` and `--preview` in
+//!   `.png` (the format is not guessed from the name); the outputs must be
+//!   three different files, none of them the scene or a file it loads (its
+//!   OBJ meshes and `<spectrum filename=...>` files), compared by device
+//!   and inode, so not through another name or a link either.
 
-use std::io::{IsTerminal, Write};
+use std::io::IsTerminal;
 use std::path::PathBuf;
 
 use clap::Args;
@@ -53,7 +62,8 @@ use tristimulus::render::mitsuba;
 use tristimulus::render::path::{DensityChoice, RenderOptions, Transport, Wavelengths, World};
 
 use crate::CliError;
-use crate::image::{Output, Staged, rgb_chromaticities_of};
+use crate::image::rgb_chromaticities_of;
+use crate::output::{self, Output, Staged, has_extension};
 
 /// The default `--spectral-bins`: 10 nm bins over the sampled range.
 const DEFAULT_BINS: &str = "360:830:47";
@@ -68,8 +78,10 @@ const EMISSIVE_UNITS: &str = "W.m^-2.sr^-1";
 pub struct RenderArgs {
     /// The Mitsuba 3 scene (XML).
     scene: PathBuf,
-    /// The OpenEXR file to write (linear Rec.709 R, G, B).
-    #[arg(short = 'o', long = "output")]
+    /// The OpenEXR file to write, FILE.exr (linear Rec.709 R, G, B); not the
+    /// scene or a file it loads. A link is written through to its target, a
+    /// FIFO or character device written through.
+    #[arg(short = 'o', long = "output", value_name = "FILE.exr")]
     output: PathBuf,
     /// Samples per pixel (overrides the scene's sampler).
     #[arg(long)]
@@ -144,22 +156,18 @@ fn wavelengths_of(count: &str, density: Option<&str>) -> Result<Wavelengths, Cli
 
 pub fn run(a: RenderArgs) -> Result<(), CliError> {
     // Check every argument and destination before the (long) render.
-    let output = Output::new(&a.output)?;
-    let spectral_exr = a.spectral_exr.as_deref().map(Output::new).transpose()?;
-    let preview = a.preview.as_deref().map(Output::new).transpose()?;
+    let output = Output::new(&a.output, "-o")?;
+    let spectral_exr = a
+        .spectral_exr
+        .as_deref()
+        .map(|p| Output::new(p, "--spectral-exr"))
+        .transpose()?;
+    let preview = a
+        .preview
+        .as_deref()
+        .map(|p| Output::new(p, "--preview"))
+        .transpose()?;
     distinct_outputs(&[Some(&output), spectral_exr.as_ref(), preview.as_ref()])?;
-    if let Some(p) = &preview {
-        let png = p
-            .path()
-            .extension()
-            .is_some_and(|e| e.eq_ignore_ascii_case("png"));
-        if !png {
-            return Err(CliError::Usage(format!(
-                "--preview {}: the preview is a PNG; name it FILE.png",
-                p.path().display()
-            )));
-        }
-    }
     if !a.exposure.is_finite() {
         return Err(CliError::Usage(format!(
             "--exposure {}: expected a finite number of stops",
@@ -209,6 +217,11 @@ pub fn run(a: RenderArgs) -> Result<(), CliError> {
     };
     let wavelengths = wavelengths_of(&a.wavelengths, a.density.as_deref())?;
     let (scene, warnings) = mitsuba::load_with_params(&a.scene, &params)?;
+    refuse_inputs(
+        &[Some(&output), spectral_exr.as_ref(), preview.as_ref()],
+        &a.scene,
+        &scene.input_files(),
+    )?;
     for w in warnings {
         eprintln!("tristim: warning: {w}");
     }
@@ -276,18 +289,13 @@ pub fn run(a: RenderArgs) -> Result<(), CliError> {
     // Every file complete on disk first, then all renamed.
     let srgb = RgbSpace::srgb().with_derived_matrices();
     let rgb = film.rgb(&srgb);
-    let hidden = ProgressBar::hidden();
     let mut staged: Vec<Staged<'_>> = Vec::new();
-    staged.push(output.stage_exr(&rgb_exr(&film, &rgb, &srgb, a.xyz), &hidden)?);
+    staged.push(output.stage_exr(&rgb_exr(&film, &rgb, &srgb, a.xyz), |_| {})?);
     if let Some(out) = &spectral_exr {
-        staged.push(out.stage_exr(&spectral_image(&film, &rgb, &srgb)?, &hidden)?);
+        staged.push(out.stage_exr(&spectral_image(&film, &rgb, &srgb)?, |_| {})?);
     }
     if let Some(out) = &preview {
-        let bytes = preview_png(&film, &rgb, a.exposure)?;
-        staged.push(out.stage(|file| {
-            file.write_all(&bytes)
-                .map_err(|e| CliError::Usage(format!("cannot write {}: {e}", out.path().display())))
-        })?);
+        staged.push(out.stage_bytes(&preview_png(&film, &rgb, a.exposure)?)?);
     }
     for s in staged {
         s.commit()?;
@@ -317,25 +325,40 @@ fn parse_bins(text: &str) -> Result<SpectralBins, CliError> {
     SpectralBins::new(start, end, count).map_err(|e| bad(e.to_string()))
 }
 
-/// An error when two outputs name the same file, or one names a directory.
+/// An error when an output's name does not end in the extension of what
+/// is written to it, or two outputs are one file.
 fn distinct_outputs(outputs: &[Option<&Output>]) -> Result<(), CliError> {
-    let paths: Vec<PathBuf> = outputs
-        .iter()
-        .flatten()
-        .map(|o| std::path::absolute(o.path()).unwrap_or_else(|_| o.path().to_path_buf()))
-        .collect();
-    for (i, p) in paths.iter().enumerate() {
-        if p.is_dir() {
+    let outputs: Vec<&Output> = outputs.iter().flatten().copied().collect();
+    for o in &outputs {
+        let (ext, what, hint) = match o.flag() {
+            "--preview" => ("png", "the preview is a PNG", "name it FILE.png"),
+            _ => (
+                "exr",
+                "this writes OpenEXR",
+                "name it FILE.exr (--preview FILE.png writes a PNG)",
+            ),
+        };
+        if !has_extension(o.path(), &[ext]) {
             return Err(CliError::Usage(format!(
-                "output {} is a directory; name a file",
-                p.display()
+                "{} {}: {what}; {hint}",
+                o.flag(),
+                o.path().display()
             )));
         }
-        if paths[..i].contains(p) {
-            return Err(CliError::Usage(format!(
-                "{} is named for two outputs (-o, --spectral-exr, --preview); give each its own file",
-                p.display()
-            )));
+    }
+    output::distinct(&outputs, "-o, --spectral-exr, --preview")
+}
+
+/// An error when an output is the scene file or one of the files it loads.
+fn refuse_inputs(
+    outputs: &[Option<&Output>],
+    scene_file: &std::path::Path,
+    loaded: &[PathBuf],
+) -> Result<(), CliError> {
+    for o in outputs.iter().flatten() {
+        o.refuse_input(scene_file, "the scene")?;
+        for file in loaded {
+            o.refuse_input(file, "a file the scene loads")?;
         }
     }
     Ok(())
