@@ -37,7 +37,7 @@
 
 use std::collections::BTreeMap;
 use std::fs::File;
-use std::io::{BufReader, IsTerminal};
+use std::io::{BufReader, IsTerminal, Seek};
 use std::path::{Path, PathBuf};
 
 use clap::{Args, Subcommand};
@@ -248,11 +248,11 @@ fn run_convert(a: &ConvertArgs) -> Result<(), CliError> {
             a.output.display()
         )));
     }
-    output.refuse_input(&a.input, "IN")?;
+    output.refuse_input(&a.input, &format!("IN {}", a.input.display()))?;
 
     // The headers first: a cheap check that IN is an EXR whose claims can
     // be believed, before memory is allocated for its pixels.
-    let pixels = check_input(&a.input, a.max_pixels)?;
+    let (pixels, file) = check_input(&a.input, a.max_pixels)?;
     let bar = progress_bar(usize::try_from(pixels).unwrap_or(usize::MAX));
 
     bar.set_message("reading");
@@ -268,7 +268,7 @@ fn run_convert(a: &ConvertArgs) -> Result<(), CliError> {
         .all_layers()
         .all_attributes()
         .on_progress(on_read)
-        .from_file(&a.input)
+        .from_unbuffered(file)
         .map_err(|e| read_error(&a.input, e))?;
 
     // The writer checks the headers strictly; what it would refuse is the
@@ -309,21 +309,34 @@ fn run_convert(a: &ConvertArgs) -> Result<(), CliError> {
     result
 }
 
+/// Opens `path` for reading without waiting (a FIFO with no writer would
+/// block an ordinary open).
+fn open_now(path: &Path) -> std::io::Result<File> {
+    let mut options = std::fs::OpenOptions::new();
+    options.read(true);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::OpenOptionsExt;
+        options.custom_flags(libc::O_NONBLOCK);
+    }
+    options.open(path)
+}
+
 /// Checks `IN`'s headers before its pixels are read (see the module docs)
-/// and returns its pixel count over all layers and levels.
-fn check_input(input: &Path, max_pixels: u64) -> Result<u64, CliError> {
+/// and returns its pixel count over all layers and levels, and the file
+/// rewound, for the reader (the file checked is the file read).
+fn check_input(input: &Path, max_pixels: u64) -> Result<(u64, File), CliError> {
     let p = input.display();
-    let file = File::open(input).map_err(|e| CliError::Data(format!("cannot read {p}: {e}")))?;
-    let len = file
-        .metadata()
-        .map_err(|e| CliError::Data(format!("cannot read {p}: {e}")))?;
-    if !len.is_file() {
+    let cannot = |e: std::io::Error| CliError::Data(format!("cannot read {p}: {e}"));
+    let file = open_now(input).map_err(cannot)?;
+    let meta = file.metadata().map_err(cannot)?;
+    if !meta.is_file() {
         return Err(CliError::Data(format!(
             "{p}: not a regular file; image convert reads OpenEXR files (not pipes or devices)"
         )));
     }
-    let len = len.len();
-    let mut read = PeekRead::new(Tracking::new(BufReader::new(file)));
+    let len = meta.len();
+    let mut read = PeekRead::new(Tracking::new(BufReader::new(file.try_clone().map_err(cannot)?)));
     let headers = (|| {
         exr::meta::magic_number::validate_exr(&mut read)?;
         let requirements = Requirements::read(&mut read)?;
@@ -341,9 +354,10 @@ fn check_input(input: &Path, max_pixels: u64) -> Result<u64, CliError> {
             .map(|h| format!("{} × {}", h.layer_size.width(), h.layer_size.height()))
             .collect();
         return Err(CliError::Data(format!(
-            "{p}: its header claims {} pixels ({pixels} in all), more than --max-pixels              {max_pixels}; if the image is real, raise --max-pixels (it needs about {} of memory)",
+            "{p}: its header claims {} pixels ({pixels} in all), more than --max-pixels \
+             {max_pixels}; if the image is real, raise --max-pixels (it needs about {} of memory)",
             sizes.join(", "),
-            gib(sample_bytes(&headers))
+            memory(sample_bytes(&headers))
         )));
     }
 
@@ -384,11 +398,15 @@ fn check_input(input: &Path, max_pixels: u64) -> Result<u64, CliError> {
     let bytes = sample_bytes(&headers);
     reserve_probe(bytes).map_err(|()| {
         CliError::Data(format!(
-            "{p}: cannot allocate {} for its {pixels} pixels; free memory or convert a smaller              image",
-            gib(bytes)
+            "{p}: cannot allocate {} for its {pixels} pixels; free memory or convert a smaller \
+             image",
+            memory(bytes)
         ))
     })?;
-    Ok(pixels as u64)
+    drop(read);
+    let mut file = file;
+    file.seek(std::io::SeekFrom::Start(0)).map_err(cannot)?;
+    Ok((pixels as u64, file))
 }
 
 /// The pixels of a header over all its resolution levels.
@@ -447,10 +465,18 @@ fn reserve_probe(bytes: u128) -> Result<(), ()> {
     Vec::<u8>::new().try_reserve_exact(bytes).map_err(|_| ())
 }
 
-/// `bytes` in GiB, in shortest form to three significant digits.
-fn gib(bytes: u128) -> String {
-    let g = bytes as f64 / f64::from(1u32 << 30);
-    format!("{} GiB", format!("{g:.3e}").parse::<f64>().unwrap_or(g))
+/// `bytes` in the largest binary unit that keeps it at least 1, to three
+/// significant digits (`24 GiB`, `192 B`).
+fn memory(bytes: u128) -> String {
+    let mut value = bytes as f64;
+    let mut unit = 0;
+    let units = ["B", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"];
+    while value >= 1024.0 && unit + 1 < units.len() {
+        value /= 1024.0;
+        unit += 1;
+    }
+    let rounded = format!("{value:.3e}").parse::<f64>().unwrap_or(value);
+    format!("{rounded} {}", units[unit])
 }
 
 /// An exr error's message without the crate's wrapping.
@@ -736,4 +762,25 @@ fn convert_group(
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_memory_probe_refuses_what_cannot_be_had_instead_of_aborting() {
+        assert_eq!(reserve_probe(1 << 20), Ok(()));
+        // 1 PiB: beyond any address space the allocator can map.
+        assert_eq!(reserve_probe(1 << 50), Err(()));
+        assert_eq!(reserve_probe(u128::MAX), Err(()));
+    }
+
+    #[test]
+    fn memory_is_said_in_the_unit_that_fits() {
+        assert_eq!(memory(192), "192 B");
+        assert_eq!(memory(3 << 30), "3 GiB");
+        assert_eq!(memory(48 << 30), "48 GiB");
+        assert_eq!(memory(1536), "1.5 KiB");
+    }
 }

@@ -201,10 +201,21 @@ impl Output {
     ) -> Result<Staged<'_>, CliError> {
         match &self.target {
             Target::File { file, temp } => {
-                let mut out = File::create_new(temp).map_err(|e| self.write_error(e))?;
+                // Registered first, so that no signal finds the file made
+                // but not yet registered (the name is this process's own).
+                let slot = cleanup::register(temp);
+                let mut out = match File::create_new(temp) {
+                    Ok(f) => f,
+                    Err(e) => {
+                        if let Some(slot) = slot {
+                            cleanup::unregister(slot);
+                        }
+                        return Err(self.write_error(e));
+                    }
+                };
                 let staged = Staged {
                     output: self,
-                    pending: Pending::Temp(cleanup::register(temp)),
+                    pending: Pending::Temp(slot),
                 };
                 if let Ok(old) = fs::metadata(file) {
                     out.set_permissions(old.permissions())
@@ -251,25 +262,18 @@ impl Output {
     }
 
     /// Refuses this output when it is the same file as `input`, which
-    /// `what` describes (`the scene`, `IN`, ...).
+    /// `what` describes in the error (`IN box.exr`, `the scene s.xml`,
+    /// `meshes/box.obj, which the scene loads`).
     pub(crate) fn refuse_input(&self, input: &Path, what: &str) -> Result<(), CliError> {
-        let (Some(out), Some(inp)) = (self.id(), file_id(input)) else {
-            return Ok(());
-        };
-        if out != inp {
-            return Ok(());
+        match (self.id(), file_id(input)) {
+            (Some(out), Some(inp)) if out == inp => Err(CliError::Usage(format!(
+                "{} {} is the same file as {what}; writing it would destroy an input of the \
+                 command: name another file",
+                self.flag,
+                self.path.display()
+            ))),
+            _ => Ok(()),
         }
-        let same = if input == self.path {
-            String::new()
-        } else {
-            format!(" (as {})", input.display())
-        };
-        Err(CliError::Usage(format!(
-            "{} {}: that is {what}{same}, an input of the command; writing it would destroy \
-             it: name another file",
-            self.flag,
-            self.path.display()
-        )))
     }
 }
 

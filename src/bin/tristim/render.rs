@@ -356,9 +356,9 @@ fn refuse_inputs(
     loaded: &[PathBuf],
 ) -> Result<(), CliError> {
     for o in outputs.iter().flatten() {
-        o.refuse_input(scene_file, "the scene")?;
+        o.refuse_input(scene_file, &format!("the scene {}", scene_file.display()))?;
         for file in loaded {
-            o.refuse_input(file, "a file the scene loads")?;
+            o.refuse_input(file, &format!("{}, which the scene loads", file.display()))?;
         }
     }
     Ok(())
