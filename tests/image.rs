@@ -1,6 +1,7 @@
 //! `tristim image convert` end to end: every pixel of a converted OpenEXR
 //! image is the library's per-colour conversion to within f32 rounding,
 //! other channels pass through bit for bit, and a failed conversion exits 2
+//! (a usage error) or 1 (the input's content, or a failed read or write)
 //! naming the culprit and leaves neither an output nor a temporary file.
 
 #![cfg(feature = "cli")]
@@ -54,11 +55,22 @@ fn assert_success(out: &Output) {
     assert!(out.stderr.is_empty(), "stderr: {}", text(&out.stderr));
 }
 
-/// Asserts the run failed as the CLI promises and returns its stderr.
+/// Asserts the run failed with a usage error (exit 2) as the CLI promises
+/// and returns its stderr.
 fn assert_clean_failure(out: &Output) -> String {
+    assert_failure_with(out, 2)
+}
+
+/// Asserts the run failed with a data error (exit 1: the input's content,
+/// or a failed read or write) and returns its stderr.
+fn assert_data_failure(out: &Output) -> String {
+    assert_failure_with(out, 1)
+}
+
+fn assert_failure_with(out: &Output, code: i32) -> String {
     let err = text(&out.stderr);
     assert!(!err.contains("panicked"), "panic: {err}");
-    assert_eq!(out.status.code(), Some(2), "stderr: {err}");
+    assert_eq!(out.status.code(), Some(code), "stderr: {err}");
     assert!(err.starts_with("tristim: error: "), "stderr: {err}");
     assert!(out.stdout.is_empty(), "stdout: {}", text(&out.stdout));
     err
@@ -524,23 +536,22 @@ fn declared_chromaticities_of_another_space_draw_a_warning_naming_it() {
 }
 
 #[test]
-fn input_and_output_may_be_the_same_file() {
+fn input_and_output_may_not_be_the_same_file() {
+    // Converting in place would replace the only copy of the input.
     let dir = tempfile::tempdir().unwrap();
     let file = path(&dir, "image.exr");
-    let pixels = test_pixels();
-    write_rgb(&file, &pixels, None);
-    assert_success(&convert(
+    write_rgb(&file, &test_pixels(), None);
+    let before = std::fs::read(&file).unwrap();
+    let err = assert_clean_failure(&convert(
         &file,
         &file,
         &["--from", "srgb", "--to", "acescg"],
     ));
-    let (src, dst) = (space("srgb"), space("acescg"));
-    let m = src.matrix_to(&dst, Some(Cat::Cat02));
-    for (i, (p, q)) in pixels.iter().zip(rgb_of(&read(&file), "")).enumerate() {
-        let x = p.map(f64::from);
-        let want = src.convert_to(&dst, x, Some(Cat::Cat02), false, false);
-        assert_within(q, want, f32_bound(x, &[m]), &format!("pixel {i}"));
-    }
+    assert!(
+        err.contains("is the same file as IN") && err.contains("image.exr"),
+        "stderr: {err}"
+    );
+    assert_eq!(std::fs::read(&file).unwrap(), before);
     assert_eq!(entries(dir.path()), ["image.exr"]);
 }
 
@@ -548,7 +559,7 @@ fn input_and_output_may_be_the_same_file() {
 fn a_missing_input_file_is_named_and_creates_no_output() {
     let dir = tempfile::tempdir().unwrap();
     let (input, output) = (path(&dir, "missing.exr"), path(&dir, "out.exr"));
-    let err = assert_clean_failure(&convert(
+    let err = assert_data_failure(&convert(
         &input,
         &output,
         &["--from", "srgb", "--to", "acescg"],
@@ -587,7 +598,7 @@ fn a_text_file_is_refused_as_not_openexr_naming_the_path() {
     let dir = tempfile::tempdir().unwrap();
     let (input, output) = (path(&dir, "notes.txt"), path(&dir, "out.exr"));
     std::fs::write(&input, "R,G,B\n0.1,0.2,0.3\n").unwrap();
-    let err = assert_clean_failure(&convert(
+    let err = assert_data_failure(&convert(
         &input,
         &output,
         &["--from", "srgb", "--to", "acescg"],
@@ -607,7 +618,7 @@ fn a_truncated_exr_file_is_refused_without_a_panic() {
     let bytes = std::fs::read(&input).unwrap();
     for keep in [0, 4, 20, bytes.len() / 2, bytes.len() - 1] {
         std::fs::write(&input, &bytes[..keep]).unwrap();
-        let err = assert_clean_failure(&convert(
+        let err = assert_data_failure(&convert(
             &input,
             &output,
             &["--from", "srgb", "--to", "acescg"],
@@ -643,7 +654,7 @@ fn an_image_without_rgb_fails_after_reading_and_leaves_no_output_or_temporary_fi
         vec![("Y", FlatSamples::F32(vec![0.5; W * H]))],
         None,
     );
-    let err = assert_clean_failure(&convert(
+    let err = assert_data_failure(&convert(
         &input,
         &output,
         &["--from", "srgb", "--to", "acescg"],
@@ -661,7 +672,7 @@ fn an_incomplete_rgb_group_is_named() {
     let (input, output) = (path(&dir, "rg.exr"), path(&dir, "out.exr"));
     let [r, g, _] = planes(&test_pixels()).map(FlatSamples::F32);
     write_channels(&input, vec![("R", r), ("G", g)], None);
-    let err = assert_clean_failure(&convert(
+    let err = assert_data_failure(&convert(
         &input,
         &output,
         &["--from", "srgb", "--to", "acescg"],
@@ -674,9 +685,10 @@ fn an_incomplete_rgb_group_is_named() {
 }
 
 #[test]
-fn a_failure_after_writing_removes_the_temporary_file_and_keeps_what_was_there() {
-    // OUT is an existing directory: the image is read, converted and written
-    // to the temporary file, and the final rename fails.
+fn a_directory_as_output_is_refused_before_reading_and_kept() {
+    // (A failure after the temporary file is written, as the destination
+    // turning into a directory meanwhile, is output.rs's unit test
+    // a_destination_that_became_a_directory_is_left_and_the_temporary_file_removed.)
     let dir = tempfile::tempdir().unwrap();
     let (input, output) = (path(&dir, "in.exr"), path(&dir, "taken"));
     write_rgb(&input, &test_pixels(), None);
@@ -688,7 +700,7 @@ fn a_failure_after_writing_removes_the_temporary_file_and_keeps_what_was_there()
         &["--from", "srgb", "--to", "acescg"],
     ));
     assert!(
-        err.contains("cannot write") && err.contains("taken"),
+        err.contains("is a directory") && err.contains("taken"),
         "stderr: {err}"
     );
     assert_eq!(entries(dir.path()), ["in.exr", "taken"]);
