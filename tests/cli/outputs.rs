@@ -29,7 +29,12 @@ const SIGINT: i32 = 2;
 /// points at the first line's chunk (the crafted file of issue 15), and
 /// only that chunk is in the file. `extra` attributes (name, type, value)
 /// are added to the header.
-fn crafted_exr(width: u32, height: u32, shared_chunk: bool, extra: &[(&str, &str, &[u8])]) -> Vec<u8> {
+fn crafted_exr(
+    width: u32,
+    height: u32,
+    shared_chunk: bool,
+    extra: &[(&str, &str, &[u8])],
+) -> Vec<u8> {
     fn attribute(out: &mut Vec<u8>, name: &str, kind: &str, value: &[u8]) {
         out.extend_from_slice(name.as_bytes());
         out.push(0);
@@ -170,7 +175,11 @@ fn drained(mut d: Drain) -> Vec<u8> {
 /// A scene in `dir` that loads an OBJ mesh (`tri.obj`) and a spectrum
 /// file (`light.spd`), rendered at 4 × 4 pixels with 1 sample.
 fn scene_with_files(dir: &Path) -> PathBuf {
-    fs::write(dir.join("tri.obj"), "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nf 1 2 3\n").unwrap();
+    fs::write(
+        dir.join("tri.obj"),
+        "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nf 1 2 3\n",
+    )
+    .unwrap();
     fs::write(dir.join("light.spd"), "400 1\n700 1\n").unwrap();
     let scene = dir.join("scene.xml");
     fs::write(
@@ -238,7 +247,12 @@ fn image_convert_through_a_symlink_writes_its_target_and_keeps_the_link() {
     let link = dir.path().join("l.exr");
     symlink(&target, &link).unwrap();
     assert_success(&convert(&input, &link, &[]));
-    assert!(fs::symlink_metadata(&link).unwrap().file_type().is_symlink());
+    assert!(
+        fs::symlink_metadata(&link)
+            .unwrap()
+            .file_type()
+            .is_symlink()
+    );
     assert_eq!(fs::read_link(&link).unwrap(), target);
     let (channels, _) = read_exr_channels(&target);
     assert_eq!(channels["G"].len(), 16);
@@ -281,7 +295,12 @@ fn render_writes_through_a_fifo_and_a_symlink_and_replaces_neither() {
     assert_success(&out);
     assert!(is_fifo(&fifo));
     assert_eq!(&bytes[..4], [0x76, 0x2f, 0x31, 0x01]);
-    assert!(fs::symlink_metadata(&link).unwrap().file_type().is_symlink());
+    assert!(
+        fs::symlink_metadata(&link)
+            .unwrap()
+            .file_type()
+            .is_symlink()
+    );
     assert_eq!(&fs::read(&shot).unwrap()[..8], b"\x89PNG\r\n\x1a\n");
 }
 
@@ -296,13 +315,22 @@ fn plot_writes_through_a_fifo_and_a_symlink() {
     let bytes = drained(reader);
     assert_success(&out);
     assert!(is_fifo(&fifo));
-    assert!(bytes.starts_with(b"<svg"), "{:?}", &bytes[..16.min(bytes.len())]);
+    assert!(
+        bytes.starts_with(b"<svg"),
+        "{:?}",
+        &bytes[..16.min(bytes.len())]
+    );
     let target = dir.path().join("d.svg");
     let link = dir.path().join("l.svg");
     symlink(&target, &link).unwrap();
     fs::write(&target, "old").unwrap();
     assert_success(&run(&["plot", "chromaticity", "-o", s(&link)]));
-    assert!(fs::symlink_metadata(&link).unwrap().file_type().is_symlink());
+    assert!(
+        fs::symlink_metadata(&link)
+            .unwrap()
+            .file_type()
+            .is_symlink()
+    );
     assert!(fs::read_to_string(&target).unwrap().starts_with("<svg"));
     assert_eq!(names(dir.path()), ["d.svg", "f.svg", "l.svg"]);
 }
@@ -370,7 +398,10 @@ fn image_convert_refuses_its_input_as_output_under_any_name() {
         );
     }
     assert_eq!(fs::read(&input).unwrap(), original);
-    assert_eq!(names(dir.path()), ["box.exr", "hard.exr", "link.exr", "sub"]);
+    assert_eq!(
+        names(dir.path()),
+        ["box.exr", "hard.exr", "link.exr", "sub"]
+    );
 }
 
 #[test]
@@ -455,7 +486,10 @@ fn every_output_must_end_in_the_extension_of_what_is_written() {
     for (out, want) in [
         (render(&scene, &["-o", &png]), "--preview FILE.png"),
         (
-            render(&scene, &["-o", &p("o.exr"), "--spectral-exr", &spectral_png]),
+            render(
+                &scene,
+                &["-o", &p("o.exr"), "--spectral-exr", &spectral_png],
+            ),
             "--spectral-exr",
         ),
         (
@@ -463,7 +497,10 @@ fn every_output_must_end_in_the_extension_of_what_is_written() {
             "FILE.png",
         ),
         (convert(&input, Path::new(&png), &[]), "FILE.exr"),
-        (run(&["plot", "chromaticity", "-o", &p("d.jpg")]), ".svg or .png"),
+        (
+            run(&["plot", "chromaticity", "-o", &p("d.jpg")]),
+            ".svg or .png",
+        ),
     ] {
         let err = assert_usage_error(&out);
         assert!(err.contains(want), "{err}");
@@ -590,7 +627,10 @@ fn a_valid_crafted_exr_converts_and_max_pixels_is_exact() {
     let (channels, _) = read_exr_channels(&output);
     assert_eq!(channels["R"].len(), 8);
     let err = assert_data_error(&convert(&input, &output, &["--max-pixels", "7"]));
-    assert!(err.contains("--max-pixels 7") && err.contains("in.exr"), "{err}");
+    assert!(
+        err.contains("--max-pixels 7") && err.contains("in.exr"),
+        "{err}"
+    );
     let err = assert_usage_error(&convert(&input, &output, &["--max-pixels", "0"]));
     assert!(err.contains("--max-pixels"), "{err}");
 }
@@ -612,7 +652,11 @@ fn an_exr_claiming_16384_squared_pixels_from_one_shared_chunk_is_refused_at_once
         "{err}"
     );
     // Reading the header and the table only (a render of it took 37 s).
-    assert!(start.elapsed() < Duration::from_secs(10), "{:?}", start.elapsed());
+    assert!(
+        start.elapsed() < Duration::from_secs(10),
+        "{:?}",
+        start.elapsed()
+    );
     assert_eq!(names(dir.path()), ["liar.exr"]);
 }
 
@@ -637,7 +681,10 @@ fn an_exr_claiming_65536_squared_pixels_is_refused_before_reading_and_the_cap_ca
     // With the cap raised, the file is still read no further than its
     // (truncated) offset table.
     let err = assert_data_error(&convert(&input, &output, &["--max-pixels", "4294967296"]));
-    assert!(err.contains("huge.exr") && err.contains("offset table"), "{err}");
+    assert!(
+        err.contains("huge.exr") && err.contains("offset table"),
+        "{err}"
+    );
     assert_eq!(names(dir.path()), ["huge.exr"]);
 }
 
@@ -674,7 +721,10 @@ fn a_fifo_as_exr_input_is_refused_as_not_a_regular_file() {
     let fifo = dir.path().join("in.exr");
     mkfifo(&fifo);
     let err = assert_data_error(&convert(&fifo, &dir.path().join("out.exr"), &[]));
-    assert!(err.contains("in.exr") && err.contains("not a regular file"), "{err}");
+    assert!(
+        err.contains("in.exr") && err.contains("not a regular file"),
+        "{err}"
+    );
 }
 
 // Section 4: reading errors name the input, writing errors the output.

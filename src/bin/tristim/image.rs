@@ -45,8 +45,8 @@ use exr::image::read::image::ReadLayers;
 use exr::image::read::layers::ReadChannels;
 use exr::image::write::WritableImage;
 use exr::image::{AnyChannel, AnyImage, FlatSamples, Levels};
-use exr::math::Vec2;
 use exr::io::{PeekRead, Tracking};
+use exr::math::Vec2;
 use exr::meta::attribute::{Chromaticities, LevelMode};
 use exr::meta::header::Header;
 use exr::meta::{BlockDescription, MetaData, Requirements, mip_map_levels, rip_map_levels};
@@ -336,7 +336,9 @@ fn check_input(input: &Path, max_pixels: u64) -> Result<(u64, File), CliError> {
         )));
     }
     let len = meta.len();
-    let mut read = PeekRead::new(Tracking::new(BufReader::new(file.try_clone().map_err(cannot)?)));
+    let mut read = PeekRead::new(Tracking::new(BufReader::new(
+        file.try_clone().map_err(cannot)?,
+    )));
     let headers = (|| {
         exr::meta::magic_number::validate_exr(&mut read)?;
         let requirements = Requirements::read(&mut read)?;

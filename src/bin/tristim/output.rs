@@ -37,10 +37,7 @@ impl<T: Write + Seek> WriteSeek for T {}
 /// One file's identity: its device and inode on Unix, its canonical path
 /// elsewhere.
 #[derive(Debug, Clone, PartialEq, Eq)]
-pub(crate) struct FileId(
-    #[cfg(unix)] (u64, u64),
-    #[cfg(not(unix))] PathBuf,
-);
+pub(crate) struct FileId(#[cfg(unix)] (u64, u64), #[cfg(not(unix))] PathBuf);
 
 /// The identity of the file `path` names (following symbolic links), or
 /// `None` when there is none.
@@ -97,7 +94,11 @@ impl Output {
         let usage = |why: String| CliError::Usage(format!("{flag} {shown}: {why}"));
         let (file, meta) = match fs::symlink_metadata(path) {
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => (path.to_path_buf(), None),
-            Err(e) => return Err(CliError::Data(format!("{flag} {shown}: cannot examine it: {e}"))),
+            Err(e) => {
+                return Err(CliError::Data(format!(
+                    "{flag} {shown}: cannot examine it: {e}"
+                )));
+            }
             Ok(m) if m.file_type().is_symlink() => match fs::metadata(path) {
                 Ok(target) => {
                     let resolved = fs::canonicalize(path).map_err(|e| {
@@ -523,7 +524,10 @@ mod tests {
         fs::create_dir(&path).unwrap();
         fs::write(path.join("keep.txt"), "mine").unwrap();
         let err = out.stage_bytes(b"abc").unwrap().commit().unwrap_err();
-        assert!(err.to_string().contains("no longer a regular file"), "{err}");
+        assert!(
+            err.to_string().contains("no longer a regular file"),
+            "{err}"
+        );
         let left: Vec<_> = fs::read_dir(dir.path()).unwrap().collect();
         assert_eq!(left.len(), 1);
         assert_eq!(fs::read_to_string(path.join("keep.txt")).unwrap(), "mine");
