@@ -374,6 +374,13 @@ impl Staged<'_> {
                     .write(true)
                     .open(&output.path)
                     .map_err(|e| output.write_error(e))?;
+                // Replaced by a regular file since the check: writing
+                // without truncating would leave a mix of old and new.
+                if out.metadata().is_ok_and(|m| m.is_file()) {
+                    return Err(output.write_error(
+                        "it is no longer a FIFO or device but a regular file; it is left as it is",
+                    ));
+                }
                 out.write_all(&bytes)
                     .and_then(|()| out.flush())
                     .map_err(|e| output.write_error(e))
@@ -548,6 +555,21 @@ mod tests {
             let mode = fs::metadata(&path).unwrap().permissions().mode() & 0o777;
             assert_eq!(mode, 0o640);
         }
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_fifo_that_became_a_regular_file_is_not_overwritten() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("f.exr");
+        let made = std::process::Command::new("mkfifo").arg(&path).status();
+        assert!(made.unwrap().success());
+        let out = Output::new(&path, "-o").unwrap();
+        fs::remove_file(&path).unwrap();
+        fs::write(&path, "someone else's file").unwrap();
+        let err = out.stage_bytes(b"abc").unwrap().commit().unwrap_err();
+        assert!(err.to_string().contains("no longer a FIFO"), "{err}");
+        assert_eq!(fs::read_to_string(&path).unwrap(), "someone else's file");
     }
 
     #[test]
