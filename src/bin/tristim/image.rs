@@ -123,7 +123,7 @@ pub struct ConvertArgs {
     #[arg(long)]
     encode: bool,
     /// The most pixels (over all layers and resolution levels) an input may
-    /// claim before it is read [default: 268435456 = 2^28].
+    /// claim before it is read (2^28 = 16384 × 16384 by default).
     #[arg(long, value_name = "N", default_value_t = MAX_PIXELS)]
     max_pixels: u64,
 }

@@ -74,7 +74,16 @@ const SPECTRAL_LAYOUT_VERSION: &str = "1.0";
 /// The layout's unit of emissive (radiance) channels.
 const EMISSIVE_UNITS: &str = "W.m^-2.sr^-1";
 
+/// How `render` writes its files, for `--help`.
+const OUTPUTS_HELP: &str = "Outputs: -o and --spectral-exr must end in .exr and --preview in \
+    .png, and be three different files, none of them the scene or a file it loads (its OBJ \
+    meshes and spectrum files). Each is written to .NAME.tmp-PID beside it and renamed over it \
+    when all are complete (removed on an error or an interrupt); a symbolic link is written \
+    through to its target, a FIFO or character device is written through, and a directory, \
+    block device or socket is refused.";
+
 #[derive(Debug, Args)]
+#[command(after_help = OUTPUTS_HELP)]
 pub struct RenderArgs {
     /// The Mitsuba 3 scene (XML).
     scene: PathBuf,
