@@ -159,4 +159,12 @@ impl Brdf for AshikhminShirley {
         }
         self.p_specular * self.pdf_specular(wo, wi) + (1.0 - self.p_specular) * wi.z * FRAC_1_PI
     }
+
+    fn sampler_breaks(&self) -> Vec<f64> {
+        if self.p_specular < 1.0 {
+            vec![self.p_specular]
+        } else {
+            Vec::new()
+        }
+    }
 }

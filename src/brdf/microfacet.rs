@@ -95,7 +95,8 @@ pub struct Microfacet {
 
 impl Microfacet {
     /// Roughness `alpha_x`, `alpha_y` ∈ [0, 100] (below [`ALPHA_MIN`] raised
-    /// to it).
+    /// to it) and a valid `fresnel` ([`Fresnel::validate`]: a variant built
+    /// directly with a NaN, infinite or out-of-range parameter is an error).
     pub fn new(
         distribution: Distribution,
         alpha_x: f64,
@@ -105,6 +106,7 @@ impl Microfacet {
     ) -> Result<Self> {
         let ax = param("microfacet α_x", alpha_x, 0.0, ALPHA_MAX)?.max(ALPHA_MIN);
         let ay = param("microfacet α_y", alpha_y, 0.0, ALPHA_MAX)?.max(ALPHA_MIN);
+        fresnel.validate()?;
         Ok(Microfacet {
             distribution,
             ax,
@@ -125,9 +127,11 @@ impl Microfacet {
     }
 
     /// The same surface with another Fresnel term (one wavelength of a
-    /// [`super::SpectralFresnel`], say).
-    pub fn with_fresnel(self, fresnel: Fresnel) -> Self {
-        Microfacet { fresnel, ..self }
+    /// [`super::SpectralFresnel`], say); an error when `fresnel` is not
+    /// valid ([`Fresnel::validate`]).
+    pub fn with_fresnel(self, fresnel: Fresnel) -> Result<Self> {
+        fresnel.validate()?;
+        Ok(Microfacet { fresnel, ..self })
     }
 
     /// The roughness (α_x, α_y) in use.

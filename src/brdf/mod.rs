@@ -34,6 +34,7 @@
 //! with its error estimate. [`albedo`] is its value under unit incident
 //! radiance (the white-furnace value, ≤ 1 for an energy-conserving BRDF).
 
+pub mod adaptive;
 pub mod ashikhmin_shirley;
 pub mod diffuse;
 pub mod fresnel;
@@ -91,6 +92,14 @@ pub trait Brdf: Send + Sync {
     fn is_reciprocal(&self) -> bool {
         true
     }
+
+    /// The values of `u[0]` in (0, 1) at which [`Brdf::sample`] switches
+    /// from one branch to another (a mixture's weights), where the weight
+    /// of its draws jumps as a function of u: [`adaptive`] cuts its square
+    /// there. Empty (the default) for a sampler continuous in u.
+    fn sampler_breaks(&self) -> Vec<f64> {
+        Vec::new()
+    }
 }
 
 impl<B: Brdf + ?Sized> Brdf for &B {
@@ -106,6 +115,9 @@ impl<B: Brdf + ?Sized> Brdf for &B {
     fn is_reciprocal(&self) -> bool {
         (**self).is_reciprocal()
     }
+    fn sampler_breaks(&self) -> Vec<f64> {
+        (**self).sampler_breaks()
+    }
 }
 
 impl<B: Brdf + ?Sized> Brdf for Box<B> {
@@ -120,6 +132,9 @@ impl<B: Brdf + ?Sized> Brdf for Box<B> {
     }
     fn is_reciprocal(&self) -> bool {
         (**self).is_reciprocal()
+    }
+    fn sampler_breaks(&self) -> Vec<f64> {
+        (**self).sampler_breaks()
     }
 }
 
@@ -168,11 +183,32 @@ impl<A: Brdf, B: Brdf> Brdf for Mixture<A, B> {
     fn is_reciprocal(&self) -> bool {
         self.a.is_reciprocal() && self.b.is_reciprocal()
     }
+
+    fn sampler_breaks(&self) -> Vec<f64> {
+        let p = self.p_a;
+        let mut v = vec![p];
+        v.extend(self.a.sampler_breaks().iter().map(|b| b * p));
+        v.extend(self.b.sampler_breaks().iter().map(|b| p + b * (1.0 - p)));
+        v
+    }
 }
 
 /// How [`reflected_radiance`] and [`albedo`] integrate over the hemisphere.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Integrator {
+    /// Adaptive Gauss–Kronrod cubature on the unit square of the BRDF's
+    /// sampler, refined until its error estimate is at most `tolerance`
+    /// (absolute) or `budget` evaluations are spent ([`adaptive`]);
+    /// deterministic, and the only one that meets a stated accuracy for
+    /// every lobe width. Not meeting the tolerance within the budget is an
+    /// error (whose message gives the best estimate); [`adaptive::albedo`]
+    /// returns that estimate instead.
+    Adaptive {
+        /// Absolute tolerance, at least [`adaptive::MIN_TOLERANCE`].
+        tolerance: f64,
+        /// Evaluations allowed ([`adaptive::DEFAULT_BUDGET`] by default).
+        budget: usize,
+    },
     /// Product Gauss–Legendre with `n_theta` × `n_phi` nodes
     /// ([`hemisphere::gauss_legendre_product`]). Deterministic; best for
     /// smooth, broad lobes.
@@ -250,7 +286,7 @@ impl Integrator {
 /// `seed` fixes the Monte Carlo streams. An error when `wo` is not a unit
 /// vector above the horizon or the integrator's sizes are out of range.
 pub fn reflected_radiance(
-    brdf: &impl Brdf,
+    brdf: &(impl Brdf + ?Sized),
     wo: Vector3<f64>,
     incident: impl Fn(Vector3<f64>) -> f64,
     integrator: Integrator,
@@ -258,20 +294,44 @@ pub fn reflected_radiance(
 ) -> Result<Estimate> {
     check_direction("outgoing direction", wo)?;
     let f = |wi: Vector3<f64>| brdf.eval(wo, wi) * incident(wi) * wi.z;
-    match integrator {
-        Integrator::GaussLegendre { n_theta, n_phi } => {
-            hemisphere::gauss_legendre_product(f, n_theta, n_phi)
+    let e = match integrator {
+        Integrator::Adaptive { tolerance, budget } => {
+            let a = adaptive::reflected_radiance(brdf, wo, &incident, tolerance, budget)?;
+            if !a.converged {
+                return Err(Error::unsuitable(
+                    "adaptive integrator",
+                    format!(
+                        "its error estimate {} is above the tolerance {tolerance} after {} \
+                         evaluations (best estimate {}); raise the tolerance or the budget",
+                        a.estimate.error, a.estimate.evaluations, a.estimate.value
+                    ),
+                ));
+            }
+            a.estimate
         }
-        Integrator::Stratified { k } => hemisphere::stratified(f, k, seed),
-        Integrator::Halton { n } => hemisphere::halton(f, n, seed),
-        Integrator::CosineWeighted { n } => hemisphere::cosine_weighted(f, n, seed),
+        Integrator::GaussLegendre { n_theta, n_phi } => {
+            hemisphere::gauss_legendre_product(f, n_theta, n_phi)?
+        }
+        Integrator::Stratified { k } => hemisphere::stratified(f, k, seed)?,
+        Integrator::Halton { n } => hemisphere::halton(f, n, seed)?,
+        Integrator::CosineWeighted { n } => hemisphere::cosine_weighted(f, n, seed)?,
         Integrator::BrdfSampling { n } => hemisphere::importance_sampled(
             f,
             |u| brdf.sample(wo, u).map(|s| (s.wi, s.pdf)),
             n,
             seed,
-        ),
+        )?,
+    };
+    if !(e.value.is_finite() && e.error.is_finite()) {
+        return Err(Error::unsuitable(
+            "hemisphere integral",
+            format!(
+                "{} ± {} is not finite (the BRDF or the incident radiance overflows)",
+                e.value, e.error
+            ),
+        ));
     }
+    Ok(e)
 }
 
 /// The directional albedo ∫ f_r(ωo, ωi) cos θi dωi: the radiance reflected
@@ -279,7 +339,7 @@ pub fn reflected_radiance(
 /// white-furnace value); for a reciprocal BRDF it is also the fraction of
 /// the light arriving from `wo` that is reflected.
 pub fn albedo(
-    brdf: &impl Brdf,
+    brdf: &(impl Brdf + ?Sized),
     wo: Vector3<f64>,
     integrator: Integrator,
     seed: u64,
@@ -287,7 +347,7 @@ pub fn albedo(
     reflected_radiance(brdf, wo, |_| 1.0, integrator, seed)
 }
 
-fn check_direction(what: &'static str, w: Vector3<f64>) -> Result<()> {
+pub(crate) fn check_direction(what: &'static str, w: Vector3<f64>) -> Result<()> {
     let n = w.norm();
     if !n.is_finite() || (n - 1.0).abs() > 1e-9 || w.z <= 0.0 {
         return Err(Error::invalid(
