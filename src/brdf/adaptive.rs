@@ -12,7 +12,9 @@
 //! trustworthy where a product rule in (θ, φ) silently misses a narrow
 //! peak. The square is first cut at the lines u₀ = const where the sampler
 //! switches branch ([`Brdf::sampler_breaks`]: the mixture weights of
-//! Ashikhmin–Shirley and [`super::Mixture`]), then into a 4 × 4 grid, and
+//! Ashikhmin–Shirley and [`super::Mixture`]), then into a 4 × 4 grid whose
+//! columns are graded geometrically towards u₀ = 0 and u₀ = 1 (where
+//! samplers put the centre and the far tail of a lobe), and
 //! each cell is integrated by the tensor product of the 15-point
 //! Gauss–Kronrod rule (QUADPACK's `qk15`) with itself, on the whole cell
 //! and on each of its four quarters; the cell's value is the quarters' sum.
@@ -223,6 +225,20 @@ pub fn integrate_square(
     const GRID: usize = 4;
     let mut xs: Vec<f64> = (0..=GRID).map(|i| i as f64 / GRID as f64).collect();
     xs.extend(breaks.iter().copied().filter(|b| *b > 0.0 && *b < 1.0));
+    // Columns graded geometrically towards u₀ = 0 and 1 down to a width of
+    // tolerance / 100: a sampler sends the far tail of its lobe (and the
+    // draws that leave the hemisphere) to a strip along u₀ = 1 whose width
+    // shrinks with the lobe, and a strip the first grid does not see is
+    // one no error estimate sees (measured: GGX α = 0.02 at 30° lost
+    // 2.2e-4 in a strip at u₀ ≈ 1 while reporting 9.7e-5). A strip
+    // narrower than the finest column holds less than the tolerance
+    // where the weight is at most about 100.
+    let levels = (100.0 / tolerance).log2().ceil().clamp(2.0, 45.0) as i32;
+    for k in 2..=levels {
+        let w = 0.5f64.powi(k);
+        xs.push(w);
+        xs.push(1.0 - w);
+    }
     xs.sort_by(f64::total_cmp);
     xs.dedup();
     let first = (xs.len() - 1) * GRID * PER_CELL;
@@ -334,7 +350,11 @@ mod tests {
     fn the_kronrod_and_gauss_rules_have_their_degrees() {
         let r = rule();
         for k in 0..=22 {
-            let exact = if k % 2 == 1 { 0.0 } else { 2.0 / (k + 1) as f64 };
+            let exact = if k % 2 == 1 {
+                0.0
+            } else {
+                2.0 / (k + 1) as f64
+            };
             let kr: f64 = r.iter().map(|&(x, w, _)| w * x.powi(k)).sum();
             assert!((kr - exact).abs() < 1e-15, "Kronrod x^{k}: {kr} vs {exact}");
             if k <= 13 {
@@ -349,15 +369,15 @@ mod tests {
 
     #[test]
     fn a_smooth_integrand_converges_and_a_jump_is_refined() {
-        let smooth = integrate_square(|u| Ok((u[0] * 3.0).exp() * u[1]), &[], 1e-10, 1_000_000)
-            .unwrap();
+        let smooth =
+            integrate_square(|u| Ok((u[0] * 3.0).exp() * u[1]), &[], 1e-10, 1_000_000).unwrap();
         let exact = ((3f64).exp() - 1.0) / 3.0 / 2.0;
         assert!(smooth.converged);
         assert!((smooth.estimate.value - exact).abs() <= smooth.estimate.error);
         // A kink along the diagonal (∫∫ max(0, 1 − u₀ − u₁) = 1/6): refined
         // until the estimate meets 1e-7.
-        let kink = integrate_square(|u| Ok((1.0 - u[0] - u[1]).max(0.0)), &[], 1e-7, 50_000_000)
-            .unwrap();
+        let kink =
+            integrate_square(|u| Ok((1.0 - u[0] - u[1]).max(0.0)), &[], 1e-7, 50_000_000).unwrap();
         assert!(kink.converged, "{kink:?}");
         assert!(
             (kink.estimate.value - 1.0 / 6.0).abs() <= kink.estimate.error,
@@ -368,7 +388,7 @@ mod tests {
             |u| Ok(if u[0] + u[1] < 1.0 { 1.0 } else { 0.0 }),
             &[],
             1e-9,
-            100_000,
+            500_000,
         )
         .unwrap();
         assert!(!short.converged && short.estimate.error > 1e-9, "{short:?}");

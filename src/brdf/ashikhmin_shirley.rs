@@ -27,7 +27,7 @@ use std::f64::consts::{FRAC_1_PI, PI, TAU};
 use nalgebra::Vector3;
 
 use super::{
-    Brdf, BrdfSample, above, capped, halfway, param, reflect_about, reflected_pdf, sampled,
+    Brdf, BrdfSample, above, capped, halfway, param, reflect_about, reflected_pdf, sampled, usable,
 };
 use crate::error::Result;
 use crate::radiometry::hemisphere::sample_cosine;
@@ -131,7 +131,7 @@ impl Brdf for AshikhminShirley {
     }
 
     fn sample(&self, wo: Vector3<f64>, u: [f64; 2]) -> Option<BrdfSample> {
-        if wo.z <= 0.0 {
+        if !usable(wo) {
             return None;
         }
         let wi = if u[0] < self.p_specular {

@@ -9,7 +9,7 @@ use std::f64::consts::FRAC_1_PI;
 
 use nalgebra::Vector3;
 
-use super::{Brdf, BrdfSample, above, capped, param};
+use super::{Brdf, BrdfSample, above, capped, param, usable};
 use crate::error::Result;
 use crate::radiometry::hemisphere::sample_cosine;
 
@@ -18,11 +18,11 @@ fn cosine_sample(
     u: [f64; 2],
     eval: impl Fn(Vector3<f64>) -> f64,
 ) -> Option<BrdfSample> {
-    if wo.z <= 0.0 {
+    if !usable(wo) {
         return None;
     }
     let wi = sample_cosine(u);
-    (wi.z > 0.0).then(|| BrdfSample {
+    usable(wi).then(|| BrdfSample {
         wi,
         value: eval(wi),
         pdf: wi.z * FRAC_1_PI,

@@ -340,7 +340,10 @@ mod tests {
                     Fresnel::conductor(n, k).unwrap().eval(c),
                     conductor_textbook(c, Complex::new(n, k)),
                 );
-                assert!((got - want).abs() < CLOSE, "{n}+{k}i at cos {c}: {got} vs {want}");
+                assert!(
+                    (got - want).abs() < CLOSE,
+                    "{n}+{k}i at cos {c}: {got} vs {want}"
+                );
             }
         }
     }
@@ -380,7 +383,17 @@ mod tests {
     #[test]
     fn every_form_stays_in_zero_to_one() {
         let values = [
-            5e-324, 1e-300, 1e-10, 0.3, 1.0, 1.0 + 1e-15, 1.5, 1e10, 1e154, 1e300, f64::MAX,
+            5e-324,
+            1e-300,
+            1e-10,
+            0.3,
+            1.0,
+            1.0 + 1e-15,
+            1.5,
+            1e10,
+            1e154,
+            1e300,
+            f64::MAX,
         ];
         let mut forms = vec![Fresnel::None, Fresnel::schlick(0.0).unwrap()];
         forms.push(Fresnel::schlick(1.0).unwrap());
@@ -421,8 +434,14 @@ mod tests {
             Fresnel::Schlick { f0: 1.5 },
             Fresnel::Dielectric { eta: f64::INFINITY },
             Fresnel::Dielectric { eta: 0.0 },
-            Fresnel::Conductor { eta: f64::NAN, k: 1.0 },
-            Fresnel::Conductor { eta: 1.0, k: f64::INFINITY },
+            Fresnel::Conductor {
+                eta: f64::NAN,
+                k: 1.0,
+            },
+            Fresnel::Conductor {
+                eta: 1.0,
+                k: f64::INFINITY,
+            },
             Fresnel::Conductor { eta: 1.0, k: -1.0 },
         ] {
             assert!(f.validate().is_err(), "{f:?}");

@@ -52,7 +52,8 @@ use std::f64::consts::{PI, TAU};
 use nalgebra::Vector3;
 
 use super::{
-    Brdf, BrdfSample, Fresnel, above, capped, halfway, param, reflect_about, reflected_pdf, sampled,
+    Brdf, BrdfSample, Fresnel, above, capped, halfway, param, reflect_about, reflected_pdf,
+    sampled, usable,
 };
 use crate::error::{Error, Result};
 
@@ -435,7 +436,7 @@ impl Brdf for Microfacet {
     }
 
     fn sample(&self, wo: Vector3<f64>, u: [f64; 2]) -> Option<BrdfSample> {
-        if wo.z <= 0.0 {
+        if !usable(wo) {
             return None;
         }
         let h = self.sample_h(wo, u);

@@ -8,8 +8,9 @@
 //! (towards the viewer) and `wi` (towards the light) point away from the
 //! surface, ω = (sin θ cos φ, sin θ sin φ, cos θ) as in
 //! [`crate::radiometry::hemisphere`]. `eval` is f_r(ωo, ωi) in sr⁻¹, without
-//! the cosine; a direction at or below the horizon (z ≤ 0) gives 0, and so
-//! does its pdf. Values are per wavelength (or per channel): a model with a
+//! the cosine; a direction at or below the horizon (z ≤ 0), or with a NaN
+//! or infinite component, or not of unit length (within [`UNIT_SLACK`]),
+//! gives 0, and so does its pdf, and `sample` gives `None` for such a `wo`. Values are per wavelength (or per channel): a model with a
 //! spectral Fresnel term is built for one wavelength with
 //! [`fresnel::SpectralFresnel::at`].
 //!
@@ -242,6 +243,10 @@ pub enum Integrator {
 }
 
 impl Integrator {
+    /// The smallest budget [`Integrator::with_budget`] takes (8 Halton
+    /// shifts of 2 points).
+    pub const MIN_BUDGET: usize = 16;
+
     /// The names used by the CLI and the charts.
     pub const NAMES: [&'static str; 5] = [
         "gauss-legendre",
@@ -254,8 +259,15 @@ impl Integrator {
     /// The integrator `name` (one of [`Integrator::NAMES`]) with about
     /// `evaluations` evaluations of the integrand (Gauss–Legendre: n × n/2
     /// nodes plus its half rule; stratified: 2k²).
+    /// Fewer than [`Integrator::MIN_BUDGET`] evaluations is an error.
     pub fn with_budget(name: &str, evaluations: usize) -> Result<Self> {
-        let e = evaluations.max(16);
+        if evaluations < Self::MIN_BUDGET {
+            return Err(Error::invalid(
+                "integrator budget",
+                format!("{evaluations} evaluations; at least {}", Self::MIN_BUDGET),
+            ));
+        }
+        let e = evaluations;
         Ok(match name {
             "gauss-legendre" => {
                 // n² / 2 + n² / 8 ≈ e.
@@ -405,13 +417,14 @@ pub(crate) fn capped(v: f64) -> f64 {
 
 /// The sample of `wi` that `brdf` drew for `wo`: its value and the pdf
 /// [`Brdf::pdf`] gives there (so a draw and the pdf can never disagree), or
-/// `None` when `wi` is at or below the horizon or its pdf is 0.
+/// `None` when `wi` is at or below the horizon or not finite (a NaN `u`),
+/// or its pdf is 0.
 pub(crate) fn sampled<B: Brdf + ?Sized>(
     brdf: &B,
     wo: Vector3<f64>,
     wi: Vector3<f64>,
 ) -> Option<BrdfSample> {
-    if wi.z.is_nan() || wi.z <= 0.0 {
+    if !usable(wi) {
         return None;
     }
     let pdf = brdf.pdf(wo, wi);
@@ -445,9 +458,21 @@ pub(crate) fn reflected_pdf(
     capped(pdf_h(h) / (4.0 * cos_oh))
 }
 
-/// Whether both directions are strictly above the horizon.
+/// Whether both directions are strictly above the horizon and finite.
 pub(crate) fn above(wo: Vector3<f64>, wi: Vector3<f64>) -> bool {
-    wo.z > 0.0 && wi.z > 0.0
+    usable(wo) && usable(wi)
+}
+
+/// How far |ω|² may be from 1 for ω to count as a direction (rounding in a
+/// renderer's normalisation is 10⁻¹⁵; 10⁻⁶ leaves room for f32 inputs).
+pub const UNIT_SLACK: f64 = 1e-6;
+
+/// Whether `w` is a direction strictly above the horizon: finite, of unit
+/// length within [`UNIT_SLACK`] and with z > 0. Anything else (NaN or
+/// infinite components, (0, 0, 2)) is treated as below the horizon: eval
+/// and pdf 0, no sample.
+pub(crate) fn usable(w: Vector3<f64>) -> bool {
+    w.z > 0.0 && w.iter().all(|c| c.is_finite()) && (w.norm_squared() - 1.0).abs() <= UNIT_SLACK
 }
 
 /// The checked parameter `v` ∈ [lo, hi] (finite).

@@ -38,7 +38,7 @@ use nalgebra::Vector3;
 
 use super::{
     Brdf, BrdfSample, above, capped, halfway, orthonormal_basis, param, reflect, reflect_about,
-    reflected_pdf, sampled,
+    reflected_pdf, sampled, usable,
 };
 use crate::error::Result;
 
@@ -106,7 +106,7 @@ impl Brdf for Phong {
     }
 
     fn sample(&self, wo: Vector3<f64>, u: [f64; 2]) -> Option<BrdfSample> {
-        if wo.z <= 0.0 {
+        if !usable(wo) {
             return None;
         }
         let wi = sample_lobe(reflect(wo), self.n, u);
@@ -160,7 +160,7 @@ impl Brdf for BlinnPhong {
     }
 
     fn sample(&self, wo: Vector3<f64>, u: [f64; 2]) -> Option<BrdfSample> {
-        if wo.z <= 0.0 {
+        if !usable(wo) {
             return None;
         }
         let h = sample_lobe(Vector3::z(), self.n, u);

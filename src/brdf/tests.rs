@@ -921,3 +921,229 @@ fn erf_inv_inverts_erf() {
     assert!(erf_inv(1.5).is_nan() && erf_inv(f64::NAN).is_nan());
     assert_eq!(erf_inv(0.0), 0.0);
 }
+
+/// An independent reference for a microfacet albedo: the integral over the
+/// microfacet normal h in the stretched configuration h̃ (h ∝ (α_x h̃_x,
+/// α_y h̃_y, h̃_z), where D is the α = 1 distribution, so the lobe is
+/// broad for every α), with ωi = reflect(ωo, h), dωi = 4 (ωo·h) dωh and
+/// dωh = α_x α_y / |S h̃|³ dωh̃; integrated by the same adaptive cubature on
+/// (θ̃, φ̃) ∈ [0, π/2] × [0, 2π] but never through the sampler or its pdf.
+fn stretched_reference(
+    m: &Microfacet,
+    wo: Vector3<f64>,
+    tolerance: f64,
+) -> adaptive::AdaptiveEstimate {
+    let (ax, ay) = m.alpha();
+    let g = |u: [f64; 2]| -> Result<f64> {
+        let (theta, phi) = (FRAC_PI_2 * u[0], TAU * u[1]);
+        let ht = direction(theta, phi);
+        let hs = Vector3::new(ax * ht.x, ay * ht.y, ht.z);
+        let l = hs.norm();
+        let h = hs / l;
+        let c = wo.dot(&h);
+        if c <= 0.0 {
+            return Ok(0.0);
+        }
+        let wi = reflect_about(wo, h);
+        if wi.z <= 0.0 {
+            return Ok(0.0);
+        }
+        let jacobian = ax * ay / (l * l * l) * theta.sin() * FRAC_PI_2 * TAU;
+        Ok(m.eval(wo, wi) * wi.z * 4.0 * c * jacobian)
+    };
+    adaptive::integrate_square(g, &[], tolerance, 100_000_000).unwrap()
+}
+
+/// The error estimates of the adaptive integrator are honest: over GGX and
+/// Beckmann (F = 1, and one conductor) at α from 1e-3 to 1 and θ from 0 to
+/// 89°, at the CLI's default tolerance 1e-6, each result converges and
+/// lies within its error estimate of an independent reference (the
+/// stretched-normal integral above at 1e-8, whose own estimate is added),
+/// and the closed form 1 − ln 2 (GGX, α = 1, normal incidence: D = 1/π,
+/// Λ(ωo) = 0, G = 2μ/(1 + μ), so ∫ f cos θi dωi = ∫₀¹ μ/(1 + μ) dμ) is met
+/// within the estimate too. Deterministic: no seed, no confidence level.
+/// Measured: the largest |result − reference| / (both estimates) is 0.8,
+/// and the estimate exceeds the actual error by 1.3 to 10⁴ times.
+#[test]
+fn adaptive_error_estimates_are_honest_over_alpha_and_theta() {
+    use rayon::prelude::*;
+    const TOLERANCE: f64 = 1e-6;
+    const REFERENCE: f64 = 1e-8;
+    let exact = 1.0 - 2f64.ln();
+    let a = adaptive::albedo(
+        &ggx(1.0, Smith::HeightCorrelated, Fresnel::None),
+        Vector3::z(),
+        TOLERANCE,
+        adaptive::DEFAULT_BUDGET,
+    )
+    .unwrap();
+    assert!(
+        a.converged && (a.estimate.value - exact).abs() <= a.estimate.error,
+        "{a:?}"
+    );
+    let mut cases = Vec::new();
+    for d in [Distribution::Ggx, Distribution::Beckmann] {
+        for alpha in [1e-3, 1e-2, 0.1, 0.5, 1.0] {
+            for t in [0.0, 30.0, 60.0, 80.0, 89.0] {
+                cases.push((d, alpha, t, Fresnel::None));
+            }
+        }
+    }
+    let conductor = Fresnel::conductor(0.2, 3.0).unwrap();
+    cases.push((Distribution::Ggx, 0.2, 60.0, conductor));
+    cases.push((Distribution::Beckmann, 0.05, 0.0, conductor));
+    let ratios: Vec<f64> = cases
+        .par_iter()
+        .map(|&(d, alpha, t, fresnel)| {
+            let m = Microfacet::isotropic(d, alpha, Smith::HeightCorrelated, fresnel).unwrap();
+            let wo = wo_at(t);
+            let a = adaptive::albedo(&m, wo, TOLERANCE, adaptive::DEFAULT_BUDGET).unwrap();
+            let r = stretched_reference(&m, wo, REFERENCE);
+            let label = format!("{d:?} α={alpha} θ={t} {fresnel:?}");
+            assert!(a.converged, "{label}: {a:?}");
+            assert!(r.converged, "{label}: reference {r:?}");
+            let allowed = a.estimate.error + r.estimate.error;
+            let actual = (a.estimate.value - r.estimate.value).abs();
+            assert!(actual <= allowed, "{label}: {a:?} vs reference {r:?}");
+            actual / allowed
+        })
+        .collect();
+    assert_eq!(ratios.len(), 52);
+    let worst = ratios.iter().copied().fold(0.0, f64::max);
+    eprintln!("worst |result − reference| / (both estimates): {worst}");
+}
+
+/// Every public BRDF model under hostile input (issue 15): NaN and infinite
+/// components, non-unit, grazing and below-horizon directions, α = 0,
+/// α → 0 and α = 100, exponents up to 10⁸, a conductor of index 10³⁰⁸, and
+/// sampler inputs at and beyond [0, 1). eval and pdf are finite and ≥ 0
+/// (0 for a direction with a NaN or infinite component or at or below the
+/// horizon); a sample is `None` or finite with wi above the horizon and a
+/// positive finite pdf; the albedo is finite and ≥ 0 or an error for an
+/// unusable ωo.
+#[test]
+fn every_model_survives_hostile_directions_and_parameters() {
+    let nan = f64::NAN;
+    let inf = f64::INFINITY;
+    let mut dirs: Vec<Vector3<f64>> = vec![
+        Vector3::new(nan, 0.0, 0.5),
+        Vector3::new(0.0, 0.0, nan),
+        Vector3::new(nan, nan, nan),
+        Vector3::new(inf, 0.0, 0.5),
+        Vector3::new(0.0, 0.0, inf),
+        Vector3::new(-inf, inf, 1.0),
+        Vector3::new(0.0, 0.0, 2.0),
+        Vector3::new(1e300, 0.0, 1e300),
+        Vector3::new(0.0, 0.0, 1e-300),
+        Vector3::zeros(),
+    ];
+    for z in [1.0, 0.5, 1e-8, 1e-160, 5e-324, 0.0, -0.0, -1e-300, -1.0] {
+        let s = (1.0f64 - z * z).max(0.0).sqrt();
+        dirs.push(Vector3::new(s, 0.0, z));
+        dirs.push(Vector3::new(-s * 0.6, -s * 0.8, z));
+    }
+    let mut models: Vec<(String, Box<dyn Brdf>)> = reciprocal();
+    models.push((
+        "phong-original n=1e8".into(),
+        Box::new(Phong::original(1.0, 1e8).unwrap()),
+    ));
+    models.push((
+        "phong-normalised n=1e8".into(),
+        Box::new(Phong::normalised(1.0, 1e8).unwrap()),
+    ));
+    models.push((
+        "blinn-phong n=1e8".into(),
+        Box::new(BlinnPhong::new(1.0, 1e8).unwrap()),
+    ));
+    for d in [Distribution::Ggx, Distribution::Beckmann] {
+        for alpha in [0.0, 1e-300, 100.0] {
+            for f in [
+                Fresnel::conductor(1e308, 3.0).unwrap(),
+                Fresnel::dielectric(f64::MAX).unwrap(),
+                Fresnel::dielectric(5e-324).unwrap(),
+            ] {
+                models.push((
+                    format!("{d:?} α={alpha} {f:?}"),
+                    Box::new(Microfacet::isotropic(d, alpha, Smith::Separable, f).unwrap()),
+                ));
+            }
+        }
+        models.push((
+            format!("{d:?} 0 × 100"),
+            Box::new(
+                Microfacet::new(d, 0.0, 100.0, Smith::HeightCorrelated, Fresnel::None).unwrap(),
+            ),
+        ));
+    }
+    models.push((
+        "ashikhmin-shirley 1e8 × 1e8".into(),
+        Box::new(AshikhminShirley::new(1.0, 1.0, 1e8, 1e8).unwrap()),
+    ));
+    models.push((
+        "mixture".into(),
+        Box::new(
+            Mixture::new(
+                Lambert::new(0.5).unwrap(),
+                ggx(0.0, Smith::HeightCorrelated, Fresnel::None),
+                0.3,
+            )
+            .unwrap(),
+        ),
+    ));
+    let us = [
+        [0.0, 0.0],
+        [0.5, 0.5],
+        [1.0 - f64::EPSILON / 2.0, 1.0 - f64::EPSILON / 2.0],
+        [1.0, 1.0],
+        [nan, 0.5],
+        [0.5, nan],
+        [-1.0, 2.0],
+        [inf, -inf],
+    ];
+    for (name, b) in &models {
+        for &wo in &dirs {
+            let ok = |w: Vector3<f64>| {
+                w.z > 0.0 && w.iter().all(|c| c.is_finite()) && (w.norm() - 1.0).abs() < 1e-9
+            };
+            let wo_usable = ok(wo);
+            for &wi in &dirs {
+                let (f, p) = (b.eval(wo, wi), b.pdf(wo, wi));
+                assert!(f.is_finite() && f >= 0.0, "{name} {wo:?} {wi:?}: f = {f}");
+                assert!(p.is_finite() && p >= 0.0, "{name} {wo:?} {wi:?}: pdf = {p}");
+                let wi_usable = ok(wi);
+                if !(wo_usable && wi_usable) {
+                    assert_eq!((f, p), (0.0, 0.0), "{name} {wo:?} {wi:?}");
+                }
+            }
+            for u in us {
+                if let Some(s) = b.sample(wo, u) {
+                    assert!(wo_usable, "{name} {wo:?}: a sample for an unusable ωo");
+                    assert!(
+                        s.wi.z > 0.0
+                            && s.wi.iter().all(|c| c.is_finite())
+                            && s.pdf > 0.0
+                            && s.pdf.is_finite()
+                            && s.value.is_finite()
+                            && s.value >= 0.0
+                            && s.weight().is_finite(),
+                        "{name} {wo:?} {u:?}: {s:?}"
+                    );
+                }
+            }
+        }
+        for &wo in &dirs {
+            let unit = (wo.norm() - 1.0).abs() < 1e-9 && wo.z > 0.0;
+            match adaptive::albedo(b, wo, 1e-3, 2_000_000) {
+                Ok(a) => {
+                    assert!(unit, "{name} {wo:?}: an albedo for a bad ωo: {a:?}");
+                    let e = a.estimate;
+                    assert!(
+                        e.value.is_finite() && e.value >= 0.0 && e.error.is_finite(),
+                        "{name} {wo:?}: {a:?}"
+                    );
+                }
+                Err(e) => assert!(!unit, "{name} {wo:?}: {e}"),
+            }
+        }
+    }
+}

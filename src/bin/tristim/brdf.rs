@@ -5,7 +5,7 @@ use std::io::Write;
 use clap::{Args, Subcommand};
 use tristimulus::brdf::{
     AshikhminShirley, BlinnPhong, Brdf, Distribution, Fresnel, Integrator, Lambert, Microfacet,
-    OrenNayar, Phong, Smith, albedo,
+    OrenNayar, Phong, Smith, adaptive, albedo,
 };
 use tristimulus::radiometry::hemisphere::direction;
 use tristimulus::spectrum::io::format_f64;
@@ -15,7 +15,9 @@ use crate::{CliError, input};
 #[derive(Debug, Subcommand)]
 pub enum BrdfCommand {
     /// The directional albedo ∫ f_r cos θi dωi at incidence --theta-deg:
-    /// one number, or `theta_deg,albedo` lines for a range START:STOP:STEP.
+    /// one number, or `theta_deg,albedo` lines for a list A,B,... or a
+    /// range START:STOP:STEP; to --tolerance (1e-6 by default) by the
+    /// adaptive integrator.
     Albedo(AlbedoArgs),
 }
 
@@ -37,7 +39,8 @@ pub struct AlbedoArgs {
     /// beckmann, ggx, ashikhmin-shirley, oren-nayar.
     #[arg(long)]
     model: String,
-    /// Polar angle of incidence in degrees (0–90), or START:STOP:STEP.
+    /// Polar angle of incidence in degrees (0–90), a list A,B,... or an
+    /// inclusive range START:STOP:STEP (at most 10,000 angles).
     #[arg(long = "theta-deg", allow_hyphen_values = true)]
     theta_deg: String,
     /// Azimuth of incidence in degrees (matters for anisotropic models).
@@ -84,16 +87,26 @@ pub struct AlbedoArgs {
     /// Smith masking–shadowing: height-correlated or separable.
     #[arg(long, default_value = "height-correlated")]
     smith: String,
-    /// gauss-legendre, stratified, halton, cosine or brdf-sampling.
-    #[arg(long, default_value = "brdf-sampling")]
+    /// adaptive (deterministic, to --tolerance), or one of the fixed-budget
+    /// integrators gauss-legendre, stratified, halton, cosine,
+    /// brdf-sampling.
+    #[arg(long, default_value = "adaptive")]
     integrator: String,
-    /// Evaluations of the integrand per albedo.
-    #[arg(long, default_value_t = 1_000_000)]
-    samples: usize,
+    /// The largest error estimate accepted, absolute: the adaptive
+    /// integrator refines until it is met; a fixed integrator's result is
+    /// refused above it [default: 1e-6 adaptive, 1e-3 fixed].
+    #[arg(long, allow_negative_numbers = true)]
+    tolerance: Option<f64>,
+    /// Evaluations of the integrand per albedo: the adaptive integrator's
+    /// budget [default: 10,000,000] or a fixed integrator's size
+    /// [default: 1,000,000]; 16 to 2^30.
+    #[arg(long, allow_negative_numbers = true)]
+    samples: Option<i64>,
     /// Seed of the Monte Carlo integrators.
     #[arg(long, default_value_t = 1)]
     seed: u64,
-    /// Print the integrator's error estimate after the albedo.
+    /// Print the error estimate, the evaluations spent and the integrator
+    /// after the albedo.
     #[arg(long = "with-error")]
     with_error: bool,
 }
@@ -228,9 +241,30 @@ fn model(args: &AlbedoArgs) -> Result<Box<dyn Brdf>, CliError> {
     })
 }
 
-/// The angles of `--theta-deg`: one, or an inclusive START:STOP:STEP range.
+/// The most angles `--theta-deg` may ask for.
+const MAX_ANGLES: usize = 10_000;
+
+/// The default tolerance of the adaptive integrator.
+const ADAPTIVE_TOLERANCE: f64 = 1e-6;
+
+/// The default tolerance of a fixed integrator: what 10⁶ BRDF samples reach
+/// on the lobes of the README (a standard error of 1e-4 to 1e-3).
+const FIXED_TOLERANCE: f64 = 1e-3;
+
+/// The default size of a fixed integrator.
+const FIXED_SAMPLES: usize = 1_000_000;
+
+/// The largest --samples (the library's Monte Carlo limit, 2^30).
+const MAX_SAMPLES: i64 = 1 << 30;
+
+/// Monte Carlo estimates agree with the reference within this many of
+/// their standard errors (a normal error exceeds 5σ with probability
+/// 6e-7), Gauss–Legendre within one of its error estimates.
+const STANDARD_ERRORS: f64 = 5.0;
+
+/// The angles of `--theta-deg`: one, a comma-separated list, or an
+/// inclusive START:STOP:STEP range; whether a table is printed.
 fn thetas(arg: &str) -> Result<(Vec<f64>, bool), CliError> {
-    let parts: Vec<&str> = arg.split(':').collect();
     let check = |t: f64| {
         if (0.0..=90.0).contains(&t) {
             Ok(t)
@@ -240,65 +274,213 @@ fn thetas(arg: &str) -> Result<(Vec<f64>, bool), CliError> {
             )))
         }
     };
+    let parts: Vec<&str> = arg.split(':').collect();
     match parts[..] {
-        [one] => Ok((vec![check(input::numbers(one, "--theta-deg")?[0])?], false)),
+        [list] => {
+            let angles = input::numbers(list, "--theta-deg")?
+                .into_iter()
+                .map(check)
+                .collect::<Result<Vec<f64>, CliError>>()?;
+            if angles.len() > MAX_ANGLES {
+                return Err(CliError::Usage(format!(
+                    "--theta-deg: {} angles; at most {MAX_ANGLES}",
+                    angles.len()
+                )));
+            }
+            let table = angles.len() > 1;
+            Ok((angles, table))
+        }
         [a, b, s] => {
-            let (start, stop) = (
-                check(input::numbers(a, "--theta-deg")?[0])?,
-                check(input::numbers(b, "--theta-deg")?[0])?,
-            );
-            let step = input::numbers(s, "--theta-deg")?[0];
+            let one = |p: &str| -> Result<f64, CliError> {
+                match input::numbers(p, "--theta-deg")?[..] {
+                    [v] => Ok(v),
+                    _ => Err(CliError::Usage(format!(
+                        "--theta-deg {arg:?}: expected START:STOP:STEP, three numbers \
+                         (a list A,B,... cannot be mixed with a range)"
+                    ))),
+                }
+            };
+            let (start, stop, step) = (check(one(a)?)?, check(one(b)?)?, one(s)?);
             if step <= 0.0 || stop < start {
                 return Err(CliError::Usage(format!(
                     "--theta-deg {arg:?}: expected START:STOP:STEP with START ≤ STOP and STEP > 0"
                 )));
             }
-            let count = ((stop - start) / step + 1e-9).floor() as usize + 1;
-            if count > 100_000 {
+            // In f64 first: a tiny step must not overflow the count.
+            let count = ((stop - start) / step + 1e-9).floor() + 1.0;
+            if count > MAX_ANGLES as f64 {
                 return Err(CliError::Usage(format!(
-                    "--theta-deg {arg:?}: {count} angles; at most 100,000"
+                    "--theta-deg {arg:?}: more than {MAX_ANGLES} angles; use a step of at \
+                     least {}°",
+                    (stop - start) / (MAX_ANGLES - 1) as f64
                 )));
             }
-            Ok(((0..count).map(|i| start + i as f64 * step).collect(), true))
+            let count = count as usize;
+            Ok((
+                (0..count)
+                    .map(|i| (start + i as f64 * step).min(stop))
+                    .collect(),
+                true,
+            ))
         }
         _ => Err(CliError::Usage(format!(
-            "--theta-deg {arg:?}: expected DEGREES or START:STOP:STEP"
+            "--theta-deg {arg:?}: expected DEGREES, A,B,... or START:STOP:STEP"
         ))),
+    }
+}
+
+/// How the albedo is integrated: the adaptive integrator to a tolerance,
+/// or a fixed one whose result is checked against the adaptive one.
+enum Method {
+    Adaptive {
+        tolerance: f64,
+        budget: usize,
+    },
+    Fixed {
+        integrator: Integrator,
+        tolerance: f64,
+    },
+}
+
+fn method(args: &AlbedoArgs) -> Result<Method, CliError> {
+    let samples = match args.samples {
+        None => None,
+        Some(n) if (Integrator::MIN_BUDGET as i64..=MAX_SAMPLES).contains(&n) => Some(n as usize),
+        Some(n) => {
+            return Err(CliError::Usage(format!(
+                "--samples {n}: expected {} to {MAX_SAMPLES} evaluations",
+                Integrator::MIN_BUDGET
+            )));
+        }
+    };
+    let tolerance = match args.tolerance {
+        Some(t) if !(t.is_finite() && t >= adaptive::MIN_TOLERANCE) => {
+            return Err(CliError::Usage(format!(
+                "--tolerance {t}: expected a finite number of at least {} \
+                 (below it rounding is what the error estimate measures)",
+                adaptive::MIN_TOLERANCE
+            )));
+        }
+        t => t,
+    };
+    if args.integrator == "adaptive" {
+        return Ok(Method::Adaptive {
+            tolerance: tolerance.unwrap_or(ADAPTIVE_TOLERANCE),
+            budget: samples.unwrap_or(adaptive::DEFAULT_BUDGET),
+        });
+    }
+    if !Integrator::NAMES.contains(&args.integrator.as_str()) {
+        return Err(CliError::Usage(format!(
+            "--integrator {:?}: expected adaptive or one of {}",
+            args.integrator,
+            Integrator::NAMES.join(", ")
+        )));
+    }
+    Ok(Method::Fixed {
+        integrator: Integrator::with_budget(&args.integrator, samples.unwrap_or(FIXED_SAMPLES))?,
+        tolerance: tolerance.unwrap_or(FIXED_TOLERANCE),
+    })
+}
+
+/// The albedo at `t` degrees (for the messages) and `wo`: (value, error,
+/// evaluations).
+fn albedo_at(
+    brdf: &dyn Brdf,
+    t: f64,
+    wo: nalgebra::Vector3<f64>,
+    method: &Method,
+    args: &AlbedoArgs,
+) -> Result<(f64, f64, usize), CliError> {
+    match *method {
+        Method::Adaptive { tolerance, budget } => {
+            let a = adaptive::albedo(brdf, wo, tolerance, budget)?;
+            let e = a.estimate;
+            if !a.converged {
+                return Err(CliError::Usage(format!(
+                    "--theta-deg {t}: the adaptive integrator's error estimate {} is above \
+                     --tolerance {tolerance} after {} evaluations (best estimate {} ± {}); \
+                     raise --tolerance or --samples (the evaluation budget)",
+                    e.error, e.evaluations, e.value, e.error
+                )));
+            }
+            Ok((e.value, e.error, e.evaluations))
+        }
+        Method::Fixed {
+            integrator,
+            tolerance,
+        } => {
+            let e = albedo(brdf, wo, integrator, args.seed)?;
+            let name = &args.integrator;
+            if e.error > tolerance {
+                return Err(CliError::Usage(format!(
+                    "--theta-deg {t}: --integrator {name} reaches an error estimate of {} \
+                     (albedo {}), above --tolerance {tolerance}: the lobe is too narrow for \
+                     it or --samples too small; use --integrator adaptive (the default)",
+                    e.error, e.value
+                )));
+            }
+            // Its error estimate is only honest where it resolves the lobe:
+            // check against the adaptive integrator, which does.
+            let reference_tolerance = (tolerance / 10.0).max(adaptive::MIN_TOLERANCE);
+            let r = adaptive::albedo(brdf, wo, reference_tolerance, adaptive::DEFAULT_BUDGET)?;
+            let k = if matches!(integrator, Integrator::GaussLegendre { .. }) {
+                1.0
+            } else {
+                STANDARD_ERRORS
+            };
+            let allowed = k * e.error + r.estimate.error;
+            if !r.converged || (e.value - r.estimate.value).abs() > allowed {
+                return Err(CliError::Usage(format!(
+                    "--theta-deg {t}: --integrator {name} gives {} ± {} but the adaptive \
+                     integrator {} ± {}: its error estimate is not to be trusted here (a lobe \
+                     too narrow for it); use --integrator adaptive (the default)",
+                    e.value, e.error, r.estimate.value, r.estimate.error
+                )));
+            }
+            Ok((e.value, e.error, e.evaluations))
+        }
     }
 }
 
 fn run_albedo(args: AlbedoArgs, out: &mut impl Write) -> Result<(), CliError> {
     let brdf = model(&args)?;
-    let integrator = Integrator::with_budget(&args.integrator, args.samples)?;
+    let method = method(&args)?;
     if !args.phi_deg.is_finite() {
         return Err(CliError::Usage(format!(
             "--phi-deg {}: not a finite number",
             args.phi_deg
         )));
     }
-    let (angles, range) = thetas(&args.theta_deg)?;
-    if range {
-        let header = if args.with_error {
-            "theta_deg,albedo,error"
+    let (angles, table) = thetas(&args.theta_deg)?;
+    // Every angle first, so that a failure leaves no partial table.
+    let mut lines = Vec::with_capacity(angles.len() + 1);
+    if table {
+        lines.push(if args.with_error {
+            "theta_deg,albedo,error,evaluations,integrator".to_string()
         } else {
-            "theta_deg,albedo"
-        };
-        writeln!(out, "{header}")?;
+            "theta_deg,albedo".to_string()
+        });
     }
     for t in angles {
         // 90° is f64's π/2, whose cosine is 6.1e-17: just above the surface.
         let wo = direction(t.to_radians(), args.phi_deg.to_radians());
-        let a = albedo(&brdf, wo, integrator, args.seed)?;
+        let (value, error, evaluations) = albedo_at(brdf.as_ref(), t, wo, &method, &args)?;
         let mut line = String::new();
-        if range {
+        if table {
             line.push_str(&format_f64(t));
             line.push(',');
         }
-        line.push_str(&format_f64(a.value));
+        line.push_str(&format_f64(value));
         if args.with_error {
-            line.push(',');
-            line.push_str(&format_f64(a.error));
+            line.push_str(&format!(
+                ",{},{evaluations},{}",
+                format_f64(error),
+                args.integrator
+            ));
         }
+        lines.push(line);
+    }
+    for line in lines {
         writeln!(out, "{line}")?;
     }
     Ok(())
