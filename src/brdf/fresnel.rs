@@ -335,7 +335,7 @@ mod tests {
             (2.9, 3.1),
             (40.0, 100.0),
         ] {
-            for c in [0.0, 1e-6, 0.1, 0.3, 0.5, 0.7071, 0.9, 1.0] {
+            for c in [0.0, 1e-6, 0.1, 0.3, 0.5, 0.7, 0.9, 1.0] {
                 let (got, want) = (
                     Fresnel::conductor(n, k).unwrap().eval(c),
                     conductor_textbook(c, Complex::new(n, k)),

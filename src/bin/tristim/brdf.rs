@@ -270,7 +270,8 @@ fn thetas(arg: &str) -> Result<(Vec<f64>, bool), CliError> {
             Ok(t)
         } else {
             Err(CliError::Usage(format!(
-                "--theta-deg {arg:?}: {t}° is outside 0–90° (the hemisphere above the surface)"
+                "--theta-deg {arg:?}: {}° is outside 0–90° (the hemisphere above the surface)",
+                format_f64(t)
             )))
         }
     };
@@ -312,7 +313,7 @@ fn thetas(arg: &str) -> Result<(Vec<f64>, bool), CliError> {
                 return Err(CliError::Usage(format!(
                     "--theta-deg {arg:?}: more than {MAX_ANGLES} angles; use a step of at \
                      least {}°",
-                    (stop - start) / (MAX_ANGLES - 1) as f64
+                    format_f64((stop - start) / (MAX_ANGLES - 1) as f64)
                 )));
             }
             let count = count as usize;
@@ -391,6 +392,7 @@ fn albedo_at(
     method: &Method,
     args: &AlbedoArgs,
 ) -> Result<(f64, f64, usize), CliError> {
+    let g = format_f64;
     match *method {
         Method::Adaptive { tolerance, budget } => {
             let a = adaptive::albedo(brdf, wo, tolerance, budget)?;
@@ -400,7 +402,10 @@ fn albedo_at(
                     "--theta-deg {t}: the adaptive integrator's error estimate {} is above \
                      --tolerance {tolerance} after {} evaluations (best estimate {} ± {}); \
                      raise --tolerance or --samples (the evaluation budget)",
-                    e.error, e.evaluations, e.value, e.error
+                    g(e.error),
+                    e.evaluations,
+                    g(e.value),
+                    g(e.error)
                 )));
             }
             Ok((e.value, e.error, e.evaluations))
@@ -416,7 +421,8 @@ fn albedo_at(
                     "--theta-deg {t}: --integrator {name} reaches an error estimate of {} \
                      (albedo {}), above --tolerance {tolerance}: the lobe is too narrow for \
                      it or --samples too small; use --integrator adaptive (the default)",
-                    e.error, e.value
+                    g(e.error),
+                    g(e.value)
                 )));
             }
             // Its error estimate is only honest where it resolves the lobe:
@@ -434,7 +440,10 @@ fn albedo_at(
                     "--theta-deg {t}: --integrator {name} gives {} ± {} but the adaptive \
                      integrator {} ± {}: its error estimate is not to be trusted here (a lobe \
                      too narrow for it); use --integrator adaptive (the default)",
-                    e.value, e.error, r.estimate.value, r.estimate.error
+                    g(e.value),
+                    g(e.error),
+                    g(r.estimate.value),
+                    g(r.estimate.error)
                 )));
             }
             Ok((e.value, e.error, e.evaluations))
