@@ -88,7 +88,7 @@ const WG: [f64; 4] = [
 /// measures.
 pub const MIN_TOLERANCE: f64 = 1e-12;
 
-/// The default evaluation budget of [`integrate`] (about a second for a
+/// The default evaluation budget of [`integrate_square`] (about a second for a
 /// microfacet BRDF on one core).
 pub const DEFAULT_BUDGET: usize = 10_000_000;
 
@@ -107,7 +107,7 @@ fn rule() -> [(f64, f64, f64); 15] {
     r
 }
 
-/// What [`integrate`] reached.
+/// What [`integrate_square`] reached.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AdaptiveEstimate {
     /// The estimate, its error estimate (the summed |Kronrod − Gauss| of
