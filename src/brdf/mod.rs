@@ -8,8 +8,9 @@
 //! (towards the viewer) and `wi` (towards the light) point away from the
 //! surface, ω = (sin θ cos φ, sin θ sin φ, cos θ) as in
 //! [`crate::radiometry::hemisphere`]. `eval` is f_r(ωo, ωi) in sr⁻¹, without
-//! the cosine; a direction at or below the horizon (z ≤ 0) gives 0, and so
-//! does its pdf. Values are per wavelength (or per channel): a model with a
+//! the cosine; a direction at or below the horizon (z ≤ 0), or with a NaN
+//! or infinite component, or not of unit length (within [`UNIT_SLACK`]),
+//! gives 0, and so does its pdf, and `sample` gives `None` for such a `wo`. Values are per wavelength (or per channel): a model with a
 //! spectral Fresnel term is built for one wavelength with
 //! [`fresnel::SpectralFresnel::at`].
 //!
@@ -34,6 +35,7 @@
 //! with its error estimate. [`albedo`] is its value under unit incident
 //! radiance (the white-furnace value, ≤ 1 for an energy-conserving BRDF).
 
+pub mod adaptive;
 pub mod ashikhmin_shirley;
 pub mod diffuse;
 pub mod fresnel;
@@ -91,6 +93,14 @@ pub trait Brdf: Send + Sync {
     fn is_reciprocal(&self) -> bool {
         true
     }
+
+    /// The values of `u[0]` in (0, 1) at which [`Brdf::sample`] switches
+    /// from one branch to another (a mixture's weights), where the weight
+    /// of its draws jumps as a function of u: [`adaptive`] cuts its square
+    /// there. Empty (the default) for a sampler continuous in u.
+    fn sampler_breaks(&self) -> Vec<f64> {
+        Vec::new()
+    }
 }
 
 impl<B: Brdf + ?Sized> Brdf for &B {
@@ -106,6 +116,9 @@ impl<B: Brdf + ?Sized> Brdf for &B {
     fn is_reciprocal(&self) -> bool {
         (**self).is_reciprocal()
     }
+    fn sampler_breaks(&self) -> Vec<f64> {
+        (**self).sampler_breaks()
+    }
 }
 
 impl<B: Brdf + ?Sized> Brdf for Box<B> {
@@ -120,6 +133,9 @@ impl<B: Brdf + ?Sized> Brdf for Box<B> {
     }
     fn is_reciprocal(&self) -> bool {
         (**self).is_reciprocal()
+    }
+    fn sampler_breaks(&self) -> Vec<f64> {
+        (**self).sampler_breaks()
     }
 }
 
@@ -168,11 +184,32 @@ impl<A: Brdf, B: Brdf> Brdf for Mixture<A, B> {
     fn is_reciprocal(&self) -> bool {
         self.a.is_reciprocal() && self.b.is_reciprocal()
     }
+
+    fn sampler_breaks(&self) -> Vec<f64> {
+        let p = self.p_a;
+        let mut v = vec![p];
+        v.extend(self.a.sampler_breaks().iter().map(|b| b * p));
+        v.extend(self.b.sampler_breaks().iter().map(|b| p + b * (1.0 - p)));
+        v
+    }
 }
 
 /// How [`reflected_radiance`] and [`albedo`] integrate over the hemisphere.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Integrator {
+    /// Adaptive Gauss–Kronrod cubature on the unit square of the BRDF's
+    /// sampler, refined until its error estimate is at most `tolerance`
+    /// (absolute) or `budget` evaluations are spent ([`adaptive`]);
+    /// deterministic, and the only one that meets a stated accuracy for
+    /// every lobe width. Not meeting the tolerance within the budget is an
+    /// error (whose message gives the best estimate); [`adaptive::albedo`]
+    /// returns that estimate instead.
+    Adaptive {
+        /// Absolute tolerance, at least [`adaptive::MIN_TOLERANCE`].
+        tolerance: f64,
+        /// Evaluations allowed ([`adaptive::DEFAULT_BUDGET`] by default).
+        budget: usize,
+    },
     /// Product Gauss–Legendre with `n_theta` × `n_phi` nodes
     /// ([`hemisphere::gauss_legendre_product`]). Deterministic; best for
     /// smooth, broad lobes.
@@ -206,6 +243,10 @@ pub enum Integrator {
 }
 
 impl Integrator {
+    /// The smallest budget [`Integrator::with_budget`] takes (8 Halton
+    /// shifts of 2 points).
+    pub const MIN_BUDGET: usize = 16;
+
     /// The names used by the CLI and the charts.
     pub const NAMES: [&'static str; 5] = [
         "gauss-legendre",
@@ -218,8 +259,15 @@ impl Integrator {
     /// The integrator `name` (one of [`Integrator::NAMES`]) with about
     /// `evaluations` evaluations of the integrand (Gauss–Legendre: n × n/2
     /// nodes plus its half rule; stratified: 2k²).
+    /// Fewer than [`Integrator::MIN_BUDGET`] evaluations is an error.
     pub fn with_budget(name: &str, evaluations: usize) -> Result<Self> {
-        let e = evaluations.max(16);
+        if evaluations < Self::MIN_BUDGET {
+            return Err(Error::invalid(
+                "integrator budget",
+                format!("{evaluations} evaluations; at least {}", Self::MIN_BUDGET),
+            ));
+        }
+        let e = evaluations;
         Ok(match name {
             "gauss-legendre" => {
                 // n² / 2 + n² / 8 ≈ e.
@@ -250,7 +298,7 @@ impl Integrator {
 /// `seed` fixes the Monte Carlo streams. An error when `wo` is not a unit
 /// vector above the horizon or the integrator's sizes are out of range.
 pub fn reflected_radiance(
-    brdf: &impl Brdf,
+    brdf: &(impl Brdf + ?Sized),
     wo: Vector3<f64>,
     incident: impl Fn(Vector3<f64>) -> f64,
     integrator: Integrator,
@@ -258,20 +306,44 @@ pub fn reflected_radiance(
 ) -> Result<Estimate> {
     check_direction("outgoing direction", wo)?;
     let f = |wi: Vector3<f64>| brdf.eval(wo, wi) * incident(wi) * wi.z;
-    match integrator {
-        Integrator::GaussLegendre { n_theta, n_phi } => {
-            hemisphere::gauss_legendre_product(f, n_theta, n_phi)
+    let e = match integrator {
+        Integrator::Adaptive { tolerance, budget } => {
+            let a = adaptive::reflected_radiance(brdf, wo, &incident, tolerance, budget)?;
+            if !a.converged {
+                return Err(Error::unsuitable(
+                    "adaptive integrator",
+                    format!(
+                        "its error estimate {} is above the tolerance {tolerance} after {} \
+                         evaluations (best estimate {}); raise the tolerance or the budget",
+                        a.estimate.error, a.estimate.evaluations, a.estimate.value
+                    ),
+                ));
+            }
+            a.estimate
         }
-        Integrator::Stratified { k } => hemisphere::stratified(f, k, seed),
-        Integrator::Halton { n } => hemisphere::halton(f, n, seed),
-        Integrator::CosineWeighted { n } => hemisphere::cosine_weighted(f, n, seed),
+        Integrator::GaussLegendre { n_theta, n_phi } => {
+            hemisphere::gauss_legendre_product(f, n_theta, n_phi)?
+        }
+        Integrator::Stratified { k } => hemisphere::stratified(f, k, seed)?,
+        Integrator::Halton { n } => hemisphere::halton(f, n, seed)?,
+        Integrator::CosineWeighted { n } => hemisphere::cosine_weighted(f, n, seed)?,
         Integrator::BrdfSampling { n } => hemisphere::importance_sampled(
             f,
             |u| brdf.sample(wo, u).map(|s| (s.wi, s.pdf)),
             n,
             seed,
-        ),
+        )?,
+    };
+    if !(e.value.is_finite() && e.error.is_finite()) {
+        return Err(Error::unsuitable(
+            "hemisphere integral",
+            format!(
+                "{} ± {} is not finite (the BRDF or the incident radiance overflows)",
+                e.value, e.error
+            ),
+        ));
     }
+    Ok(e)
 }
 
 /// The directional albedo ∫ f_r(ωo, ωi) cos θi dωi: the radiance reflected
@@ -279,7 +351,7 @@ pub fn reflected_radiance(
 /// white-furnace value); for a reciprocal BRDF it is also the fraction of
 /// the light arriving from `wo` that is reflected.
 pub fn albedo(
-    brdf: &impl Brdf,
+    brdf: &(impl Brdf + ?Sized),
     wo: Vector3<f64>,
     integrator: Integrator,
     seed: u64,
@@ -287,7 +359,7 @@ pub fn albedo(
     reflected_radiance(brdf, wo, |_| 1.0, integrator, seed)
 }
 
-fn check_direction(what: &'static str, w: Vector3<f64>) -> Result<()> {
+pub(crate) fn check_direction(what: &'static str, w: Vector3<f64>) -> Result<()> {
     let n = w.norm();
     if !n.is_finite() || (n - 1.0).abs() > 1e-9 || w.z <= 0.0 {
         return Err(Error::invalid(
@@ -345,13 +417,14 @@ pub(crate) fn capped(v: f64) -> f64 {
 
 /// The sample of `wi` that `brdf` drew for `wo`: its value and the pdf
 /// [`Brdf::pdf`] gives there (so a draw and the pdf can never disagree), or
-/// `None` when `wi` is at or below the horizon or its pdf is 0.
+/// `None` when `wi` is at or below the horizon or not finite (a NaN `u`),
+/// or its pdf is 0.
 pub(crate) fn sampled<B: Brdf + ?Sized>(
     brdf: &B,
     wo: Vector3<f64>,
     wi: Vector3<f64>,
 ) -> Option<BrdfSample> {
-    if wi.z.is_nan() || wi.z <= 0.0 {
+    if !usable(wi) {
         return None;
     }
     let pdf = brdf.pdf(wo, wi);
@@ -385,9 +458,21 @@ pub(crate) fn reflected_pdf(
     capped(pdf_h(h) / (4.0 * cos_oh))
 }
 
-/// Whether both directions are strictly above the horizon.
+/// Whether both directions are strictly above the horizon and finite.
 pub(crate) fn above(wo: Vector3<f64>, wi: Vector3<f64>) -> bool {
-    wo.z > 0.0 && wi.z > 0.0
+    usable(wo) && usable(wi)
+}
+
+/// How far |ω|² may be from 1 for ω to count as a direction (rounding in a
+/// renderer's normalisation is 10⁻¹⁵; 10⁻⁶ leaves room for f32 inputs).
+pub const UNIT_SLACK: f64 = 1e-6;
+
+/// Whether `w` is a direction strictly above the horizon: finite, of unit
+/// length within [`UNIT_SLACK`] and with z > 0. Anything else (NaN or
+/// infinite components, (0, 0, 2)) is treated as below the horizon: eval
+/// and pdf 0, no sample.
+pub(crate) fn usable(w: Vector3<f64>) -> bool {
+    w.z > 0.0 && w.iter().all(|c| c.is_finite()) && (w.norm_squared() - 1.0).abs() <= UNIT_SLACK
 }
 
 /// The checked parameter `v` ∈ [lo, hi] (finite).
