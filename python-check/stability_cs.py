@@ -50,9 +50,10 @@ from colour.colorimetry import MSDS_CMFS, SDS_ILLUMINANTS, planck_law  # noqa: E
 
 colour.utilities.set_caching_enable(False)
 
-# A case slower than this is recorded as timed out: Jakob 2019's optimiser
-# on a colour it cannot reach may iterate for minutes.
-TIMEOUT_S = 20
+# A case slower than this is recorded as timed out. None is, by far: the
+# slowest, Jakob 2019's optimiser on a colour no reflectance has, takes about
+# 20 s (a bound in time would make the record depend on the machine's load).
+TIMEOUT_S = 300
 
 # Warnings that say nothing about the input: every Jakob case aligns D65.
 QUIET = ("Aligning",)

@@ -18,5 +18,6 @@ echo "== cargo test"
 cargo test
 echo "== cargo build --release --bin tristim"
 cargo build --release --bin tristim
+cargo test --release --test round_trips_million -- --ignored
 echo "== python-check/harness.py (tristimulus against colour-science)"
 TRISTIM="$PWD/target/release/tristim" python3 python-check/harness.py

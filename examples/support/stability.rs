@@ -1197,14 +1197,14 @@ fn model_call(model: &str) -> &'static str {
 fn round_trips_section(json: Option<&str>) -> String {
     let mut s = String::from("## Round trips: the worst error in random cases\n\n");
     let Some(json) = json else {
-        s.push_str("Not measured yet: run `TRISTIM_WRITE_ROUND_TRIPS=1 cargo test --release --test round_trips_million`.\n\n");
+        s.push_str("Not measured yet: run `TRISTIM_WRITE_ROUND_TRIPS=1 cargo test --release --test round_trips_million -- --ignored`.\n\n");
         return s;
     };
     let v: serde_json::Value = serde_json::from_str(json).expect("round_trips.json");
     s.push_str(
         "Measured by `tests/round_trips_million.rs` (seeded, deterministic; run in the release \
          profile by scripts/test.sh), which fails if any worst error passes its named tolerance. \
-         Rewritten with `TRISTIM_WRITE_ROUND_TRIPS=1 cargo test --release --test round_trips_million`.\n\n\
+         Rewritten with `TRISTIM_WRITE_ROUND_TRIPS=1 cargo test --release --test round_trips_million -- --ignored`.\n\n\
          | round trip | cases | worst error | tolerance | where |\n|---|---|---|---|---|\n",
     );
     for r in v.as_array().unwrap() {
