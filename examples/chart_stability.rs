@@ -508,7 +508,9 @@ fn albedo_error(alpha: f64, theta_o: f64, truth: f64, integrator: &str) -> f64 {
 /// Chart 4: GGX albedo error against α (θo = 0°, 60°) and θo (α = 0.05).
 fn ggx_albedo(md: &mut String) {
     let alphas = log_grid(1e-3, 1.0, 25);
-    let mut csv = String::from("sweep,integrator,alpha,theta_o_deg,truth,truth_error,abs_error\n");
+    let header = "sweep,integrator,alpha,theta_o_deg,truth,truth_error,abs_error\n";
+    let mut csv = String::from(header);
+    let mut csv_theta = String::from(header);
     let _ = writeln!(
         md,
         "## 4. GGX albedo error against α and θo: `stability-ggx-alpha.svg`, `stability-ggx-theta.svg`\n\n\
@@ -567,7 +569,7 @@ fn ggx_albedo(md: &mut String) {
             .map(|(&th, &(t, te))| {
                 worst_truth_err = worst_truth_err.max(te);
                 let e = albedo_error(alpha, th.to_radians(), t, name);
-                let _ = writeln!(csv, "theta,{name},{alpha},{th},{t},{te:e},{e:e}");
+                let _ = writeln!(csv_theta, "theta,{name},{alpha},{th},{t},{te:e},{e:e}");
                 (th, e.max(1e-16))
             })
             .collect();
@@ -623,7 +625,7 @@ fn ggx_albedo(md: &mut String) {
     );
     write(
         "stability-ggx-theta",
-        &csv,
+        &csv_theta,
         &Chart {
             title: format!(
                 "GGX albedo at α = {alpha}: |estimate − truth| against θo, {ALBEDO_BUDGET} evaluations"
