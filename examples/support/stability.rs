@@ -460,16 +460,30 @@ pub fn cases() -> Vec<Case> {
 
     // --- CCT.
     const CCT: &str = "Correlated colour temperature";
-    let points: Vec<(&'static str, [f64; 2])> = vec![
+    // Chromaticities given as xy (converted to uv for the methods that take
+    // uv), and inputs that are not chromaticities, given as is to either.
+    let planck = PlanckianLocus::cie1931_ohno();
+    let xy_at = |t: f64, duv: f64| {
+        let uv = planck.uv_from(t, duv);
+        let d = 2.0 * uv[0] - 8.0 * uv[1] + 4.0;
+        [3.0 * uv[0] / d, 2.0 * uv[1] / d]
+    };
+    let chromaticities: Vec<(&'static str, [f64; 2])> = vec![
         ("D65", D65),
         ("on the locus, 2856 K (A)", [0.44757, 0.40745]),
         ("Duv ≈ +0.02", [0.3, 0.35]),
-        ("far from the locus", [0.45, 0.1]),
-        ("far from the locus, blue", [0.15, 0.06]),
-        ("below 1,000 K (~800 K)", [0.6, 0.39]),
-        ("beyond 100,000 K", [0.24, 0.23]),
-        ("x = y = 0", [0.0, 0.0]),
-        ("negative", [-0.1, 0.3]),
+        ("6500 K, Duv +0.08", xy_at(6500.0, 0.08)),
+        ("6500 K, Duv −0.08", xy_at(6500.0, -0.08)),
+        ("far from the locus (issue 15)", [0.45, 0.1]),
+        ("far from the locus, blue (issue 15)", [0.15, 0.06]),
+        ("on the locus, 800 K", xy_at(800.0, 0.0)),
+        ("on the locus, 1,200 K", xy_at(1200.0, 0.0)),
+        ("on the locus, 30,000 K", xy_at(30000.0, 0.0)),
+        ("on the locus, 500,000 K", xy_at(500_000.0, 0.0)),
+        ("negative x", [-0.1, 0.3]),
+    ];
+    let raw: Vec<(&'static str, [f64; 2])> = vec![
+        ("zero", [0.0, 0.0]),
         ("huge", [1e154, 0.3]),
         ("subnormal", [5e-324, 5e-324]),
         ("+inf", [f64::INFINITY, 0.3]),
@@ -490,9 +504,12 @@ pub fn cases() -> Vec<Case> {
         ("cie_d.cct", false),
     ] {
         let function = format!("temperature.{f}");
-        for (class, xy) in &points {
+        for (class, xy) in &chromaticities {
             let v = if takes_uv { uv_of(*xy) } else { *xy };
             add(CCT, &function, class, list(&v));
+        }
+        for (class, v) in &raw {
+            add(CCT, &function, class, list(v));
         }
     }
     for f in [
