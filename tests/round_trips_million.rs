@@ -17,7 +17,9 @@
 //!   and the fitted reflectance's XYZ again (ΔE*ab CIE 1976). A fit takes
 //!   about 17 µs here, so 10⁶ of them fit in the ~60 s allowed for it.
 //!
-//! On this machine (2 shared cores) the whole test took 71 s of CPU time.
+//! Measured here: 76 s of CPU time on one thread (`RAYON_NUM_THREADS=1`,
+//! /usr/bin/time; spaces, then CCT, mostly Ohno's table search, then
+//! Jakob), with the same worst errors as on two threads.
 //! The measured worst errors are printed and, with
 //! `TRISTIM_WRITE_ROUND_TRIPS=1`, written to `docs/stability/round_trips.json`,
 //! which the stability map's generator puts in docs/stability.md.
