@@ -47,16 +47,26 @@ const JAKOB_CASES: usize = 1_000_000;
 /// Cases a chunk holds; each chunk has its own seeded stream.
 const CHUNK: usize = 10_000;
 
-/// Colour spaces whose forward and inverse matrices are derived from the
-/// same primaries: double rounding only, a few ulps of values near 1,
-/// amplified by a transfer function's slope (ProPhoto's 1/16 linear
-/// segment, 2.8 gamma) near black.
+/// Spaces whose forward and inverse matrices are derived from the same
+/// primaries (and the CIE spaces): rounding only, a few ulps of values
+/// near 1, measured in linear light (XYZ), where no transfer slope
+/// amplifies it.
 const SPACE_TOLERANCE: f64 = 1e-9;
 
-/// sRGB's and BT.709's matrices are the published ones, each rounded to 4
-/// decimals (IEC 61966-2-1), so their product is not the identity: about
-/// 2e-5 in linear light, times 12.92 near black in the encoded signal.
-const PUBLISHED_MATRIX_TOLERANCE: f64 = 5e-4;
+/// Where a space keeps a standard's published matrix and published inverse
+/// (sRGB and the models on it, Adobe RGB, ProPhoto, ACES2065-1, CIE RGB),
+/// their product P is not the identity, and a round trip of linear RGB v in
+/// [0, 1]³ is off by at most ‖P − I‖∞ (the largest row sum of |P − I|): the
+/// tolerance is that bound, computed from the space's own matrices (the
+/// chromatic adaptation to the working white and back composes exactly),
+/// plus [`SPACE_TOLERANCE`] for rounding.
+fn published_matrix_tolerance(space: &RgbSpace) -> f64 {
+    let p = space.rgb_from_xyz() * space.xyz_from_rgb() - nalgebra::Matrix3::identity();
+    (0..3)
+        .map(|r| (0..3).map(|c| p[(r, c)].abs()).sum::<f64>())
+        .fold(0.0, f64::max)
+        + SPACE_TOLERANCE
+}
 
 /// The exact locus's nearest point: `nearest` solves on the locus
 /// interpolated between its table's temperatures and `uv_from` offsets from
@@ -270,7 +280,7 @@ fn space_round_trips(out: &mut Vec<Worst>) {
             unit,
             at: format!("{start} {:?}", at.as_ref().unwrap()),
             tolerance: if published {
-                PUBLISHED_MATRIX_TOLERANCE
+                published_matrix_tolerance(&space.rgb_space().map_or(RgbSpace::srgb(), |r| r.0))
             } else {
                 SPACE_TOLERANCE
             },

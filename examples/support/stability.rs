@@ -177,12 +177,12 @@ pub fn cases() -> Vec<Case> {
             ("interior", format!("{w6} ; 1,2,3,4,5,6 ; 425")),
             ("at a sample", format!("{w6} ; 1,2,3,4,5,6 ; 420")),
             (
-                "next to the first sample",
-                format!("{w6} ; 1,2,3,4,5,6 ; 400.5"),
+                "next to the first sample (quadratic data)",
+                format!("{w6} ; 1,4,9,16,25,36 ; 401"),
             ),
             ("beyond the data", format!("{w6} ; 1,2,3,4,5,6 ; 380")),
             ("NaN wavelength", format!("{w6} ; 1,2,3,4,5,6 ; NaN")),
-            ("step (overshoot)", format!("{w6} ; 0,0,0,1,1,1 ; 425")),
+            ("step (overshoot)", format!("{w6} ; 0,0,0,1,1,1 ; 432")),
             (
                 "±huge values",
                 format!("{w6} ; 1e308,-1e308,1e308,-1e308,1e308,-1e308 ; 425"),
@@ -1222,17 +1222,18 @@ fn round_trips_section(json: Option<&str>) -> String {
         "Measured by `tests/round_trips_million.rs` (seeded, deterministic; run in the release \
          profile by scripts/test.sh), which fails if any worst error passes its named tolerance. \
          Rewritten with `TRISTIM_WRITE_ROUND_TRIPS=1 cargo test --release --test round_trips_million -- --ignored`.\n\n\
-         | round trip | cases | worst error | tolerance | where |\n|---|---|---|---|---|\n",
+         | round trip | cases | worst error | tolerance | refused (at a domain's edge) | where |\n|---|---|---|---|---|---|\n",
     );
     for r in v.as_array().unwrap() {
         let _ = writeln!(
             s,
-            "| {} | {} | {} {} | {} | {} |",
+            "| {} | {} | {} {} | {} | {} | {} |",
             cell(r["trip"].as_str().unwrap()),
             r["cases"],
             r["worst"].as_str().unwrap(),
             r["unit"].as_str().unwrap(),
             r["tolerance"].as_str().unwrap(),
+            r["refused"],
             cell(r["at"].as_str().unwrap()),
         );
     }
