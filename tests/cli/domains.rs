@@ -12,11 +12,13 @@ fn cct(method: &str, line: &str) -> Output {
 
 #[test]
 fn cct_ohno2013_table_refuses_the_points_it_once_answered_with_nonsense() {
-    // Was −2803 K, then 147,335 K at Duv 2.2.
-    for line in ["0.45,0.1", "1e154,0.3"] {
+    // Was −2803 K, then 147,335 K at Duv 2.2 (for 1e154, which the CLI
+    // now refuses as beyond ±1e150 before any method sees it; 1e100 gives
+    // the method the same far-off uv).
+    for line in ["0.45,0.1", "1e100,0.3"] {
         let err = assert_clean_failure(&cct("ohno2013-table", line));
         assert!(
-            err.contains("stdin line 1")
+            err.contains("<stdin> line 1")
                 && err.contains("Ohno (2013)")
                 && err.contains("1000–100000 K")
                 && err.contains("|Duv| ≤ 0.05"),
@@ -24,8 +26,8 @@ fn cct_ohno2013_table_refuses_the_points_it_once_answered_with_nonsense() {
         );
     }
     // The input is named in shortest form.
-    let err = assert_clean_failure(&cct("ohno2013-table", "1e154,0.3"));
-    assert!(err.contains("(-2, -8.999999999999999e-155)"), "{err}");
+    let err = assert_data_error(&cct("ohno2013-table", "1e100,0.3"));
+    assert!(err.contains("(-2, -8.999999999999998e-101)"), "{err}");
 }
 
 #[test]
@@ -71,7 +73,7 @@ fn cct_every_method_refuses_the_points_the_default_refuses() {
     ] {
         for m in methods {
             let err = assert_clean_failure(&cct(m, line));
-            assert!(err.contains("stdin line 1"), "{m} {line}: {err}");
+            assert!(err.contains("<stdin> line 1"), "{m} {line}: {err}");
         }
     }
     // And all of them answer D65.
@@ -191,9 +193,16 @@ fn radiometry_exitance_that_overflows_is_an_error_not_inf() {
 
 #[test]
 fn convert_refuses_a_white_outside_the_spectral_locus() {
-    // Was L* = −1,357,347 and b* = 3.6e12.
-    for white in ["1e-9,1e-9", "0.73469,0.26531", "0,0.33"] {
-        let err = assert_clean_failure(&run(&[
+    // Was L* = −1,357,347 and b* = 3.6e12. Whites without positive X, Y
+    // and Z are refused by the flag's own check; the others inside that
+    // triangle but outside the locus by the library's.
+    for (white, why) in [
+        ("1e-9,1e-9", "inside the spectral locus"),
+        ("0.6,0.1", "inside the spectral locus"),
+        ("0.73469,0.26531", "x + y"),
+        ("0,0.33", "x > 0"),
+    ] {
+        let err = assert_usage_error(&run(&[
             "convert",
             "--from",
             "srgb",
@@ -206,7 +215,7 @@ fn convert_refuses_a_white_outside_the_spectral_locus() {
             "0.1",
         ]));
         assert!(
-            err.contains("white") && err.contains("inside the spectral locus"),
+            err.contains("--illuminant") && err.contains(why),
             "{white}: {err}"
         );
     }

@@ -897,6 +897,8 @@ fn brdf_albedo_prints_the_librarys_number_and_ranges() {
         "schlick",
         "--theta-deg",
         "30",
+        "--integrator",
+        "brdf-sampling",
         "--samples",
         "5000",
         "--seed",

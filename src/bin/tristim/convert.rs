@@ -271,9 +271,10 @@ pub fn run_convert(
     let converter = Converter::new(from, to, &options).map_err(|e| match e {
         // The working white is --illuminant's (it is checked to have
         // positive XYZ there; the library may refuse more).
-        tristimulus::Error::InvalidArgument { what: "white", .. } => {
-            CliError::Usage(format!("--illuminant {:?}: {e}", a.illuminant))
-        }
+        tristimulus::Error::InvalidArgument {
+            what: "white" | "working white",
+            ..
+        } => CliError::Usage(format!("--illuminant {:?}: {e}", a.illuminant)),
         e => CliError::Library(e),
     })?;
     let n = from.components();
