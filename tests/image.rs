@@ -775,3 +775,48 @@ fn an_unknown_adaptation_lists_the_transforms_and_none() {
     }
     assert_eq!(entries(dir.path()), ["in.exr"]);
 }
+
+#[test]
+fn a_result_beyond_the_half_range_is_refused_unless_float_widens_the_channels() {
+    // X = 65504, the largest half, gives sRGB R ≈ 3.24 × 65504: once written
+    // as +inf with exit 0.
+    let dir = tempfile::tempdir().unwrap();
+    let (input, output) = (path(&dir, "in.exr"), path(&dir, "out.exr"));
+    let pixels: Vec<[f32; 3]> = (0..W * H)
+        .map(|i| {
+            if i == 5 {
+                [65504.0, 0.0, 0.0]
+            } else {
+                [0.25, 0.5, 0.75]
+            }
+        })
+        .collect();
+    let [r, g, b] =
+        planes(&pixels).map(|v| FlatSamples::F16(v.into_iter().map(f16::from_f32).collect()));
+    write_channels(&input, vec![("R", r), ("G", g), ("B", b)], None);
+    let err = assert_data_failure(&convert(
+        &input,
+        &output,
+        &["--from", "xyz", "--to", "srgb"],
+    ));
+    assert!(
+        err.contains("in.exr") && err.contains("±65504") && err.contains("--float"),
+        "{err}"
+    );
+    assert!(!output.exists(), "nothing is written");
+
+    assert_success(&convert(
+        &input,
+        &output,
+        &["--from", "xyz", "--to", "srgb", "--float"],
+    ));
+    let image = read(&output);
+    assert!(matches!(channel(&image, "R"), FlatSamples::F32(_)));
+    let got = rgb_of(&image, "");
+    assert!(got.iter().flatten().all(|v| v.is_finite()), "all finite");
+    // The widened result is the f32 conversion of the half input.
+    let m = space("srgb").rgb_from_xyz();
+    let x = [65504.0f64, 0.0, 0.0];
+    let want: [f64; 3] = std::array::from_fn(|c| (0..3).map(|k| m[(c, k)] * x[k]).sum());
+    assert_within(got[5], want, f32_bound(x, &[m]), "pixel 5");
+}

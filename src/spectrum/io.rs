@@ -229,19 +229,36 @@ pub fn parse_csv(text: &str, source_name: &str) -> Result<MultiSpectrum> {
     MultiSpectrum::new(wavelengths, columns, labels)
 }
 
-/// Whether a CSV row is a header: none of its fields parses as a number
-/// (`wavelength_nm,D65`). A row with a number in it is data, so that a
-/// mistyped first row (`4OO,0.9`) is an error rather than a header that
-/// silently drops a sample. [`parse_csv`] and the `tristim` commands that
-/// read CSV lines on stdin recognise a header by this rule.
+/// Whether a CSV row is a header: every field is a name, starting (after
+/// spaces and an opening quote) with a letter, and none parses as a number
+/// (`wavelength_nm,D65`, `"L*","a*","b*"`). A row with a number in it is
+/// data, so that a mistyped first row (`4OO,0.9`) is an error rather than a
+/// header that silently drops a sample; and so is a row whose fields start
+/// with a digit, a sign or a symbol, so that numbers written in a form this
+/// reader does not take (`0,5;0,2`, `0x1p-1`, fullwidth commas, Arabic
+/// digits, tabs between values) are an error rather than a header.
+/// [`parse_csv`] and the `tristim` commands that read CSV lines on stdin
+/// recognise a header by this rule.
 ///
 /// ```
 /// use tristimulus::spectrum::io::is_header_row;
 /// assert!(is_header_row(["nm", "D65"]));
+/// assert!(is_header_row(["\"L*\"", " a*", "b*"]));
 /// assert!(!is_header_row(["4OO", "0.9"]));
+/// assert!(!is_header_row(["0.5;0.2;0.1"]));
+/// assert!(!is_header_row(["\u{661}.\u{662}"]));
 /// ```
 pub fn is_header_row<'a>(fields: impl IntoIterator<Item = &'a str>) -> bool {
-    fields.into_iter().all(|f| !is_number(f))
+    fields.into_iter().all(|f| !is_number(f) && is_name(f))
+}
+
+/// Whether a header cell is a name: its first character after spaces and
+/// an opening quote is a letter (and not a digit of another script).
+fn is_name(cell: &str) -> bool {
+    let cell = cell.trim().trim_start_matches(['"', '\'']);
+    cell.chars()
+        .next()
+        .is_some_and(|c| c.is_alphabetic() && !c.is_numeric())
 }
 
 /// Whether a cell (spaces around it ignored) parses as a number, finite or not.

@@ -7,8 +7,9 @@
 //!   ...) and attributes are carried through unchanged, except the
 //!   `chromaticities` attribute, which is set to the destination's.
 //! - Samples are read as f32 and converted in f32. Each R, G, B channel keeps
-//!   its sample type: half stays half (rounded once, at the end; a value
-//!   beyond ±65504 becomes ±inf, as in any half image), float stays float,
+//!   its sample type: half stays half (rounded once, at the end; a result
+//!   beyond ±65504, which half cannot hold, is an error unless `--float`
+//!   widens the R, G, B channels to 32-bit float), float stays float,
 //!   and a u32 channel (which cannot hold the result) becomes float.
 //! - EXR holds linear light, so the default is linear in and out; `--decode`
 //!   and `--encode` apply the RGB spaces' transfer functions.
@@ -126,6 +127,11 @@ pub struct ConvertArgs {
     /// claim before it is read (2^28 = 16384 × 16384 by default).
     #[arg(long, value_name = "N", default_value_t = MAX_PIXELS)]
     max_pixels: u64,
+    /// Write the converted R, G, B channels as 32-bit float (half ones are
+    /// widened): for results beyond half's ±65504, which are refused
+    /// otherwise.
+    #[arg(long)]
+    float: bool,
 }
 
 fn convert_help() -> String {
@@ -133,7 +139,8 @@ fn convert_help() -> String {
         "Spaces: {} xyz\n\nRGB is linear light (as OpenEXR holds it) unless --decode/--encode. \
          xyz is CIE XYZ with Y = 1 for the D65 white, as in `tristim convert`; RGB spaces with \
          another white are adapted to it with --adaptation. Other channels (alpha, depth) are \
-         copied unchanged; half channels stay half, float stays float.\n\nOUT must end in .exr and \
+         copied unchanged; half channels stay half (--float widens them; a result beyond half's \
+         ±65504 is refused without it), float stays float.\n\nOUT must end in .exr and \
          be another file than IN. It is written to .OUT.tmp-PID beside it and renamed over OUT \
          when complete (removed on an error or an interrupt); a symbolic link is written through \
          to its target, a FIFO or character device is written through, a directory, block device \
@@ -291,7 +298,27 @@ fn run_convert(a: &ConvertArgs) -> Result<(), CliError> {
         let layer = &mut image.layer_data[g.layer];
         let width = layer.size.width().max(1);
         let list = &mut layer.channel_data.list;
-        convert_group(list, &g.prefix, width, &steps, &bar)?;
+        let overflow = convert_group(list, &g.prefix, width, &steps, a.float, &bar)?;
+        if let Some(o) = overflow {
+            let (kind, hint) = if o.half {
+                (
+                    "half channel, whose largest value is ±65504",
+                    "; --float writes the R, G, B channels as 32-bit float",
+                )
+            } else {
+                ("32-bit float channel", "")
+            };
+            return Err(CliError::Data(format!(
+                "{}: converting --from {} --to {} takes {} finite sample(s) beyond what their                  channel holds (first: {}{} = {}, a {kind}); they would be written as ±inf{hint}",
+                a.input.display(),
+                a.from,
+                a.to,
+                o.count,
+                g.prefix,
+                ["R", "G", "B"][o.channel],
+                tristimulus::spectrum::io::format_f64(f64::from(o.value)),
+            )));
+        }
     }
     image.attributes.chromaticities = Some(to.chromaticities());
 
@@ -698,10 +725,49 @@ impl Plane<'_> {
     }
 }
 
-/// The plane of `samples`, turning u32 samples into f32 ones first.
-fn plane(samples: &mut FlatSamples) -> Plane<'_> {
-    if let FlatSamples::U32(v) = samples {
-        *samples = FlatSamples::F32(v.iter().map(|&u| u as f32).collect());
+impl Plane<'_> {
+    /// Adds to `overflow` the samples of channel `c` stored from `src` at
+    /// `start` that are not finite though their pixel was (`finite_in`).
+    fn count_overflow(
+        &self,
+        start: usize,
+        src: &[[f32; 3]],
+        finite_in: &[bool],
+        c: usize,
+        overflow: &mut Option<Overflow>,
+    ) {
+        let n = src.len();
+        let stored_finite = |i: usize| match self {
+            Plane::F16(v) => v[start + i].is_finite(),
+            Plane::F32(v) => v[start + i].is_finite(),
+        };
+        for i in 0..n {
+            if finite_in[i] && !stored_finite(i) {
+                match overflow {
+                    Some(o) => o.count += 1,
+                    None => {
+                        *overflow = Some(Overflow {
+                            count: 1,
+                            channel: c,
+                            value: src[i][c],
+                            half: matches!(self, Plane::F16(_)),
+                        })
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// The plane of `samples`, turning u32 samples (and, with `float`, half
+/// ones) into f32 ones first.
+fn plane(samples: &mut FlatSamples, float: bool) -> Plane<'_> {
+    match samples {
+        FlatSamples::U32(v) => *samples = FlatSamples::F32(v.iter().map(|&u| u as f32).collect()),
+        FlatSamples::F16(v) if float => {
+            *samples = FlatSamples::F32(v.iter().map(|h| h.to_f32()).collect())
+        }
+        _ => {}
     }
     match samples {
         FlatSamples::F16(v) => Plane::F16(v),
@@ -712,14 +778,17 @@ fn plane(samples: &mut FlatSamples) -> Plane<'_> {
 
 /// Converts the channels `{prefix}R`, `{prefix}G`, `{prefix}B` of `list`
 /// (present and of equal sizes, as [`rgb_groups`] found them) at every
-/// level, in chunks of whole rows of `width` pixels.
+/// level, in chunks of whole rows of `width` pixels (as 32-bit float with
+/// `float`). Returns the samples of finite pixels whose result the channel
+/// cannot hold (±inf once stored), if any.
 fn convert_group(
     list: &mut [AnyChannel<Levels<FlatSamples>>],
     prefix: &str,
     width: usize,
     steps: &[RgbTransform],
+    float: bool,
     bar: &ProgressBar,
-) -> Result<(), CliError> {
+) -> Result<Option<Overflow>, CliError> {
     let mut rgb: [Option<&mut Levels<FlatSamples>>; 3] = [None, None, None];
     for ch in list.iter_mut() {
         let name = ch.name.to_string();
@@ -740,15 +809,20 @@ fn convert_group(
         .iter_mut()
         .zip(g.levels_as_slice_mut())
         .zip(b.levels_as_slice_mut());
+    let mut finite_in = vec![false; chunk];
+    let mut overflow: Option<Overflow> = None;
     for ((r, g), b) in levels {
         let len = r.len();
-        let mut planes = [plane(r), plane(g), plane(b)];
+        let mut planes = [plane(r, float), plane(g, float), plane(b, float)];
         let mut start = 0;
         while start < len {
             let n = chunk.min(len - start);
             let (src, dst) = (&mut a[..n], &mut b_buf[..n]);
             for (c, p) in planes.iter().enumerate() {
                 p.load(start, src, c);
+            }
+            for (f, px) in finite_in.iter_mut().zip(src.iter()) {
+                *f = px.iter().all(|v| v.is_finite());
             }
             let mut converted: &mut [[f32; 3]] = src;
             let mut spare: &mut [[f32; 3]] = dst;
@@ -758,12 +832,24 @@ fn convert_group(
             }
             for (c, p) in planes.iter_mut().enumerate() {
                 p.store(start, converted, c);
+                p.count_overflow(start, converted, &finite_in[..n], c, &mut overflow);
             }
             start += n;
             bar.inc(n as u64);
         }
     }
-    Ok(())
+    Ok(overflow)
+}
+
+/// Samples of finite pixels that became ±inf (or NaN) when stored.
+struct Overflow {
+    /// How many.
+    count: u64,
+    /// The first one's channel (0 R, 1 G, 2 B), value before storing, and
+    /// whether its channel is half.
+    channel: usize,
+    value: f32,
+    half: bool,
 }
 
 #[cfg(test)]

@@ -216,8 +216,8 @@ pub fn not_utf8(bytes: &[u8], e: &std::str::Utf8Error) -> String {
 
 /// Calls `f` with the comma-separated fields of each data line of stdin, as
 /// the CLI contract has it: blank lines and `#` comments are skipped, and
-/// the first other line is a header (skipped too) when no field of it
-/// parses as a number ([`is_header_row`], the rule spectrum files follow).
+/// the first other line is a header (skipped too) when every field of it is
+/// a name ([`is_header_row`], the rule spectrum files follow).
 /// A line `#rrggbb` is data, not a comment (nor a header), for every
 /// command: for `--from hex` a colour, for the others an error naming it.
 pub fn for_each_record(
