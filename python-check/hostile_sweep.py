@@ -2225,7 +2225,10 @@ def run_case(case: Case, binary: str, base: str, opts) -> Result:
                 outcome, reason = "abort/signal", f"signal {signal.Signals(sig).name}"
         elif rc == 0:
             name, params = case.check
-            blank_stdin = case.stdin is None or isinstance(case.stdin, bytes) and not case.stdin.strip()
+            # No data lines (nothing, blank lines, or a header of names
+            # alone, as the CLI contract allows) give no output lines.
+            blank_stdin = case.stdin is None or isinstance(case.stdin, bytes) and (
+                not case.stdin.strip() or case.note == "header-only")
             try:
                 if blank_stdin and not stdout.strip() and name not in ("files", "any") and reads_stdin(case):
                     bad = None  # no input lines, no output lines
@@ -2293,7 +2296,10 @@ METHOD_VALUES = {"cie1976", "cie1994", "cie1994-textiles", "cmc", "cmc-1:1", "ci
 def is_usage_error(first: str, case: Case) -> bool:
     """An exit 2 on a data case is right when clap or a flag is the culprit
     (the case's flags themselves are then malformed)."""
-    return bool(re.search(r"invalid value '.*' for '-|unexpected argument|required|unrecognized", first))
+    # A scene beyond a limit that a flag raises or lowers (--max-film-memory,
+    # --spp) names that flag: a usage error, as the CLI's rule has it.
+    return bool(re.search(r"invalid value '.*' for '-|unexpected argument|required|unrecognized"
+                          r"|--max-film-memory|--spp \d+:", first))
 
 
 def is_data_error(first: str) -> bool:

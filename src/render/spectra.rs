@@ -392,6 +392,7 @@ impl Spectra {
         let s = read_spd(path)?
             .with_interpolator(crate::spectrum::Interpolator::Linear)
             .with_extrapolator(ZERO);
+        overlaps_range(&s, &path.display().to_string())?;
         Ok(RenderSpectrum::Table {
             table: DenselySampled::new(&s, SpectralShape::new(RANGE.0, RANGE.1, 1.0)?)?,
             scale,
@@ -403,6 +404,7 @@ impl Spectra {
         let s = Spectrum::new(w, v)?
             .with_interpolator(crate::spectrum::Interpolator::Linear)
             .with_extrapolator(ZERO);
+        overlaps_range(&s, "the λ:value pairs")?;
         Ok(RenderSpectrum::Table {
             table: DenselySampled::new(&s, SpectralShape::new(RANGE.0, RANGE.1, 1.0)?)?,
             scale,
@@ -410,9 +412,45 @@ impl Spectra {
     }
 }
 
+/// Refuses a spectrum whose wavelengths all lie outside [`RANGE`]: zero
+/// beyond its data, it would render black (a file in metres or µm, say).
+fn overlaps_range(s: &Spectrum, source: &str) -> Result<()> {
+    let w = s.wavelengths();
+    let (lo, hi) = (w[0], w[w.len() - 1]);
+    if hi < RANGE.0 || lo > RANGE.1 {
+        return Err(Error::invalid(
+            "scene",
+            format!(
+                "spectrum {source}: its wavelengths {}–{} nm lie outside the rendered {}–{} nm \
+                 (wavelengths are in nanometres), so it would be zero at every one drawn",
+                crate::spectrum::io::format_f64(lo),
+                crate::spectrum::io::format_f64(hi),
+                RANGE.0,
+                RANGE.1
+            ),
+        ));
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_spectrum_outside_the_rendered_range_is_refused_not_rendered_black() {
+        let spectra = rgb_spectra();
+        for pairs in [
+            vec![(4e-7, 1.0), (7e-7, 1.0)],
+            vec![(1e-300, 1.0), (2e-300, 1.0)],
+            vec![(900.0, 1.0), (1000.0, 1.0)],
+        ] {
+            let err = spectra.table(&pairs, 1.0).unwrap_err().to_string();
+            assert!(err.contains("outside the rendered 360–830 nm"), "{err}");
+        }
+        // One that reaches into the range is taken.
+        assert!(spectra.table(&[(300.0, 1.0), (400.0, 1.0)], 1.0).is_ok());
+    }
 
     fn rgb_spectra() -> Spectra {
         Spectra::new(&Observer::cie1931_2(), Transport::Rgb).unwrap()

@@ -395,3 +395,36 @@ fn a_gaussian_filter_wider_than_16_pixels_is_refused_not_allocated() {
         );
     }
 }
+
+#[test]
+fn a_light_spectrum_outside_360_to_830_nm_is_a_data_error_not_a_black_image() {
+    // A `.spd` in metres, or λ:value pairs at 1e-300 nm, once rendered an
+    // all-black image with exit 0.
+    let dir = TempDir::new("spectrum-outside-range");
+    dir.file("l.spd", "4e-7 1\n7e-7 1\n");
+    for (label, value) in [
+        ("file", r#"filename="l.spd""#),
+        ("pairs", r#"value="1e-300:1, 2e-300:1""#),
+    ] {
+        let scene = CLOSED_BOX.replace(
+            r#"<spectrum name="intensity" value="$intensity"/>"#,
+            &format!(r#"<spectrum name="intensity" {value}/>"#),
+        );
+        let path = dir.file("s.xml", &scene);
+        let out_path = dir.path().join("o.exr");
+        let err = assert_data_error(&run(&[
+            "render",
+            path.to_str().unwrap(),
+            "-o",
+            out_path.to_str().unwrap(),
+            "-q",
+            "-D",
+            "rr_depth=5",
+        ]));
+        assert!(
+            err.contains("outside the rendered 360–830 nm"),
+            "{label}: {err}"
+        );
+        assert!(!out_path.exists(), "{label}: nothing is written");
+    }
+}

@@ -407,3 +407,114 @@ fn numbers_in_forms_not_taken_are_an_error_not_a_header_that_empties_the_output(
     ));
     assert_eq!(out.lines().count(), 1, "{out}");
 }
+
+#[test]
+fn a_dangling_or_looping_symlink_as_a_spectrum_file_is_a_data_error_naming_it() {
+    let dir = TempDir::new("spectrum-links");
+    let dangling = dir.path().join("d.csv");
+    let looping = dir.path().join("l.csv");
+    std::os::unix::fs::symlink(dir.path().join("missing.csv"), &dangling).unwrap();
+    std::os::unix::fs::symlink(&looping, &looping).unwrap();
+    for link in [&dangling, &looping] {
+        let p = link.to_str().unwrap();
+        for args in [
+            vec!["spectrum", "show", p],
+            vec!["spectrum", "xyz", p],
+            vec!["spectrum", "photometry", p],
+            vec!["radiometry", "luminous", p],
+        ] {
+            let err = assert_data_error(&run(&args));
+            assert!(
+                err.contains(p) && !err.contains("dataset"),
+                "{args:?}: {err}"
+            );
+        }
+    }
+}
+
+#[test]
+fn a_one_sample_spectrum_file_is_refused_not_taken_for_a_flat_spectrum() {
+    // Once 76.07,0,0 from spectrum xyz --output lab, and `v,-0` from
+    // radiometry luminous.
+    let dir = TempDir::new("one-sample");
+    let one = dir.file("one.csv", "wavelength,s0\n555,0.5\n");
+    let p = one.to_str().unwrap();
+    for args in [
+        vec![
+            "spectrum",
+            "xyz",
+            p,
+            "--method",
+            "integration",
+            "--output",
+            "lab",
+        ],
+        vec!["spectrum", "photometry", p],
+        vec!["radiometry", "luminous", p],
+        vec!["spectrum", "resample", p, "--interval", "1"],
+    ] {
+        let err = assert_data_error(&run(&args));
+        assert!(err.contains("one sample (at 555 nm)"), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn a_spectrum_files_content_that_a_method_refuses_is_a_data_error() {
+    let dir = TempDir::new("file-content");
+    let metres: String = (0..=80)
+        .map(|i| format!("{},0.5\n", (380.0 + 5.0 * i as f64) * 1e-9))
+        .collect();
+    let metres = dir.file("m.csv", &format!("wavelength,s0\n{metres}"));
+    let irregular = dir.file(
+        "i.csv",
+        "wavelength,s0\n380,0.5\n381,0.5\n390,0.5\n420,0.5\n",
+    );
+    let (m, i) = (metres.to_str().unwrap(), irregular.to_str().unwrap());
+    for args in [
+        vec![
+            "spectrum",
+            "resample",
+            m,
+            "--interval",
+            "1",
+            "--range",
+            "360,830",
+        ],
+        vec![
+            "spectrum",
+            "xyz",
+            m,
+            "--method",
+            "integration",
+            "--output",
+            "lab",
+        ],
+        vec![
+            "spectrum",
+            "resample",
+            i,
+            "--interval",
+            "1",
+            "--method",
+            "sprague",
+        ],
+    ] {
+        let err = assert_data_error(&run(&args));
+        assert!(err.contains(&args[2]), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn spectrum_show_of_values_whose_area_overflows_says_so_not_inf() {
+    let dir = TempDir::new("huge-area");
+    let body: String = (0..10)
+        .map(|i| format!("{},1e308\n", 380 + 5 * i))
+        .collect();
+    let f = dir.file("h.csv", &format!("wavelength,s0\n{body}"));
+    let out = assert_success(&run(&["spectrum", "show", f.to_str().unwrap()]));
+    assert!(
+        out.contains("area beyond 1.7976931348623157e308 (overflows f64)"),
+        "{out}"
+    );
+    assert!(!out.contains("inf"), "{out}");
+}

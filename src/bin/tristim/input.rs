@@ -16,7 +16,16 @@ use crate::CliError;
 /// directory that shares its name with a dataset.
 pub fn spectra(arg: &str) -> Result<(String, MultiSpectrum), CliError> {
     if is_file_argument(arg) {
-        return Ok((arg.to_string(), read_csv(arg)?));
+        let spectra = read_csv(arg)?;
+        // One sample is no spectrum: every method would take it for a flat
+        // one (constant extrapolation) or fail with its own complaint.
+        if let [w] = spectra.wavelengths() {
+            return Err(CliError::Data(format!(
+                "{arg}: one sample (at {} nm); a spectrum needs at least two wavelengths",
+                tristimulus::spectrum::io::format_f64(*w)
+            )));
+        }
+        return Ok((arg.to_string(), spectra));
     }
     match MultiSpectrum::named(arg) {
         Ok(s) => Ok((arg.to_string(), s)),
@@ -27,11 +36,27 @@ pub fn spectra(arg: &str) -> Result<(String, MultiSpectrum), CliError> {
     }
 }
 
-/// Whether a `NAME|FILE` argument names a file: see [`spectra`].
+/// Whether a `NAME|FILE` argument names a file: see [`spectra`]. A
+/// symbolic link that leads nowhere (dangling, or a loop) names a file too,
+/// which the reader then refuses as such.
 pub fn is_file_argument(arg: &str) -> bool {
     match std::fs::metadata(arg) {
         Ok(m) => !m.is_dir() || MultiSpectrum::named(arg).is_err(),
-        Err(_) => false,
+        Err(_) => std::fs::symlink_metadata(arg).is_ok_and(|m| m.file_type().is_symlink()),
+    }
+}
+
+/// Maps a library error about the spectra of `source` to the CLI's: bad
+/// data (exit 1) when `source` is a file, whose content is at fault; as the
+/// library classes it when it is a built-in dataset (which fails only with
+/// the options chosen).
+pub fn from_source(source: &str) -> impl Fn(tristimulus::Error) -> CliError + '_ {
+    move |e| {
+        if is_file_argument(source) {
+            CliError::Data(format!("{source}: {e}"))
+        } else {
+            CliError::Library(e)
+        }
     }
 }
 

@@ -302,7 +302,10 @@ pub fn run(a: RenderArgs) -> Result<(), CliError> {
             format_bytes(max_memory)
         )));
     }
-    let world = World::with_transport(&scene, transport)?;
+    // What the scene holds (its materials, lights and the files they load)
+    // is data.
+    let world = World::with_transport(&scene, transport)
+        .map_err(|e| CliError::Data(format!("{}: {e}", a.scene.display())))?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()

@@ -306,12 +306,17 @@ fn summary(s: &Spectrum, label: &str, out: &mut impl Write) -> Result<(), CliErr
         .zip(s.values().windows(2))
         .map(|(w, v)| (w[1] - w[0]) * (v[0] + v[1]) / 2.0)
         .sum();
+    let area = if area.is_finite() {
+        format_f64(area)
+    } else {
+        // Values near the largest f64 whose sum is beyond it.
+        format!("beyond {} (overflows f64)", format_f64(f64::MAX))
+    };
     writeln!(
         out,
-        "  {label}: peak {} at {peak_nm} nm, min {}, area {} (trapezoidal, value·nm)",
+        "  {label}: peak {} at {peak_nm} nm, min {}, area {area} (trapezoidal, value·nm)",
         format_f64(peak),
         format_f64(min),
-        format_f64(area)
     )?;
     Ok(())
 }
@@ -344,7 +349,9 @@ fn resample(
     };
     let shape = tristimulus::spectrum::SpectralShape::new(start, end, interval)
         .map_err(input::flag("--interval", interval))?;
-    let resampled: MultiSpectrum = spectra.align(shape, method, Some(extrapolator))?;
+    let resampled: MultiSpectrum = spectra
+        .align(shape, method, Some(extrapolator))
+        .map_err(input::from_source(source))?;
     let w = resampled.wavelengths();
     let (first, last) = (w[0], w[w.len() - 1]);
     let uneven = w
@@ -412,14 +419,12 @@ fn xyz(
             let ones = Spectrum::new(
                 spectra.wavelengths().to_vec(),
                 vec![1.0; spectra.wavelengths().len()],
-            )?;
-            Some(sd_to_xyz(
-                &ones,
-                &observer,
-                illuminant.as_ref(),
-                method,
-                normalisation,
-            )?)
+            )
+            .map_err(input::from_source(file))?;
+            Some(
+                sd_to_xyz(&ones, &observer, illuminant.as_ref(), method, normalisation)
+                    .map_err(input::from_source(file))?,
+            )
         }
         _ => None,
     };
