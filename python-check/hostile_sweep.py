@@ -710,6 +710,10 @@ def chk_albedo(text, p):
         return "no output"
     lines = text.splitlines()
     rng = lines[0].startswith("theta_deg")
+    if p.get("with_error"):
+        # [theta_deg,]albedo,error,evaluations,integrator: the last field
+        # names the integrator used.
+        text = "\n".join(ln.rsplit(",", 1)[0] for ln in lines)
     rows = numeric_rows(text, header=rng)
     if rng and not rows:
         return "an empty table"
@@ -718,7 +722,7 @@ def chk_albedo(text, p):
         a = r[1] if rng else r[0]
         if a < 0 or (hi is not None and a > hi):
             return f"albedo {a} outside [0, {hi}]"
-        e = r[-1] if p.get("with_error") else None
+        e = (r[2] if rng else r[1]) if p.get("with_error") else None
         if e is not None and e < 0:
             return f"negative error estimate {e}"
         truth = p.get("truth")

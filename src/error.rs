@@ -114,14 +114,95 @@ impl Error {
     pub(crate) fn invalid(what: &'static str, message: impl Into<String>) -> Self {
         Error::InvalidArgument {
             what,
-            message: message.into(),
+            message: shorten_long_numbers(&message.into()),
         }
     }
 
     pub(crate) fn unsuitable(method: &'static str, message: impl Into<String>) -> Self {
         Error::UnsuitableData {
             method,
-            message: message.into(),
+            message: shorten_long_numbers(&message.into()),
+        }
+    }
+}
+
+/// Digits in a number beyond which [`shorten_long_numbers`] rewrites it: more
+/// than a `u64` has (20), so counts and sizes are left alone, while Rust's
+/// plain `{}` of an f64 beyond about 1e21 or below about 1e-21 (which never
+/// uses an exponent: 1e308 is 309 digits) is caught.
+const LONG_NUMBER_DIGITS: usize = 21;
+
+/// `text` with every decimal number of more than 21 digits written in the
+/// shortest form that parses back to the same `f64`, in exponent notation
+/// (`1e308`, `1e-300`): what Rust's `{}` gives for an f64 beyond about
+/// ±1e21 or below ±1e-21 is exact but unreadable in a message. Numbers are
+/// rewritten only where the rewrite parses to the same value, so no message
+/// changes meaning.
+///
+/// ```
+/// use tristimulus::error::shorten_long_numbers;
+/// let text = format!("x = {} and y = {}, 12 samples", 1e300, -2.5e-30);
+/// assert_eq!(shorten_long_numbers(&text), "x = 1e300 and y = -2.5e-30, 12 samples");
+/// ```
+pub fn shorten_long_numbers(text: &str) -> String {
+    let bytes = text.as_bytes();
+    let mut out = String::with_capacity(text.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        let starts_number = bytes[i].is_ascii_digit()
+            && (i == 0 || !(bytes[i - 1].is_ascii_alphanumeric() || bytes[i - 1] == b'.'));
+        if !starts_number {
+            // Copy one whole character.
+            let width = text[i..].chars().next().map_or(1, char::len_utf8);
+            out.push_str(&text[i..i + width]);
+            i += width;
+            continue;
+        }
+        let mut j = i;
+        while j < bytes.len() && bytes[j].is_ascii_digit() {
+            j += 1;
+        }
+        if j + 1 < bytes.len() && bytes[j] == b'.' && bytes[j + 1].is_ascii_digit() {
+            j += 1;
+            while j < bytes.len() && bytes[j].is_ascii_digit() {
+                j += 1;
+            }
+        }
+        let token = &text[i..j];
+        let digits = token.bytes().filter(u8::is_ascii_digit).count();
+        let followed_by_word =
+            j < bytes.len() && (bytes[j].is_ascii_alphabetic() || bytes[j] == b'_');
+        match token.parse::<f64>() {
+            Ok(v) if digits > LONG_NUMBER_DIGITS && !followed_by_word && v.is_finite() => {
+                out.push_str(&format!("{v:e}"));
+            }
+            _ => out.push_str(token),
+        }
+        i = j;
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn long_numbers_are_shortened_and_nothing_else_changes() {
+        for v in [1e300, 1.7976931348623157e308, 1e-300, 5e-324, 123456.789e20] {
+            let text = format!("value {v} nm; ({v}, {})", -v);
+            let want = format!("value {v:e} nm; ({v:e}, {:e})", -v);
+            assert_eq!(shorten_long_numbers(&text), want, "{v:e}");
+        }
+        // Counts, sizes, ordinary numbers, identifiers and non-ASCII text
+        // are left as they are.
+        for text in [
+            "21474836480 bytes, 18446744073709551615 paths",
+            "0.30685281944005405 ± 2.05e-15 at 360–830 nm",
+            "FL3.15, x1000000000000000000000000y, λ 555 nm",
+            "1000000000000000000000000_nm",
+        ] {
+            assert_eq!(shorten_long_numbers(text), text);
         }
     }
 }

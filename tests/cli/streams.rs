@@ -518,3 +518,39 @@ fn spectrum_show_of_values_whose_area_overflows_says_so_not_inf() {
     );
     assert!(!out.contains("inf"), "{out}");
 }
+
+#[test]
+fn a_malformed_hex_colour_on_stdin_is_an_error_not_a_comment() {
+    // `#8\0...` once passed for a comment under --from hex: exit 0, nothing.
+    for body in ["#8\u{0}0664d\n", "#ff00zz\n", "#12\n"] {
+        let err = assert_data_error(&run_with_stdin(
+            &["convert", "--from", "hex", "--to", "srgb"],
+            body,
+        ));
+        assert!(
+            err.contains("<stdin> line 1") && err.contains("hex"),
+            "{body:?}: {err}"
+        );
+    }
+    // A comment is still one.
+    let out = assert_success(&run_with_stdin(
+        &["convert", "--from", "hex", "--to", "srgb"],
+        "# my palette\n#ff0000\n",
+    ));
+    assert_eq!(out.trim(), "1,0,0");
+}
+
+#[test]
+fn huge_and_tiny_numbers_in_errors_are_in_exponent_form_not_300_digits() {
+    let dir = TempDir::new("long-numbers");
+    let f = dir.file("w.csv", "wavelength,s0\n1e300,0.5\n2e300,0.5\n3e300,0.5\n");
+    let err = assert_data_error(&run(&[
+        "spectrum",
+        "resample",
+        f.to_str().unwrap(),
+        "--interval",
+        "5",
+    ]));
+    assert!(err.contains("1e300–3e300 nm"), "{err}");
+    assert!(!err.contains("0000000000000000000000"), "{err}");
+}

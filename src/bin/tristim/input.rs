@@ -254,7 +254,7 @@ pub fn for_each_record(
     let mut first = true;
     while let Some((line, text)) = lines.next_line()? {
         let trimmed = text.trim();
-        if trimmed.is_empty() || is_comment(trimmed) {
+        if trimmed.is_empty() || is_comment(trimmed, hex_input) {
             continue;
         }
         let fields: Vec<&str> = text.split(',').collect();
@@ -276,9 +276,15 @@ pub fn for_each_record(
 /// A `#` comment: a line starting with `#` that is not a hex colour (`#fff`
 /// and `#ff8000` are data for `--from hex`, and an error naming them for
 /// the other commands, never silently skipped).
-fn is_comment(trimmed: &str) -> bool {
+fn is_comment(trimmed: &str, hex_input: bool) -> bool {
     let first = trimmed.split(',').next().unwrap_or(trimmed);
-    trimmed.starts_with('#') && hex::parse(first).is_err()
+    // For --from hex, `#` and a hex digit begins a colour, well formed or
+    // not (a malformed one is an error, not a comment).
+    let Some(rest) = trimmed.strip_prefix('#') else {
+        return false;
+    };
+    let colour_like = hex_input && rest.starts_with(|c: char| c.is_ascii_hexdigit());
+    !colour_like && hex::parse(first).is_err()
 }
 
 #[cfg(test)]

@@ -112,7 +112,16 @@ impl CliError {
 }
 
 impl std::fmt::Display for CliError {
+    /// The message, with numbers of more than 21 digits (Rust's `{}` of a
+    /// huge or tiny f64) in exponent form.
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let text = self.text();
+        write!(f, "{}", tristimulus::error::shorten_long_numbers(&text))
+    }
+}
+
+impl CliError {
+    fn text(&self) -> String {
         match self {
             CliError::Library(e) => {
                 // The chain of causes, each once: a message that already
@@ -126,10 +135,10 @@ impl std::fmt::Display for CliError {
                     }
                     source = s.source();
                 }
-                write!(f, "{text}")
+                text
             }
-            CliError::Io(e) => write!(f, "{e}"),
-            CliError::Usage(m) | CliError::Data(m) => write!(f, "{m}"),
+            CliError::Io(e) => e.to_string(),
+            CliError::Usage(m) | CliError::Data(m) => m.clone(),
         }
     }
 }

@@ -347,8 +347,20 @@ fn resample(
         },
         None => (w[0], w[w.len() - 1]),
     };
-    let shape = tristimulus::spectrum::SpectralShape::new(start, end, interval)
-        .map_err(input::flag("--interval", interval))?;
+    let shape = tristimulus::spectrum::SpectralShape::new(start, end, interval).map_err(|e| {
+        if range.is_none() && input::is_file_argument(source) {
+            // The data's own range at this step: the file's wavelengths
+            // are the likelier fault (in metres, or beyond any spectrum).
+            CliError::Data(format!(
+                "{source}: its wavelengths {}–{} nm at --interval {}: {e}",
+                format_f64(start),
+                format_f64(end),
+                format_f64(interval)
+            ))
+        } else {
+            input::flag("--interval", interval)(e)
+        }
+    })?;
     let resampled: MultiSpectrum = spectra
         .align(shape, method, Some(extrapolator))
         .map_err(input::from_source(source))?;
