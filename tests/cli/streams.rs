@@ -500,7 +500,7 @@ fn a_spectrum_files_content_that_a_method_refuses_is_a_data_error() {
         ],
     ] {
         let err = assert_data_error(&run(&args));
-        assert!(err.contains(&args[2]), "{args:?}: {err}");
+        assert!(err.contains(args[2]), "{args:?}: {err}");
     }
 }
 
