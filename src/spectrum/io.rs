@@ -133,20 +133,27 @@ pub fn parse_csv(text: &str, source_name: &str) -> Result<MultiSpectrum> {
                 width = Some((record.len(), line));
                 continue;
             }
-            // Not a header, as some field is a number: a first cell that is
-            // not one is a mistyped wavelength (`4OO,0.9`), not a label.
+            // Not a header, as some field is a number or no name: a first
+            // cell that is not a number is a mistyped wavelength (`4OO,0.9`),
+            // not a label.
             if let Some(cell) = record.get(0).map(str::trim).filter(|c| !is_number(c)) {
-                let (k, number) = record
-                    .iter()
-                    .enumerate()
-                    .find(|(_, c)| is_number(c))
-                    .map_or((0, ""), |(k, c)| (k + 1, c.trim()));
+                let why = match record.iter().enumerate().find(|(_, c)| is_number(c)) {
+                    Some((k, c)) => format!("column {} ({}) is a number", k + 1, c.trim()),
+                    None => {
+                        let (k, c) = record
+                            .iter()
+                            .enumerate()
+                            .find(|(_, c)| !is_name(c))
+                            .unwrap_or((0, cell));
+                        format!("column {} ({:?}) is no name", k + 1, c.trim())
+                    }
+                };
                 return Err(fail(
                     line,
                     Some(1),
                     format!(
                         "wavelength {cell:?} is not a number, and the line is no header \
-                         since column {k} ({number}) is a number; a header names every column"
+                         since {why}; a header names every column"
                     ),
                 ));
             }
@@ -229,14 +236,14 @@ pub fn parse_csv(text: &str, source_name: &str) -> Result<MultiSpectrum> {
     MultiSpectrum::new(wavelengths, columns, labels)
 }
 
-/// Whether a CSV row is a header: every field is a name, starting (after
-/// spaces and an opening quote) with a letter, and none parses as a number
-/// (`wavelength_nm,D65`, `"L*","a*","b*"`). A row with a number in it is
-/// data, so that a mistyped first row (`4OO,0.9`) is an error rather than a
-/// header that silently drops a sample; and so is a row whose fields start
-/// with a digit, a sign or a symbol, so that numbers written in a form this
-/// reader does not take (`0,5;0,2`, `0x1p-1`, fullwidth commas, Arabic
-/// digits, tabs between values) are an error rather than a header.
+/// Whether a CSV row is a header: every field is a name, that is, holds a
+/// letter and does not parse as a number (`wavelength_nm,D65`,
+/// `"L*","a*","b*"`, `nm,3000K`). A row with a number in it is data, so that
+/// a mistyped first row (`4OO,0.9`) is an error rather than a header that
+/// silently drops a sample; and so is a row with a field of no letters at
+/// all, or a hexadecimal number (`0x1p-1`), so that numbers written in a
+/// form this reader does not take (`0,5;0,2`, tabs between values,
+/// fullwidth commas, Arabic digits) are an error rather than a header.
 /// [`parse_csv`] and the `tristim` commands that read CSV lines on stdin
 /// recognise a header by this rule.
 ///
@@ -244,21 +251,30 @@ pub fn parse_csv(text: &str, source_name: &str) -> Result<MultiSpectrum> {
 /// use tristimulus::spectrum::io::is_header_row;
 /// assert!(is_header_row(["nm", "D65"]));
 /// assert!(is_header_row(["\"L*\"", " a*", "b*"]));
+/// assert!(is_header_row(["nm", "3000K"]));
 /// assert!(!is_header_row(["4OO", "0.9"]));
 /// assert!(!is_header_row(["0.5;0.2;0.1"]));
 /// assert!(!is_header_row(["\u{661}.\u{662}"]));
+/// assert!(!is_header_row(["0x1p-1", "0x1p-2"]));
 /// ```
 pub fn is_header_row<'a>(fields: impl IntoIterator<Item = &'a str>) -> bool {
     fields.into_iter().all(|f| !is_number(f) && is_name(f))
 }
 
-/// Whether a header cell is a name: its first character after spaces and
-/// an opening quote is a letter (and not a digit of another script).
+/// Whether a header cell is a name: it holds a letter (not a digit of
+/// another script) and is not a hexadecimal number (`0x...`) or a colour
+/// (`#ff00zz`, well formed or not).
 fn is_name(cell: &str) -> bool {
     let cell = cell.trim().trim_start_matches(['"', '\'']);
-    cell.chars()
-        .next()
-        .is_some_and(|c| c.is_alphabetic() && !c.is_numeric())
+    if cell.starts_with('#') {
+        return false;
+    }
+    let hexadecimal = cell
+        .strip_prefix(['-', '+'])
+        .unwrap_or(cell)
+        .to_ascii_lowercase()
+        .starts_with("0x");
+    !hexadecimal && cell.chars().any(|c| c.is_alphabetic() && !c.is_numeric())
 }
 
 /// Whether a cell (spaces around it ignored) parses as a number, finite or not.
