@@ -522,7 +522,7 @@ fn spectrum_show_of_values_whose_area_overflows_says_so_not_inf() {
 #[test]
 fn a_malformed_hex_colour_on_stdin_is_an_error_not_a_comment() {
     // `#8\0...` once passed for a comment under --from hex: exit 0, nothing.
-    for body in ["#8\u{0}0664d\n", "#ff00zz\n", "#12\n"] {
+    for body in ["#8\u{0}0664d\n", "#ff00zz\n", "#12\n", "#ggg\n"] {
         let err = assert_data_error(&run_with_stdin(
             &["convert", "--from", "hex", "--to", "srgb"],
             body,

@@ -273,18 +273,22 @@ pub fn for_each_record(
     Ok(())
 }
 
-/// A `#` comment: a line starting with `#` that is not a hex colour (`#fff`
-/// and `#ff8000` are data for `--from hex`, and an error naming them for
-/// the other commands, never silently skipped).
+/// A `#` comment: for `--from hex` a line of `#` then a space, `#` or
+/// nothing; for the other commands a line starting with `#` that is not a
+/// hex colour (`#fff` and `#ff8000` are an error naming them there, never
+/// silently skipped).
 fn is_comment(trimmed: &str, hex_input: bool) -> bool {
     let first = trimmed.split(',').next().unwrap_or(trimmed);
-    // For --from hex, `#` and a hex digit begins a colour, well formed or
-    // not (a malformed one is an error, not a comment).
     let Some(rest) = trimmed.strip_prefix('#') else {
         return false;
     };
-    let colour_like = hex_input && rest.starts_with(|c: char| c.is_ascii_hexdigit());
-    !colour_like && hex::parse(first).is_err()
+    // For --from hex, a comment is `#` then a space, another `#` or
+    // nothing: `#` then anything else is a colour, well formed or not (a
+    // malformed one, `#ggg`, is an error, not a comment).
+    if hex_input {
+        return rest.is_empty() || rest.starts_with(|c: char| c.is_whitespace() || c == '#');
+    }
+    hex::parse(first).is_err()
 }
 
 #[cfg(test)]
