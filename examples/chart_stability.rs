@@ -10,7 +10,7 @@
 //! 1. CCT error against Duv, every method (truth: points placed at a known
 //!    temperature along the exact Planckian locus's normal).
 //! 2. McCamy 1992 and Robertson 1968 far from the locus: error against T at
-//!    Duv 0, ±0.05 (same truth).
+//!    Duv 0, ±0.049 (same truth; just inside the |Duv| ≤ 0.05 the methods take).
 //! 3. CIEDE2000 across a 180° hue difference (the discontinuity of the mean
 //!    hue), beside ΔE*ab.
 //! 4. GGX albedo error against α (at θo = 0° and 60°) and against θo (at
@@ -73,6 +73,12 @@ fn log_grid(lo: f64, hi: f64, n: usize) -> Vec<f64> {
     (0..n)
         .map(|i| (lo.ln() + (hi.ln() - lo.ln()) * i as f64 / (n - 1) as f64).exp())
         .collect()
+}
+
+/// `v` raised to `floor` for plotting on a log axis, with NaN (a refused
+/// input) kept as NaN, a gap, not floored (`f64::max` would return the floor).
+fn floor_keeping_nan(v: f64, floor: f64) -> f64 {
+    if v.is_nan() { v } else { v.max(floor) }
 }
 
 /// The runs of consecutive points whose y is at most `limit`, as
@@ -194,7 +200,7 @@ fn cct_vs_duv(md: &mut String) {
                 }
             }
             let _ = writeln!(csv, "{name},{d},{worst:e},{n}");
-            pts.push((d, worst.max(1e-7)));
+            pts.push((d, floor_keeping_nan(worst, 1e-7)));
             raw.push((d, worst));
         }
         let at0 = raw[40].1;
@@ -207,7 +213,12 @@ fn cct_vs_duv(md: &mut String) {
                 a.is_nan() || b.is_nan() || a > 2.0 * at0 || b > 2.0 * at0
             })
             .map_or("beyond 0.1".to_string(), |k| {
-                format!("{}", k as f64 * 0.0025)
+                let refused = raw[40 - k].1.is_nan() || raw[40 + k].1.is_nan();
+                format!(
+                    "{}{}",
+                    k as f64 * 0.0025,
+                    if refused { " (refused from there)" } else { "" }
+                )
             });
         let _ = writeln!(md, "| {name} | {at0:.3e} K | {under} | {doubled} |");
         series.push(Series {
@@ -244,7 +255,8 @@ fn cct_vs_duv(md: &mut String) {
 }
 
 /// Chart 2: McCamy and Robertson (and Ohno's table for contrast) against T
-/// at Duv 0 and ±0.05.
+/// at Duv 0 and ±0.049 (just inside the |Duv| ≤ 0.05 the methods take, so
+/// that rounding at the edge does not refuse the points).
 fn cct_far(md: &mut String) {
     let locus = PlanckianLocus::cie1931_ohno();
     let table = ohno2013::table(&locus);
@@ -256,7 +268,8 @@ fn cct_far(md: &mut String) {
         md,
         "## 2. McCamy 1992 and Robertson 1968 far from the locus: `stability-cct-far.svg`\n\n\
          ![McCamy and Robertson far from the locus](stability-cct-far.svg)\n\n\
-         |CCT − T| against T at Duv = 0 (solid) and ±0.05 (dashed: dark +0.05, above the locus; light −0.05, below), \
+         |CCT − T| against T at Duv = 0 (solid) and ±0.049 (dashed: dark +0.049, above the locus; light −0.049, below; \
+         just inside the |Duv| ≤ 0.05 the methods take), \
          same truth as chart 1. Limit: {CCT_LIMIT_K} K.\n\n\
          | method | Duv | T where under {CCT_LIMIT_K} K |\n|---|---|---|"
     );
@@ -265,13 +278,13 @@ fn cct_far(md: &mut String) {
         .iter()
         .filter(|m| matches!(m.0, "McCamy 1992" | "Robertson 1968" | "Ohno 2013 (table)"))
     {
-        for d in [0.0, 0.05, -0.05] {
+        for d in [0.0, 0.049, -0.049] {
             let pts: Vec<(f64, f64)> = temps
                 .iter()
                 .map(|&t| {
                     let e = f(locus.uv_from(t, d)).map_or(f64::NAN, |c| (c - t).abs());
                     let _ = writeln!(csv, "{name},{d},{t},{e:e}");
-                    (t, e.max(1e-7))
+                    (t, floor_keeping_nan(e, 1e-7))
                 })
                 .collect();
             let n_ok = pts.iter().filter(|p| p.1 <= CCT_LIMIT_K).count();
@@ -292,8 +305,8 @@ fn cct_far(md: &mut String) {
             }
         }
     }
-    // Distinguish +0.05 and −0.05 by a lighter colour for −.
-    for s in series.iter_mut().filter(|s| s.name.ends_with("-0.05")) {
+    // Distinguish +0.049 and −0.049 by a lighter colour for −.
+    for s in series.iter_mut().filter(|s| s.name.ends_with("-0.049")) {
         s.colour = match s.colour.as_str() {
             "#1f77b4" => "#9ecae1".into(),
             "#d62728" => "#fc9272".into(),
@@ -539,7 +552,7 @@ fn ggx_albedo(md: &mut String) {
                     worst_truth_err = worst_truth_err.max(te);
                     let e = albedo_error(a, theta_deg.to_radians(), t, name);
                     let _ = writeln!(csv, "alpha,{name},{a},{theta_deg},{t},{te:e},{e:e}");
-                    (a, e.max(1e-16))
+                    (a, floor_keeping_nan(e, 1e-16))
                 })
                 .collect();
             let _ = writeln!(
@@ -570,7 +583,7 @@ fn ggx_albedo(md: &mut String) {
                 worst_truth_err = worst_truth_err.max(te);
                 let e = albedo_error(alpha, th.to_radians(), t, name);
                 let _ = writeln!(csv_theta, "theta,{name},{alpha},{th},{t},{te:e},{e:e}");
-                (th, e.max(1e-16))
+                (th, floor_keeping_nan(e, 1e-16))
             })
             .collect();
         let _ = writeln!(
@@ -686,7 +699,7 @@ fn sprague_ends(md: &mut String) {
             .map(|(&l, &g)| {
                 let e = (g - f(l)).abs();
                 let _ = writeln!(csv, "{name},{l},{e:e}");
-                (l, e.max(1e-12))
+                (l, floor_keeping_nan(e, 1e-12))
             })
             .collect();
         let max_in = |lo: f64, hi: f64| {
@@ -804,8 +817,8 @@ fn tiny_caps(md: &mut String) {
             naive_zero_below = t;
         }
         lib_worst = lib_worst.max(el);
-        naive.push((t, en.max(1e-18)));
-        lib.push((t, el.max(1e-18)));
+        naive.push((t, floor_keeping_nan(en, 1e-18)));
+        lib.push((t, floor_keeping_nan(el, 1e-18)));
     }
     let _ = writeln!(
         md,
