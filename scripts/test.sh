@@ -19,5 +19,7 @@ cargo test
 echo "== cargo build --release --bin tristim"
 cargo build --release --bin tristim
 cargo test --release --test round_trips_million -- --ignored
+echo "== python-check/hostile_sweep.py --quick (hostile CLI input: no data loss, abort, hang or bad exit 0)"
+python3 python-check/hostile_sweep.py --quick --jobs 2 --binary "$PWD/target/release/tristim"
 echo "== python-check/harness.py (tristimulus against colour-science)"
 TRISTIM="$PWD/target/release/tristim" python3 python-check/harness.py
