@@ -15,11 +15,13 @@
 //!   and in Duv);
 //! - the Jakob–Hanika fit ↔ XYZ: XYZ of random sRGB in [0.05, 0.95]³, fit,
 //!   and the fitted reflectance's XYZ again (ΔE*ab CIE 1976). A fit takes
-//!   about 17 µs here, so 10⁶ of them fit in the ~60 s allowed for it.
+//!   about 6 µs here (below), so 10⁶ of them fit in the ~60 s allowed for it.
 //!
-//! Measured here: 76 s of CPU time on one thread (`RAYON_NUM_THREADS=1`,
-//! /usr/bin/time; spaces, then CCT, mostly Ohno's table search, then
-//! Jakob), with the same worst errors as on two threads.
+//! Measured here: 86.6 s on one thread (`RAYON_NUM_THREADS=1 cargo test
+//! --release --test round_trips_million -- --ignored --nocapture`, which
+//! prints the parts: spaces 6.3 s, CCT 74.5 s, mostly Ohno's table search
+//! and the domain checks, Jakob 5.7 s), with the same worst errors as on
+//! two threads.
 //! The measured worst errors are printed and, with
 //! `TRISTIM_WRITE_ROUND_TRIPS=1`, written to `docs/stability/round_trips.json`,
 //! which the stability map's generator puts in docs/stability.md.
@@ -40,8 +42,8 @@ use tristimulus::xyz::Xyz;
 const CASES: usize = 1_000_000;
 
 /// Cases of the Jakob–Hanika round trip: each fit is a Newton solve over
-/// the wavelength grid (≈ 17 µs measured, 2 threads: 200,000 in 3.4 s), so
-/// 10⁶ take about 17 s on one core, inside the ~60 s allowed for it.
+/// the wavelength grid (10⁶ in 5.7 s on one thread, measured as in the
+/// module docs), inside the ~60 s allowed for it.
 const JAKOB_CASES: usize = 1_000_000;
 
 /// Cases a chunk holds; each chunk has its own seeded stream.

@@ -132,18 +132,6 @@ pub fn format_bytes(bytes: u64) -> String {
     }
 }
 
-/// `v` in shortest form: as `{}` prints it (the fewest digits that read
-/// back as `v`), but with an exponent beyond 1e16 or below 1e-5 in
-/// magnitude, where `{}` would print hundreds of digits.
-pub fn short(v: f64) -> String {
-    let a = v.abs();
-    if a != 0.0 && a.is_finite() && !(1e-5..1e16).contains(&a) {
-        format!("{v:e}")
-    } else {
-        format!("{v}")
-    }
-}
-
 /// `n` copies of `value`, or an error naming `what` and the bytes when the
 /// allocation fails (never an abort).
 fn filled<T: Clone>(n: usize, value: T, what: &str) -> Result<Vec<T>> {
@@ -756,6 +744,7 @@ mod tests {
 
     #[test]
     fn short_numbers_take_an_exponent_only_where_digits_would_run_on() {
+        use crate::spectrum::io::format_f64 as short;
         assert_eq!(short(1e300), "1e300");
         assert_eq!(short(-25.0), "-25");
         assert_eq!(short(0.5), "0.5");

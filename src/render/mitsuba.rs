@@ -69,7 +69,7 @@ use std::path::{Path, PathBuf};
 
 use roxmltree::{Document, Node, NodeType};
 
-use super::film::{MAX_FILTER_STDDEV, MAX_PIXELS, PIXEL_BYTES, format_bytes, short};
+use super::film::{MAX_FILTER_STDDEV, MAX_PIXELS, PIXEL_BYTES, format_bytes};
 use super::path::{MAX_DEPTH, MAX_EMISSION, MAX_SPP};
 use super::scene::{
     AreaEmitter, Bsdf, ComponentFormat, ConductorIor, Emitter, Film, Filter, FovAxis, Integrator,
@@ -78,6 +78,7 @@ use super::scene::{
     fov_deg_from_focal_length_mm, named_ior,
 };
 use crate::error::{Error, Location, Result};
+use crate::spectrum::io::format_f64;
 
 /// How deeply objects may nest, references included (Mitsuba's own scenes
 /// nest at most four deep; the limit keeps hostile input from exhausting the
@@ -366,22 +367,22 @@ fn tokens(text: &str) -> impl Iterator<Item = &str> {
 /// at 500 nm", "rgb -1, 0.5, 0.5", "a blackbody scaled by -2"), if any.
 fn negative_part(v: &SpectrumValue) -> Option<String> {
     match v {
-        SpectrumValue::Uniform(x) if *x < 0.0 => Some(short(*x)),
+        SpectrumValue::Uniform(x) if *x < 0.0 => Some(format_f64(*x)),
         SpectrumValue::Rgb(c) if c.iter().any(|x| *x < 0.0) => Some(format!(
             "rgb {}, {}, {}",
-            short(c[0]),
-            short(c[1]),
-            short(c[2])
+            format_f64(c[0]),
+            format_f64(c[1]),
+            format_f64(c[2])
         )),
         SpectrumValue::Spectrum(pairs) if pairs.iter().all(|p| p.1 == pairs[0].1) => {
-            pairs.first().filter(|p| p.1 < 0.0).map(|p| short(p.1))
+            pairs.first().filter(|p| p.1 < 0.0).map(|p| format_f64(p.1))
         }
         SpectrumValue::Spectrum(pairs) => pairs
             .iter()
             .find(|p| p.1 < 0.0)
-            .map(|(l, v)| format!("{} at {l} nm", short(*v))),
+            .map(|(l, v)| format!("{} at {l} nm", format_f64(*v))),
         SpectrumValue::Blackbody { scale, .. } if *scale < 0.0 => {
-            Some(format!("a blackbody scaled by {}", short(*scale)))
+            Some(format!("a blackbody scaled by {}", format_f64(*scale)))
         }
         _ => None,
     }
@@ -1389,7 +1390,7 @@ impl<'a, 'i> Parser<'a, 'i> {
                     "parameter \"{name}\" of {} reaches {}; the renderer takes emission up to \
                      {MAX_EMISSION:e} (its images are 32-bit floats); scale the scene's units down",
                     obj.describe(),
-                    short(largest)
+                    format_f64(largest)
                 ),
             ));
         }

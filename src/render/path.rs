@@ -47,7 +47,6 @@ use super::bvh::Bvh;
 use super::camera::Camera;
 use super::film::{
     DEFAULT_MEMORY_LIMIT, Film, FilmBlock, TILE, TILES_PER_THREAD, format_bytes, render_bytes,
-    short,
 };
 use super::geometry::{self, Disk, Hit, Mesh, Ray, Rectangle, Sphere};
 use super::material::Material;
@@ -64,6 +63,7 @@ use crate::error::{Error, Result};
 use crate::models::rgb::RgbSpace;
 use crate::radiometry::hemisphere::{SplitMix64, sample_uniform_sphere};
 use crate::spectrum::dense::{DenselySampled, Interleaved};
+use crate::spectrum::io::format_f64;
 use crate::spectrum::sampling::{SampledWavelengths, WavelengthDensity};
 
 /// The most segments a path has, whatever the scene's `max_depth` and
@@ -104,7 +104,7 @@ fn emission_checked(spectrum: &RenderSpectrum, what: &str) -> Result<()> {
                 format!(
                     "{what}: its emission is {} at {lambda} nm; the renderer takes values up to \
                      {MAX_EMISSION:e} (its images are 32-bit floats); scale the scene's units down",
-                    short(v)
+                    format_f64(v)
                 ),
             ));
         }
@@ -113,7 +113,7 @@ fn emission_checked(spectrum: &RenderSpectrum, what: &str) -> Result<()> {
                 "scene",
                 format!(
                     "{what}: its emission is {} at {lambda} nm; emission cannot be negative",
-                    short(v)
+                    format_f64(v)
                 ),
             ));
         }

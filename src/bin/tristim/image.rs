@@ -494,18 +494,9 @@ fn reserve_probe(bytes: u128) -> Result<(), ()> {
     Vec::<u8>::new().try_reserve_exact(bytes).map_err(|_| ())
 }
 
-/// `bytes` in the largest binary unit that keeps it at least 1, to three
-/// significant digits (`24 GiB`, `192 B`).
+/// `bytes` in the unit that fits, as the renderer's memory errors say it.
 fn memory(bytes: u128) -> String {
-    let mut value = bytes as f64;
-    let mut unit = 0;
-    let units = ["B", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"];
-    while value >= 1024.0 && unit + 1 < units.len() {
-        value /= 1024.0;
-        unit += 1;
-    }
-    let rounded = format!("{value:.3e}").parse::<f64>().unwrap_or(value);
-    format!("{rounded} {}", units[unit])
+    tristimulus::render::film::format_bytes(u64::try_from(bytes).unwrap_or(u64::MAX))
 }
 
 /// An exr error's message without the crate's wrapping.
