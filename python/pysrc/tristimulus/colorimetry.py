@@ -1,0 +1,3 @@
+"""colorimetry, under colour-science's names (re-exported by ``tristimulus``)."""
+
+__all__ = []

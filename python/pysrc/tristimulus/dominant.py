@@ -1,0 +1,3 @@
+"""dominant, under colour-science's names (re-exported by ``tristimulus``)."""
+
+__all__ = []
