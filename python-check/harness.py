@@ -53,6 +53,7 @@ warnings.filterwarnings("ignore")
 
 import numpy as np  # noqa: E402
 import colour  # noqa: E402
+import tristimulus  # noqa: E402
 from colour import SpectralDistribution, SpectralShape  # noqa: E402
 from colour.algebra import (  # noqa: E402
     CubicSplineInterpolator,
@@ -118,10 +119,6 @@ CIE_1931_TABLE_VS_WRIGHT_GUILD = 5e-3
 #: a node near 0 has no meaningful relative error.
 NODES_ON_UNIT_INTERVAL = 1e-13
 
-#: Reference values at least this fraction of their case's largest enter the
-#: elementwise relative error (see the module docs).
-SIGNIFICANT = 1e-3
-
 INTERPOLATORS = {
     "linear": LinearInterpolator,
     "sprague": SpragueInterpolator,
@@ -139,95 +136,11 @@ def tristim_binary() -> str:
     return os.path.join(ROOT, "target", "release", "tristim")
 
 
-class Row:
-    """One function's cases: requests to tristimulus and reference answers."""
-
-    def __init__(self, name, reference, tolerance, covers, note=""):
-        self.name = name
-        self.reference = reference
-        self.tolerance = tolerance
-        self.covers = covers
-        self.note = note
-        self.cases = []  # (request, expected, extract)
-        self.max_abs = 0.0
-        self.max_rel = 0.0
-        self.max_scaled = 0.0
-        self.failures = []
-
-    def case(self, request, expected, extract=None):
-        """Expect ``extract(answer)`` (default: the answer) to equal ``expected``;
-        ``expected`` None means tristimulus must answer with an error."""
-        self.cases.append((request, expected, extract))
-
-
-def illuminant_request(il):
-    """An illuminant as `tristim eval` takes it, with colour-science's linear interpolator."""
-    return {"wavelengths": il.wavelengths.tolist(), "values": il.values.tolist(),
-            "interpolator": "linear"}
-
-
-def flat(value) -> np.ndarray:
-    if isinstance(value, dict):
-        parts = [flat(value[k]) for k in sorted(value)]
-        return np.concatenate(parts) if parts else np.array([])
-    return np.ravel(np.asarray(value, dtype=float))
-
-
-def spectrum_answer(answer):
-    return {"values": answer["values"], "wavelengths": answer["wavelengths"]}
+from rows import SIGNIFICANT, Row, flat  # noqa: E402,F401
 
 
 def sd_expected(sd: SpectralDistribution):
-    return {"values": sd.values.tolist(), "wavelengths": sd.wavelengths.tolist()}
-
-
-def run_rows(rows, binary):
-    requests = []
-    for r, row in enumerate(rows):
-        for c, (request, _, _) in enumerate(row.cases):
-            requests.append(json.dumps({"id": [r, c], **request}, allow_nan=False))
-    proc = subprocess.run(
-        [binary, "eval"], input="\n".join(requests) + "\n", capture_output=True, text=True
-    )
-    if proc.returncode != 0:
-        sys.exit(f"harness: tristim eval failed ({proc.returncode}): {proc.stderr}")
-    answers = {}
-    for line in proc.stdout.splitlines():
-        a = json.loads(line)
-        answers[tuple(a["id"])] = a
-    for r, row in enumerate(rows):
-        for c, (request, expected, extract) in enumerate(row.cases):
-            a = answers.get((r, c))
-            label = f"case {c} ({request['fn']})"
-            if a is None:
-                row.failures.append(f"{label}: no answer")
-                continue
-            if expected is None:
-                if "error" not in a:
-                    row.failures.append(f"{label}: expected an error, got a value")
-                continue
-            if "error" in a:
-                row.failures.append(f"{label}: error: {a['error']}")
-                continue
-            got = flat(extract(a["ok"]) if extract else a["ok"])
-            want = flat(expected)
-            if got.shape != want.shape:
-                row.failures.append(f"{label}: {got.size} values, expected {want.size}")
-                continue
-            diff = np.abs(got - want)
-            scale = float(np.max(np.abs(want))) if want.size else 0.0
-            significant = np.abs(want) >= SIGNIFICANT * scale
-            if diff.size:
-                row.max_abs = max(row.max_abs, float(np.max(diff)))
-                if scale > 0:
-                    row.max_scaled = max(row.max_scaled, float(np.max(diff)) / scale)
-                elif np.max(diff) > 0:
-                    row.max_scaled = np.inf
-                if np.any(significant):
-                    rel = diff[significant] / np.abs(want[significant])
-                    row.max_rel = max(row.max_rel, float(np.max(rel)))
-            if not np.all(np.isfinite(got)):
-                row.failures.append(f"{label}: non-finite values")
+    return {"values": sd.values, "wavelengths": sd.wavelengths}
 
 
 # --------------------------------------------------------------------------
@@ -1230,45 +1143,6 @@ def regeneration_row():
     return row
 
 
-# --------------------------------------------------------------------------
-# Coverage: public library functions with and without a row.
-
-
-def public_functions():
-    """`Type::name` or `module::name` for every `pub fn` in src/ (not the binary)."""
-    import re
-
-    found = set()
-    src = os.path.join(ROOT, "src")
-    for dirpath, _, files in os.walk(src):
-        if os.path.join("src", "bin") in dirpath:
-            continue
-        for f in files:
-            if not f.endswith(".rs"):
-                continue
-            module = os.path.splitext(f)[0]
-            if module == "mod":
-                module = os.path.basename(dirpath)
-            impl = None
-            depth = 0
-            impl_depth = None
-            in_tests = False
-            for line in open(os.path.join(dirpath, f), encoding="utf-8"):
-                stripped = line.strip()
-                if stripped.startswith("#[cfg(test)]"):
-                    in_tests = True
-                m = re.match(r"impl(?:<[^>]*>)?\s+(?:[\w:<>, ]+\s+for\s+)?([A-Z]\w*)", stripped)
-                if m and impl is None and not stripped.startswith("impl std::") and " for " not in stripped:
-                    impl, impl_depth = m.group(1), depth
-                m = re.match(r"pub(?:\(crate\))?\s+(?:const\s+)?fn\s+(\w+)", stripped)
-                if m and not stripped.startswith("pub(crate)") and not in_tests:
-                    found.add(f"{impl}::{m.group(1)}" if impl else f"{module}::{m.group(1)}")
-                depth += line.count("{") - line.count("}")
-                if impl is not None and depth <= impl_depth:
-                    impl = None
-    return found
-
-
 def main() -> int:
     binary = tristim_binary()
     rows = []
@@ -1288,59 +1162,13 @@ def main() -> int:
     rows += chromaticity_rows(Row)
     rows += brdf_rows(Row)
     rows += recovery_rows(Row)
-    run_rows(rows, binary)
     rows += cli_rows(binary)
     rows += model_cli_rows(Row, binary, SIGNIFICANT)
     rows.append(regeneration_row())
 
-    header = ["function", "reference", "cases", "max abs err", "max rel err", "max err/scale",
-              "tolerance", "verdict"]
-    table = []
-    failed = 0
-    for row in rows:
-        measure = row.max_scaled if getattr(row, "scaled_only", False) else max(row.max_rel, row.max_scaled)
-        ok = not row.failures and measure <= row.tolerance
-        failed += not ok
-        cases = len(row.cases) or getattr(row, "static_cases", 0) or getattr(row, "cli_cases", 0)
-        table.append([row.name, row.reference, str(cases), f"{row.max_abs:.3g}",
-                      f"{row.max_rel:.3g}", f"{row.max_scaled:.3g}", f"{row.tolerance:.0e}" if row.tolerance else "0 (exact)",
-                      "pass" if ok else "FAIL"])
-    widths = [max(len(r[i]) for r in table + [header]) for i in range(len(header))]
-    line = " | ".join(h.ljust(w) for h, w in zip(header, widths))
-    print(line)
-    print("-+-".join("-" * w for w in widths))
-    for r in table:
-        print(" | ".join(c.ljust(w) for c, w in zip(r, widths)))
-    for row in rows:
-        if hasattr(row, "scipy_worst"):
-            row.note = row.note.format(scipy=row.scipy_worst, ours=row.max_scaled)
-        for failure in row.failures[:5]:
-            print(f"FAIL {row.name}: {failure}")
-        if row.note:
-            print(f"note {row.name}: {row.note}")
+    import report
 
-    # Coverage.
-    proc = subprocess.run([binary, "eval"], input='{"fn": "functions"}\n', capture_output=True,
-                          text=True, check=True)
-    reachable = set()
-    for entry in json.loads(proc.stdout)["ok"]:
-        reachable.update(entry["covers"])
-    covered = set()
-    for row in rows:
-        covered.update(row.covers)
-    public = public_functions()
-    # Accessors and builders are checked through the rows that use them, not on their own.
-    trivial = {f for f in public if f.split("::")[1] in {
-        "new", "start", "end", "interval", "wavelengths", "values", "len", "name", "from_name",
-        "with_interpolator", "with_extrapolator", "interpolator", "extrapolator", "labels",
-        "n_columns", "range", "aliases", "title", "publication", "source", "file", "kind",
-        "columns", "column", "default", "fmt"}}
-    uncovered = sorted(public - covered - trivial)
-    print(f"\ncoverage: {len(public & covered)} of {len(public)} public library functions have a "
-          f"row ({len(trivial - covered)} accessors/constructors exercised through other rows); "
-          f"no row yet: {', '.join(uncovered) if uncovered else 'none'}")
-    print(f"\n{len(rows) - failed} passed, {failed} failed")
-    return 1 if failed else 0
+    return report.finish(rows, binary, sys.argv[1:])
 
 
 if __name__ == "__main__":
