@@ -1144,31 +1144,35 @@ def regeneration_row():
 
 
 def main() -> int:
-    binary = tristim_binary()
-    rows = []
-    rows += dataset_rows()
-    rows += interpolation_rows()
-    rows += reshape_rows()
-    rows += planck_rows()
-    rows += daylight_rows()
-    rows += multi_rows()
-    rows += csv_rows()
-    rows += colorimetry_rows()
+    """All rows, or those of the families named by ``--family A,B`` (spectra,
+    models, chromaticity, brdf, cli, data)."""
     from models_rows import model_cli_rows, model_rows  # colour models (issue 4)
     from chromaticity_rows import chromaticity_rows  # chromaticity, temperature (issue 5)
     from brdf_rows import brdf_rows, recovery_rows  # BRDFs, Fresnel, photometry (6); recovery (7)
 
-    rows += model_rows(Row)
-    rows += chromaticity_rows(Row)
-    rows += brdf_rows(Row)
-    rows += recovery_rows(Row)
-    rows += cli_rows(binary)
-    rows += model_cli_rows(Row, binary, SIGNIFICANT)
-    rows.append(regeneration_row())
+    families = {
+        "spectra": lambda: dataset_rows() + interpolation_rows() + reshape_rows() + planck_rows()
+        + daylight_rows() + multi_rows() + csv_rows() + colorimetry_rows(),
+        "models": lambda: model_rows(Row),
+        "chromaticity": lambda: chromaticity_rows(Row),
+        "brdf": lambda: brdf_rows(Row) + recovery_rows(Row),
+        "cli": lambda: cli_rows(tristim_binary()) + model_cli_rows(Row, tristim_binary(), SIGNIFICANT),
+        "data": lambda: [regeneration_row()],
+    }
+    argv = sys.argv[1:]
+    chosen = list(families)
+    if "--family" in argv:
+        chosen = argv[argv.index("--family") + 1].split(",")
+        unknown = [f for f in chosen if f not in families]
+        if unknown:
+            sys.exit(f"harness: unknown family {unknown[0]!r}; expected one of {', '.join(families)}")
+    rows = []
+    for family in chosen:
+        rows += families[family]()
 
     import report
 
-    return report.finish(rows, binary, sys.argv[1:])
+    return report.finish(rows, argv)
 
 
 if __name__ == "__main__":

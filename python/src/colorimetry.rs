@@ -4,6 +4,8 @@ use pyo3::prelude::*;
 
 /// Registers this family.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
-    let _ = m;
+    // What colour-science lacks: datasets, CSV, quadrature, wavelength densities.
+    let sub = crate::submodule(m, "spectrum")?;
+    let _ = sub;
     Ok(())
 }

@@ -14,7 +14,10 @@ from .colorimetry import *  # noqa: F401,F403
 from .dominant import *  # noqa: F401,F403
 from .models import *  # noqa: F401,F403
 from .temperature import *  # noqa: F401,F403
-from . import brdf, chromaticity, colorimetry, dominant, models, radiometry, recovery, render, temperature  # noqa: F401
+from . import (  # noqa: F401
+    brdf, chromaticity, colorimetry, dominant, models, radiometry, recovery, render, spectrum,
+    temperature,
+)
 from .colorimetry import __all__ as _colorimetry_all
 from .dominant import __all__ as _dominant_all
 from .models import __all__ as _models_all

@@ -6,6 +6,7 @@ from . import models as models
 from . import radiometry as radiometry
 from . import recovery as recovery
 from . import render as render
+from . import spectrum as spectrum
 from . import temperature as temperature
 from ._tristimulus import MultiSpectrum as MultiSpectrum
 from ._tristimulus import Spectrum as Spectrum

@@ -1,0 +1,1 @@
+"""Stubs of tristimulus.spectrum."""
