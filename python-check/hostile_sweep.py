@@ -1181,7 +1181,7 @@ def gen_options(rng):
                 add(cmd, argv[:i] + argv[i + 2 :] + [a], outputs=outs)
     for argv in (["spectrum"], [], ["help"], ["help", "convert"], ["--version"], ["spectrum", "bogus"], ["Convert"],
                  ["convert"], ["render"], ["image"], ["image", "convert"], ["gamut"], ["radiometry"], ["brdf"],
-                 ["eval", "--bogus"], ["spectrum", "list", "--kind", "bogus"], ["spectrum", "list", "--kind", "illuminant"],
+                 ["spectrum", "list", "--kind", "bogus"], ["spectrum", "list", "--kind", "illuminant"],
                  ["spectrum", "list", "--kind", ""], ["--", "convert"], ["-"], ["\u00e9"], ["convert\0"]):
         if any("\0" in a for a in argv):
             continue
@@ -1424,10 +1424,6 @@ def gen_pipes(rng):
                           note="a writer that pauses 1 s, then closes"))
         for dev in ("/dev/zero", "/dev/urandom"):
             cases.append(Case("pipes", cmd, argv, stdin=("dev", dev), expect="data", check=check, slow=True, note=dev))
-    # eval endpoint: JSON lines
-    for body in [b"", b"{}\n", b"not json\n", b'{"function":"bogus"}\n', b"\xff\n", b"[" * 100000 + b"\n",
-                 b'{"fn":"cct","args":[1e999]}\n', b"\0\n", b"{" + b'"a":' * 10000 + b"1" + b"}" * 10000 + b"\n"]:
-        cases.append(Case("pipes", "eval", ["eval"], stdin=body, expect=None, check=("any", {})))
     return cases
 
 
@@ -2277,7 +2273,7 @@ def run_case(case: Case, binary: str, base: str, opts) -> Result:
 def reads_stdin(case: Case) -> bool:
     """The command reads stdin lines (no values in its arguments)."""
     head = case.argv[:2]
-    if head[:1] in (["cct"], ["dominant-wavelength"], ["eval"]) or head in (["gamut", "inside"], ["gamut", "clip"]):
+    if head[:1] in (["cct"], ["dominant-wavelength"]) or head in (["gamut", "inside"], ["gamut", "clip"]):
         return True
     if head[:1] == ["convert"]:
         rest, skip = [], False

@@ -307,3 +307,14 @@ fn negative_values_in_sample_illuminant_or_batch_are_errors_naming_the_wavelengt
     let err = rows_to_xyz(&weights, &[&nan]).unwrap_err().to_string();
     assert!(err.contains("row 0") && err.contains("not finite"), "{err}");
 }
+
+/// Regression (found through the old `tristim eval` endpoint): extrapolating
+/// a spectrum whose samples are one ulp apart to 100 000 nm stepped by that
+/// interval and aborted with "capacity overflow"; it is an error now.
+#[test]
+fn extrapolate_with_a_one_ulp_data_interval_is_an_error_not_an_abort() {
+    let s = Spectrum::new(vec![1.0, 1.0000000000000002], vec![1.0, 2.0]).unwrap();
+    let shape = SpectralShape::new(1.0, 100_000.0, 1.0).unwrap();
+    let err = s.extrapolate(shape, None).unwrap_err().to_string();
+    assert!(err.contains("samples"), "{err}");
+}

@@ -50,7 +50,7 @@ fn run_on_dev_zero(args: &[&str], limit: Duration) -> Output {
     child.wait_with_output().expect("collect tristim's output")
 }
 
-/// Generous for reading 64 KiB (or eval's 16 MiB) and stopping; reading
+/// Generous for reading 64 KiB and stopping; reading
 /// /dev/zero until allocation fails took minutes.
 const DEV_ZERO_LIMIT: Duration = Duration::from_secs(20);
 
@@ -65,11 +65,6 @@ fn stdin_of_dev_zero_stops_at_the_line_limit_for_every_stdin_command() {
             "{command:?}"
         );
     }
-    let err = assert_data_error(&run_on_dev_zero(&["eval"], DEV_ZERO_LIMIT));
-    assert!(
-        err.contains("<stdin> line 1: the line is longer than 16777216 bytes (16 MiB)"),
-        "{err}"
-    );
 }
 
 #[test]

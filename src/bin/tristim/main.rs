@@ -10,7 +10,6 @@
 mod brdf;
 mod chromaticity;
 mod convert;
-mod eval;
 mod image;
 mod input;
 mod output;
@@ -54,10 +53,6 @@ enum Command {
     /// Colour difference of Lab pairs: one from the arguments, or six values
     /// per stdin line.
     DeltaE(convert::DeltaEArgs),
-    /// JSON-lines evaluation endpoint over the library's public functions
-    /// (one request per stdin line, one answer per stdout line); the
-    /// colour-science harness drives this.
-    Eval,
     /// OpenEXR images: convert whole images between RGB spaces and XYZ.
     #[command(subcommand)]
     Image(image::ImageCommand),
@@ -164,7 +159,6 @@ fn main() -> ExitCode {
     let mut out = io::BufWriter::new(stdout.lock());
     let result = match cli.command {
         Command::Spectrum(command) => spectrum::run(command, &mut out),
-        Command::Eval => eval::run(io::stdin().lock(), &mut out),
         Command::Convert(args) => convert::run_convert(args, io::stdin().lock(), &mut out),
         Command::DeltaE(args) => convert::run_delta_e(args, io::stdin().lock(), &mut out),
         Command::DominantWavelength(args) => {
