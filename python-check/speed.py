@@ -1,13 +1,22 @@
 #!/usr/bin/env python3
-"""Time spectrum operations in colour-science and tristimulus on the same
-inputs, in one script, and print the ratio.
+"""Time colour-science and tristimulus on the same arrays, in one process,
+and print the ratios.
 
-    python3 python-check/speed.py
+    python3 python-check/speed.py              # the Python package against colour-science
+    python3 python-check/speed.py --library    # also the Rust library's own examples
 
-colour-science is timed with ``timeit`` (best of 7 repeats, caching off);
-tristimulus by ``examples/spectrum_speed.rs`` (best of 7 batches of about 20
-ms each), built in release mode. Machines here are noisy; the ratio of the
-two, measured minutes apart on the same machine, is the number to read.
+The first table calls the ``tristimulus`` package (built into the harness's
+environment) and colour-science in the same process on the same numpy
+arrays, per core: tristimulus runs on one rayon thread
+(``RAYON_NUM_THREADS=1``, set before it is imported), colour-science is
+numpy on one thread. colour-science is timed with caching off (as its notes
+advise for timing) and, where its cache changes anything, with caching on,
+each stated. Times are the best of 7 repeats (``timeit``). Machines here are
+noisy: the ratio of the two, measured seconds apart, is the number to read.
+
+``--library`` adds the older tables, which time the Rust library itself
+through ``examples/spectrum_speed.rs``, ``bulk_speed.rs`` and
+``chart_cct_methods.rs`` against colour-science one call at a time.
 
 colour-science's ``interpolate`` and ``align`` work in place, so its side
 times ``sd.copy().interpolate(...)``: tristimulus returns a new spectrum, and
@@ -30,6 +39,9 @@ from bootstrap import ensure_environment  # noqa: E402
 
 ensure_environment(__file__)
 
+# Per core: one rayon thread, fixed before the package first starts its pool.
+os.environ.setdefault("RAYON_NUM_THREADS", "1")
+
 import warnings  # noqa: E402
 
 warnings.filterwarnings("ignore")
@@ -50,6 +62,118 @@ def best(stmt, number=None):
 
 
 def main() -> int:
+    package()
+    if "--library" in sys.argv[1:]:
+        library()
+    return 0
+
+
+def package():
+    """The package against colour-science, same process, same arrays, per core."""
+    import tristimulus
+
+    n = 1_000_000
+    rng = np.random.default_rng(16)
+    rgb = rng.uniform(0, 1, (n, 3))
+    d65 = np.array([0.3127, 0.3290])
+    xyz = colour.sRGB_to_XYZ(rgb)
+    lab = colour.XYZ_to_Lab(xyz, d65)
+    lab2 = lab + rng.normal(0, 3, lab.shape)
+    cmfs = colour.MSDS_CMFS["CIE 1931 2 Degree Standard Observer"]
+    d65_sd = colour.SDS_ILLUMINANTS["D65"]
+    batch = rng.uniform(0, 1, (10_000, 471))
+    uv = np.column_stack([rng.uniform(0.20, 0.30, n), rng.uniform(0.30, 0.36, n)])
+    xy = colour.UCS_uv_to_xy(uv)
+    few = slice(0, 1000)  # colour-science's slow per-point methods are timed on 10^3 and scaled
+
+    def per_item(f, count):
+        return best(f, number=1) / count
+
+    rows = []
+
+    def row(name, count, theirs, ours, check=None, note=""):
+        t_c = per_item(theirs, count[0])
+        t_o = per_item(ours, count[1])
+        err = ""
+        if check is not None:
+            a, b = check
+            scale = np.max(np.abs(b))
+            err = f"{np.max(np.abs(np.asarray(a) - np.asarray(b))) / scale:.1e}"
+        rows.append((name, t_c, t_o, t_c / t_o, err, note))
+
+    colour.utilities.set_caching_enable(False)
+    row("XYZ_to_Lab", (n, n), lambda: colour.XYZ_to_Lab(xyz, d65),
+        lambda: tristimulus.XYZ_to_Lab(xyz, d65),
+        (tristimulus.XYZ_to_Lab(xyz, d65), colour.XYZ_to_Lab(xyz, d65)))
+    row("sRGB_to_XYZ", (n, n), lambda: colour.sRGB_to_XYZ(rgb), lambda: tristimulus.sRGB_to_XYZ(rgb),
+        (tristimulus.sRGB_to_XYZ(rgb), colour.sRGB_to_XYZ(rgb)))
+    row("XYZ_to_RGB (Display P3, no encoding)", (n, n),
+        lambda: colour.XYZ_to_RGB(xyz, "Display P3"), lambda: tristimulus.XYZ_to_RGB(xyz, "Display P3"),
+        (tristimulus.XYZ_to_RGB(xyz, "Display P3"), colour.XYZ_to_RGB(xyz, "Display P3")))
+    row("delta_E CIE 2000", (n, n), lambda: colour.delta_E(lab, lab2, method="CIE 2000"),
+        lambda: tristimulus.delta_E(lab, lab2, method="CIE 2000"),
+        (tristimulus.delta_E(lab, lab2, method="CIE 2000"), colour.delta_E(lab, lab2, method="CIE 2000")))
+    shape = colour.SpectralShape(360, 830, 1)
+    row("msds_to_XYZ Integration (10^4 × 471)", (10_000, 10_000),
+        lambda: colour.msds_to_XYZ(batch, cmfs, d65_sd, method="Integration", shape=shape),
+        lambda: tristimulus.msds_to_XYZ(batch, cmfs, d65_sd, method="Integration", shape=shape),
+        (tristimulus.msds_to_XYZ(batch, cmfs, d65_sd, method="Integration", shape=shape),
+         colour.msds_to_XYZ(batch, cmfs, d65_sd, method="Integration", shape=shape)))
+    one_pass = per_item(lambda: np.add.reduce(batch, axis=None), 10_000)
+    rows.append(("  one pass over the same array (np.add.reduce)", None, one_pass, None, "", "the floor"))
+    row("uv_to_CCT Ohno 2013 (caching off)", (1000, n),
+        lambda: colour.uv_to_CCT(uv[few], method="Ohno 2013"),
+        lambda: tristimulus.uv_to_CCT(uv, method="Ohno 2013"),
+        (tristimulus.uv_to_CCT(uv[few], method="Ohno 2013"), colour.uv_to_CCT(uv[few], method="Ohno 2013")),
+        note="colour on 10^3")
+    colour.utilities.set_caching_enable(True)
+    colour.uv_to_CCT(uv[:2], method="Ohno 2013")  # warm its cached Planckian table
+    row("uv_to_CCT Ohno 2013 (caching on)", (1000, n),
+        lambda: colour.uv_to_CCT(uv[few], method="Ohno 2013"),
+        lambda: tristimulus.uv_to_CCT(uv, method="Ohno 2013"), note="colour on 10^3")
+    colour.utilities.set_caching_enable(False)
+    row("dominant_wavelength (CIE 1931 2°)", (1000, n),
+        lambda: colour.dominant_wavelength(xy[few], d65, cmfs),
+        lambda: tristimulus.dominant_wavelength(xy, d65, cmfs),
+        note="colour on 10^3; ours exact, colour's snapped to 1 nm")
+
+    threads = os.environ.get("RAYON_NUM_THREADS")
+    print(f"The package against colour-science {colour.__version__}, same process, same arrays; "
+          f"tristimulus on {threads} thread(s) (RAYON_NUM_THREADS), ns per item, best of 7")
+    print(f"{'function':<48} {'colour':>11} {'tristimulus':>12} {'ratio':>9} {'max err/scale':>14}")
+    for name, t_c, t_o, ratio, err, note in rows:
+        c = f"{t_c:11.1f}" if t_c is not None else " " * 11
+        r = f"{ratio:8.1f}×" if ratio is not None else " " * 9
+        print(f"{name:<48} {c} {t_o:12.2f} {r} {err:>14}  {note}")
+    call_overhead()
+
+
+def call_overhead():
+    """One colour per call: where the microsecond goes."""
+    import math
+
+    import tristimulus
+
+    one = [0.2, 0.3, 0.4]
+    one_array = np.array(one)
+    white = [0.3127, 0.3290]
+    per = lambda f: best(f, number=200_000)  # noqa: E731
+    parts = [
+        ("XYZ_to_Lab(list of 3 floats)", per(lambda: tristimulus.XYZ_to_Lab(one))),
+        ("XYZ_to_Lab(list, white as list)", per(lambda: tristimulus.XYZ_to_Lab(one, white))),
+        ("XYZ_to_Lab(numpy array of 3)", per(lambda: tristimulus.XYZ_to_Lab(one_array))),
+        ("colour.XYZ_to_Lab(list of 3 floats)", per(lambda: colour.XYZ_to_Lab(one))),
+        ("  a C call with 2 floats (math.hypot)", per(lambda: math.hypot(0.2, 0.3))),
+        ("  np.empty(3) (the result array alone)", per(lambda: np.empty(3))),
+        ("  np.asarray(list of 3) (what the list path avoids)", per(lambda: np.asarray(one))),
+    ]
+    print()
+    print("One colour per call (ns per call; Python's own call of a lambda included)")
+    for name, t in parts:
+        print(f"{name:<52} {t:9.0f}")
+
+
+def library() -> int:
     patch = colour.SDS_COLOURCHECKERS["ColorChecker N Ohta"]["dark skin"]
     d65 = colour.SDS_ILLUMINANTS["D65"]
     one_nm = SpectralShape(380, 780, 1)
@@ -79,6 +203,8 @@ def main() -> int:
             lambda: colour.msds_to_XYZ(batch, cmfs, d65, method="Integration", shape=cmfs.shape),
             number=1) / 10_000,
     }
+    print()
+    print("The Rust library (examples/spectrum_speed.rs), one call at a time")
     print(f"{'operation':<36} {'colour-science':>16} {'tristimulus':>14} {'ratio':>10}")
     for key, t in theirs.items():
         print(f"{key:<36} {t / 1e3:>13.2f} µs {ours[key]:>11.1f} ns {t / ours[key]:>9.0f}×")
