@@ -1172,7 +1172,7 @@ def main() -> int:
 
     import report
 
-    return report.finish(rows, argv)
+    return report.finish(rows, argv, all_families=chosen == list(families))
 
 
 if __name__ == "__main__":

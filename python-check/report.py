@@ -133,10 +133,57 @@ def coverage(rows):
     return check, lines, summary
 
 
-def finish(rows, argv):
+README = os.path.join(ROOT, "README.md")
+SUMMARY_START = "<!-- harness-summary: written by `python3 python-check/harness.py --update-readme` -->"
+SUMMARY_END = "<!-- /harness-summary -->"
+
+
+def summary_text(rows, summary):
+    kinds = {k: sum(r.kind == k for r in rows) for k in KINDS}
+    cases = sum(r.cases for r in rows)
+    values = sum(r.compared for r in rows)
+    errors = sum(r.errors_checked for r in rows)
+    return (f"{len(rows)} rows of functions ({kinds['colour-science']} against colour-science, "
+            f"{kinds['independent']} against independent references, "
+            f"{kinds['self-consistency']} self-consistency), {cases} cases, {values} values "
+            f"compared and {errors} expected errors checked by their message; coverage: "
+            f"{summary['reached']} of {summary['public']} public library functions reached "
+            f"through the package, {summary['package_called']} of {summary['package']} package "
+            "functions called.")
+
+
+def readme_row(rows, summary, argv, all_families):
+    """A row that fails when README.md's generated summary is not this run's."""
+    row = Row("README.md's harness summary is this run's", "the README block between "
+              "harness-summary markers", 0.0, kind="self-consistency")
+    text = summary_text(rows, summary)
+    readme = open(README, encoding="utf-8").read()
+    if SUMMARY_START not in readme or SUMMARY_END not in readme:
+        row.fail("README.md has no harness-summary block")
+        return row
+    head, rest = readme.split(SUMMARY_START, 1)
+    current, tail = rest.split(SUMMARY_END, 1)
+    if not all_families:
+        row.note = "not checked: only some families ran"
+        row.errors_checked = 1
+        return row
+    if current.strip() != text:
+        if "--update-readme" in argv:
+            with open(README, "w", encoding="utf-8") as f:
+                f.write(head + SUMMARY_START + "\n" + text + "\n" + SUMMARY_END + tail)
+            row.note = "rewritten"
+        else:
+            row.fail("stale; run python3 python-check/harness.py --update-readme (this run: "
+                     f"{text})")
+    row.cases = row.errors_checked = 1
+    return row
+
+
+def finish(rows, argv, all_families=True):
     """Print the table and coverage; return the exit status."""
     check, coverage_lines, summary = coverage(rows)
-    rows = rows + [check]
+    readme = readme_row(rows, summary, argv, all_families)
+    rows = rows + [check, readme]
     header = ["function", "reference", "cases", "values", "max abs err", "max rel err",
               "max err/scale", "tolerance", "verdict"]
     failed = 0
