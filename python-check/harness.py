@@ -99,11 +99,27 @@ SAME_SPLINE_OTHER_SOLVER = 1e-12
 #: 1e5 × 1e-16 ≈ 1e-11 relative to the values' scale.
 SPLINE_NEAR_COINCIDENT_KNOTS = 1e-11
 
-#: Spectrum → XYZ by the same method: the issue's acceptance bound. The
-#: difference is sums of a few hundred products in another order (BLAS dot
-#: products in colour-science) and the normalising constant applied at
-#: another step, so the observed errors are a few 1e-15.
-SAME_INTEGRAL = 1e-10
+#: Spectrum → XYZ by the same method: sums of a few hundred products in
+#: another order (BLAS dot products in colour-science, FMA lanes here) and
+#: the normalising constant applied at another step. Observed: a few 1e-15;
+#: 1e-12 is the same-algorithm bound (SAME_ALGORITHM), not the 1e-10 it was.
+SAME_INTEGRAL = SAME_ALGORITHM
+
+#: Gauss–Legendre (4096 nodes) against colour's Integration on a 0.01 nm
+#: grid: two approximations of the same integral; see the row's bound.
+GAUSS_LEGENDRE_VS_FINE_GRID = 1e-6
+
+#: The integral of a wavelength density over its range: quad is exact to
+#: ~1e-13 here; pbrt-v4's visible constant is given to 8 digits.
+DENSITY_NORMALISATION = 1e-7
+
+#: Inverse-CDF sampling against the exact inverse, relative to the
+#: wavelengths (or CDF values): pbrt-v4's visible inverse uses constants to
+#: 8–9 digits.
+SAMPLE_INVERSE_CDF_NM = 1e-7
+#: cdf(sample(u)) against u, absolute: the same inverse's error times the
+#: density (≤ 0.004/nm).
+CDF_OF_SAMPLE = 1.2e-7
 
 #: The Wright & Guild RGB CMFs (Broadbent's 2009 recomputation from the
 #: original data) turned into XYZ against the CIE 1931 XYZ table: the CIE
@@ -143,6 +159,19 @@ def sd_expected(sd: SpectralDistribution):
     return {"values": sd.values, "wavelengths": sd.wavelengths}
 
 
+def spectrum_answer(s):
+    """A package Spectrum as the dict ``sd_expected`` builds."""
+    return {"values": s.values, "wavelengths": s.wavelengths}
+
+
+def multi_answer(m):
+    return {"wavelengths": m.wavelengths, "columns": m.values.T}
+
+
+T = tristimulus
+S = tristimulus.spectrum
+
+
 # --------------------------------------------------------------------------
 # Rows
 
@@ -172,25 +201,31 @@ def dataset_rows():
     for key, sd in checker.items():
         tables.append((f"colorchecker-ohta/{key}", sd))
 
-    row = Row("datasets (every table, value for value)", "colour-science datasets", EXACT,
-              ["datasets::find", "datasets::all", "Spectrum::named", "MultiSpectrum::named"])
+    row = Row("datasets (every table, value for value)", "colour-science datasets", EXACT)
+
+    def loaded(name):
+        d = S.dataset(name)
+        m = T.MultiSpectrum.named(name)
+        out = {"wavelengths": d["wavelengths"], "columns": d["values"].T,
+               "multi": multi_answer(m)}
+        if d["values"].shape[1] == 1:
+            out["single"] = spectrum_answer(T.Spectrum.named(name))
+        return out
+
     for name, obj in tables:
         values = obj.values
-        columns = values.T.tolist() if values.ndim == 2 else [values.tolist()]
-        want = {"wavelengths": obj.wavelengths.tolist(), "columns": columns,
-                "multi": {"wavelengths": obj.wavelengths.tolist(), "columns": columns}}
+        columns = values.T if values.ndim == 2 else values[None, :]
+        want = {"wavelengths": obj.wavelengths, "columns": columns,
+                "multi": {"wavelengths": obj.wavelengths, "columns": columns}}
         if len(columns) == 1:
-            want["single"] = {"wavelengths": obj.wavelengths.tolist(), "values": columns[0]}
-        row.case(
-            {"fn": "dataset", "name": name},
-            want,
-            lambda a: {k: v for k, v in a.items()
-                       if k in ("wavelengths", "columns", "multi") or (k == "single" and v)},
-        )
+            want["single"] = {"wavelengths": obj.wavelengths, "values": columns[0]}
+        row.case(lambda name=name: loaded(name), want)
     # colour-science's own keys reach the same tables.
-    row.case({"fn": "dataset", "name": "CIE 1931 2 Degree Standard Observer"},
-             {"columns": MSDS_CMFS["CIE 1931 2 Degree Standard Observer"].values.T.tolist()},
-             lambda a: {"columns": a["columns"]})
+    row.case(lambda: S.dataset("CIE 1931 2 Degree Standard Observer")["values"].T,
+             MSDS_CMFS["CIE 1931 2 Degree Standard Observer"].values.T)
+    # The list names every table above.
+    row.case(lambda: [float(S.dataset(name)["name"] in {d["name"] for d in S.datasets()})
+                      for name, _ in tables], [1.0] * len(tables))
     row.note = f"{len(tables)} datasets"
     return [row]
 
@@ -288,6 +323,7 @@ def exact_spline(xs, ys, targets):
     return out
 
 
+
 def interpolation_rows():
     rows = []
     targets = [
@@ -300,35 +336,33 @@ def interpolation_rows():
             if name == "sprague" and regularity == "irregular":
                 continue
             tol = SAME_SPLINE_OTHER_SOLVER if name == "cubic" else SAME_ALGORITHM
-            row = Row(f"Spectrum::interpolate {name}, {regularity}",
-                      f"SpectralDistribution.interpolate({cls.__name__})", tol,
-                      ["Spectrum::interpolate"])
-            for _, w, v in inputs:
+            row = Row(f"Spectrum.interpolate {name}, {regularity}",
+                      f"SpectralDistribution.interpolate({cls.__name__})", tol)
+            for k, (_, w, v) in enumerate(inputs):
                 for target in targets:
                     shape = target(w)
                     sd = sd_of(w, v).interpolate(shape, interpolator=cls)
-                    row.case({"fn": "interpolate", "wavelengths": list(map(float, w)),
-                              "values": list(map(float, v)),
-                              "shape": [shape.start, shape.end, shape.interval],
-                              "interpolator": name},
+                    # The interpolator by name and as colour's class, in turn.
+                    how = name if k % 2 else cls
+                    row.case(lambda w=w, v=v, shape=shape, how=how:
+                             T.Spectrum(v, w).interpolate(shape, interpolator=how),
                              sd_expected(sd), spectrum_answer)
             rows.append(row)
     # The default (CIE 167) choice: Sprague if regular, cubic spline if not.
-    row = Row("Spectrum::interpolate default (CIE 167 choice)",
-              "SpectralDistribution.interpolate()", SAME_ALGORITHM, ["Spectrum::interpolate"])
+    row = Row("Spectrum.interpolate default (CIE 167 choice)",
+              "SpectralDistribution.interpolate()", SAME_ALGORITHM)
     for _, w, v in regular_inputs() + irregular_inputs():
         shape = SpectralShape(w[0], w[-1], 1)
         sd = sd_of(w, v).interpolate(shape)
-        row.case({"fn": "interpolate", "wavelengths": list(map(float, w)),
-                  "values": list(map(float, v)), "shape": [shape.start, shape.end, 1.0]},
+        row.case(lambda w=w, v=v: T.Spectrum(v, w).interpolate((w[0], w[-1], 1.0)),
                  sd_expected(sd), spectrum_answer)
     rows.append(row)
     # Knots that nearly coincide: against the exact spline, not colour-science.
-    row = Row("Spectrum::interpolate cubic, knots down to 1e-3 nm apart",
+    row = Row("Spectrum.sample cubic, knots down to 1e-3 nm apart",
               "exact not-a-knot spline (rational arithmetic)", SPLINE_NEAR_COINCIDENT_KNOTS,
-              ["Spectrum::interpolate"],
-              note="scipy (colour-science) is off the exact spline by up to "
-                   "{scipy:.2g} of scale on these inputs, tristimulus by {ours:.2g}")
+              kind="independent",
+              bound="rounding in the tridiagonal solve amplified by span/gap ≤ 1e5 (see "
+                    "SPLINE_NEAR_COINCIDENT_KNOTS)")
     scipy_worst = 0.0
     for case in range(8):
         n = 4 + case
@@ -343,58 +377,51 @@ def interpolation_rows():
         scale = max(abs(e) for e in exact)
         theirs = CubicSplineInterpolator(w, v)(grid)
         scipy_worst = max(scipy_worst, float(np.max(np.abs(theirs - exact))) / scale)
-        row.case({"fn": "sample", "wavelengths": w.tolist(), "values": v.tolist(),
-                  "at": grid.tolist(), "interpolator": "cubic"}, exact)
-    row.scipy_worst = scipy_worst
+        row.case(lambda w=w, v=v, grid=grid: T.Spectrum(v, w, interpolator="cubic").sample(grid),
+                 exact)
+    row.note = (f"scipy (colour-science) is off the exact spline by up to {scipy_worst:.2g} of "
+                "scale on these inputs")
     rows.append(row)
     # No interpolator given: colour-science keeps a linear one and otherwise
     # applies the CIE 167 choice, whatever Sprague/spline the spectrum carries.
-    row = Row("Spectrum::interpolate with the spectrum's own interpolator",
-              "SpectralDistribution(interpolator=X).interpolate()", SAME_ALGORITHM,
-              ["Spectrum::interpolate", "Spectrum::with_interpolator"])
+    row = Row("Spectrum.interpolate with the spectrum's own interpolator",
+              "SpectralDistribution(interpolator=X).interpolate()", SAME_ALGORITHM)
     for own, cls in INTERPOLATORS.items():
         for _, w, v in regular_inputs()[:6] + irregular_inputs():
             shape = SpectralShape(w[0], w[-1], 1)
             sd = SpectralDistribution(np.asarray(v, float), np.asarray(w, float), interpolator=cls)
-            row.case({"fn": "interpolate", "wavelengths": list(map(float, w)),
-                      "values": list(map(float, v)), "own_interpolator": own,
-                      "shape": [shape.start, shape.end, 1.0]},
+            row.case(lambda w=w, v=v, cls=cls, shape=shape:
+                     T.Spectrum(v, w, interpolator=cls).interpolate(shape),
                      sd_expected(sd.interpolate(shape)), spectrum_answer)
     rows.append(row)
     # Direct evaluation anywhere, inside and outside the data (sd[x]).
-    row = Row("Spectrum::sample (inside and beyond the data)",
-              "SpectralDistribution[x] with the same interpolator", SAME_ALGORITHM,
-              ["Spectrum::sample", "Spectrum::value_at", "Spectrum::evaluator", "Evaluator::value",
-               "Evaluator::values"])
+    row = Row("Spectrum.sample / value_at / evaluate (inside and beyond the data)",
+              "SpectralDistribution[x] with the same interpolator", SAME_ALGORITHM)
     for name, cls in INTERPOLATORS.items():
         for _, w, v in regular_inputs()[:6] + (irregular_inputs() if name != "sprague" else []):
             at = np.sort(RNG.uniform(w[0] - 30, w[-1] + 30, 50))
             sd = SpectralDistribution(np.asarray(v, float), np.asarray(w, float), interpolator=cls)
-            row.case({"fn": "sample", "wavelengths": list(map(float, w)),
-                      "values": list(map(float, v)), "at": at.tolist(), "interpolator": name},
-                     sd[at].tolist())
+            ours = T.Spectrum(v, w, interpolator=name)
+            row.case(lambda ours=ours, at=at: ours.sample(at), sd[at])
             # One wavelength at a time through value_at.
-            row.case({"fn": "sample", "wavelengths": list(map(float, w)),
-                      "values": list(map(float, v)), "at": at[::10].tolist(),
-                      "interpolator": name, "pointwise": True}, sd[at[::10]].tolist())
+            row.case(lambda ours=ours, at=at: [ours.value_at(float(x)) for x in at[::10]],
+                     sd[at[::10]])
             # Through the reusable evaluator, unsorted.
             shuffled = RNG.permutation(at)
-            row.case({"fn": "sample", "wavelengths": list(map(float, w)),
-                      "values": list(map(float, v)), "at": shuffled.tolist(),
-                      "interpolator": name, "evaluator": True}, sd[shuffled].tolist())
+            row.case(lambda ours=ours, s=shuffled: ours.evaluate(s), sd[shuffled])
     rows.append(row)
     # Failing gracefully: too few samples, Sprague on irregular data.
     row = Row("interpolation where it breaks down (errors expected)",
-              "colour-science raises too", EXACT, ["Spectrum::interpolate"])
-    row.case({"fn": "interpolate", "wavelengths": [400, 410, 420, 430, 440],
-              "values": [1, 2, 3, 4, 5], "shape": [400, 440, 1], "interpolator": "sprague"}, None)
-    row.case({"fn": "interpolate", "wavelengths": [400, 410, 420],
-              "values": [1, 2, 3], "shape": [400, 420, 1], "interpolator": "cubic"}, None)
+              "colour-science raises too", EXACT)
+    row.case(lambda: T.Spectrum([1, 2, 3, 4, 5], [400, 410, 420, 430, 440]).interpolate(
+        (400, 440, 1), interpolator="sprague"), None, error="needs at least 6 samples")
+    row.case(lambda: T.Spectrum([1, 2, 3], [400, 410, 420]).interpolate(
+        (400, 420, 1), interpolator="cubic"), None, error="needs at least 4 samples")
     w = irregular_wavelengths(10)
-    row.case({"fn": "interpolate", "wavelengths": w.tolist(), "values": smooth_values(w).tolist(),
-              "shape": [400, 700, 1], "interpolator": "sprague"}, None)
-    row.case({"fn": "interpolate", "wavelengths": [400, 410, 420, 430, 440, 450],
-              "values": [1, 2, 3, 4, 5, 6], "shape": [500, 600, 1]}, None)
+    row.case(lambda w=w: T.Spectrum(smooth_values(w), w).interpolate(
+        (400, 700, 1), interpolator="sprague"), None, error="needs regularly spaced wavelengths")
+    row.case(lambda: T.Spectrum([1, 2, 3, 4, 5, 6], [400, 410, 420, 430, 440, 450]).interpolate(
+        (500, 600, 1)), None, error="does not overlap")
     rows.append(row)
     return rows
 
@@ -404,235 +431,252 @@ def reshape_rows():
     inputs = regular_inputs() + irregular_inputs()
     shapes = [SpectralShape(360, 830, 1), SpectralShape(350.5, 800, 5), SpectralShape(300, 780, 10)]
     for method in ["constant", "linear"]:
-        row = Row(f"Spectrum::extrapolate {method}",
-                  f"SpectralDistribution.extrapolate(method={method.title()!r})", SAME_ALGORITHM,
-                  ["Spectrum::extrapolate"])
-        for _, w, v in inputs:
+        row = Row(f"Spectrum.extrapolate {method}",
+                  f"SpectralDistribution.extrapolate(method={method.title()!r})", SAME_ALGORITHM)
+        for k, (_, w, v) in enumerate(inputs):
             for shape in shapes:
-                sd = sd_of(w, v).extrapolate(shape, extrapolator_kwargs={
-                    "method": method.title(), "left": None, "right": None})
-                row.case({"fn": "extrapolate", "wavelengths": list(map(float, w)),
-                          "values": list(map(float, v)),
-                          "shape": [shape.start, shape.end, shape.interval],
-                          "extrapolator": method}, sd_expected(sd), spectrum_answer)
+                kwargs = {"method": method.title(), "left": None, "right": None}
+                sd = sd_of(w, v).extrapolate(shape, extrapolator_kwargs=kwargs)
+                # colour's extrapolator_kwargs, and the extrapolator by name, in turn.
+                call = ((lambda w=w, v=v, shape=shape, kwargs=kwargs:
+                         T.Spectrum(v, w).extrapolate(shape, extrapolator_kwargs=kwargs))
+                        if k % 2 else
+                        (lambda w=w, v=v, shape=shape, method=method:
+                         T.Spectrum(v, w).extrapolate(shape, extrapolator=method)))
+                row.case(call, sd_expected(sd), spectrum_answer)
         rows.append(row)
-    row = Row("Spectrum::align (interpolate, then extrapolate)", "SpectralDistribution.align",
-              SAME_ALGORITHM, ["Spectrum::align"])
+    row = Row("Spectrum.align (interpolate, then extrapolate)", "SpectralDistribution.align",
+              SAME_ALGORITHM)
     for _, w, v in inputs:
         for shape in shapes:
             sd = sd_of(w, v).align(shape)
-            row.case({"fn": "align", "wavelengths": list(map(float, w)),
-                      "values": list(map(float, v)),
-                      "shape": [shape.start, shape.end, shape.interval]},
+            row.case(lambda w=w, v=v, shape=shape: T.Spectrum(v, w).align(shape),
                      sd_expected(sd), spectrum_answer)
     # Illuminants keep their linear interpolator when aligned to the CMFs' shape.
     for key in ["A", "D65", "FL11", "LED-B1"]:
         sd = SDS_ILLUMINANTS[key]
         want = sd.copy().align(SpectralShape(360, 830, 1))
-        row.case({"fn": "align", "wavelengths": sd.wavelengths.tolist(),
-                  "values": sd.values.tolist(), "own_interpolator": "linear",
-                  "shape": [360, 830, 1]}, sd_expected(want), spectrum_answer)
+        row.case(lambda key=key: T.Spectrum.named(key).align((360, 830, 1)),
+                 sd_expected(want), spectrum_answer)
     rows.append(row)
-    row = Row("Spectrum::trim", "SpectralDistribution.trim", EXACT, ["Spectrum::trim"])
+    row = Row("Spectrum.trim", "SpectralDistribution.trim", EXACT)
     for _, w, v in inputs:
         for shape in [SpectralShape(400, 700, 1), SpectralShape(300, 900, 1),
                       SpectralShape(401.3, 650.2, 1)]:
             sd = sd_of(w, v).trim(shape)
-            row.case({"fn": "trim", "wavelengths": list(map(float, w)),
-                      "values": list(map(float, v)),
-                      "shape": [shape.start, shape.end, shape.interval]},
+            row.case(lambda w=w, v=v, shape=shape: T.Spectrum(v, w).trim(shape),
                      sd_expected(sd), spectrum_answer)
     rows.append(row)
-    row = Row("Spectrum::normalise", "SpectralDistribution.normalise", SAME_ALGORITHM,
-              ["Spectrum::normalise"])
+    row = Row("Spectrum.normalise", "SpectralDistribution.normalise", SAME_ALGORITHM)
     for _, w, v in inputs:
         for factor in [1.0, 100.0]:
             sd = sd_of(w, v).normalise(factor)
-            row.case({"fn": "normalise", "wavelengths": list(map(float, w)),
-                      "values": list(map(float, v)), "factor": factor},
+            row.case(lambda w=w, v=v, factor=factor: T.Spectrum(v, w).normalise(factor),
                      sd_expected(sd), spectrum_answer)
+        # A copy normalises the same.
+        row.case(lambda w=w, v=v: T.Spectrum(v, w).copy().normalise(100.0),
+                 sd_expected(sd_of(w, v).normalise(100.0)), spectrum_answer)
     rows.append(row)
+
+    # Arithmetic. colour-science's Signal.arithmetical_operation computes
+    # `self.range op other[self.domain]` on the first operand's wavelengths
+    # (the second interpolated there), then sets NaN on the symmetric
+    # difference of the two domains; tristimulus keeps the first operand's
+    # wavelengths inside the second's range. The reference is colour's own
+    # result read at those wavelengths in its data (not interpolated through
+    # its NaNs), masking only the NaNs colour set on purpose; a second case
+    # per pair compares every value against colour's first step,
+    # `r.values op second[r.wavelengths]`, before it masks.
     row = Row("Spectrum arithmetic (+ − × ÷ on the overlap, × scalar)",
-              "SpectralDistribution operators, compared on the overlap", SAME_ALGORITHM,
-              ["Spectrum::try_add", "Spectrum::try_sub", "Spectrum::try_mul", "Spectrum::try_div",
-               "Spectrum::zip_with", "Spectrum::scaled", "Spectrum::map"],
-              note="colour-science extrapolates the second operand and marks the wavelengths the "
-                   "two do not share NaN; tristimulus keeps the overlap, compared there")
+              "SpectralDistribution operators (colour's own values, its deliberate NaN masked)",
+              SAME_ALGORITHM)
     checker = SDS_COLOURCHECKERS["ColorChecker N Ohta"]
-    operators = {"add": lambda a, b: a + b, "sub": lambda a, b: a - b,
-                 "mul": lambda a, b: a * b, "div": lambda a, b: a / b}
+    operators = {"+": lambda a, b: a + b, "-": lambda a, b: a - b,
+                 "*": lambda a, b: a * b, "/": lambda a, b: a / b}
     seconds = [SDS_ILLUMINANTS[k] for k in ["D65", "A", "FL11"]]
     w2 = np.arange(400.0, 701.0, 2.0)  # a second operand on another, finer grid
     seconds.append(SpectralDistribution(smooth_values(w2), w2, interpolator=LinearInterpolator))
+    per_case = []
     for second in seconds:
+        theirs = T.Spectrum(second.values, second.wavelengths, interpolator="linear")
         for patch in ["dark skin", "blue sky", "white 9.5 (.05 D)"]:
             r = checker[patch]
             w = r.wavelengths
             keep = (w >= second.wavelengths[0]) & (w <= second.wavelengths[-1])
+            mine = T.Spectrum(r.values, w, interpolator="sprague")
             for op, f in operators.items():
                 result = f(r.copy(), second.copy())
-                row.case({"fn": "arithmetic", "op": op, "wavelengths": w.tolist(),
-                          "values": r.values.tolist(), "own_interpolator": "sprague",
-                          "other_wavelengths": second.wavelengths.tolist(),
-                          "other_values": second.values.tolist(),
-                          "other_interpolator": "linear"},
-                         {"wavelengths": w[keep].tolist(), "values": result[w[keep]].tolist()},
-                         spectrum_answer)
+                at = np.searchsorted(result.wavelengths, w[keep])
+                values = result.values[at]
+                defined = np.isfinite(values)
+                per_case.append(f"{int(defined.sum())}/{defined.size}")
+                row.case(lambda mine=mine, theirs=theirs, op=op:
+                         mine.arithmetical_operation(theirs, op),
+                         {"wavelengths": w[keep], "values": np.where(defined, values, 0.0)},
+                         spectrum_answer,
+                         mask=np.concatenate([defined, np.ones(keep.sum(), bool)]))
+                first_step = f(r.values[keep], second[w[keep]])
+                row.case(lambda mine=mine, theirs=theirs, op=op:
+                         mine.arithmetical_operation(theirs, op),
+                         {"wavelengths": w[keep], "values": first_step}, spectrum_answer)
     for factor in [0.5, 100.0, -3.0]:
         r = checker["foliage"]
-        row.case({"fn": "arithmetic", "op": "scale", "factor": factor,
-                  "wavelengths": r.wavelengths.tolist(), "values": r.values.tolist()},
+        row.case(lambda r=r, factor=factor:
+                 T.Spectrum(r.values, r.wavelengths).arithmetical_operation(factor, "*"),
                  sd_expected(r.copy() * factor), spectrum_answer)
+    row.note = ("colour-science's result read in its own data at the first operand's "
+                "wavelengths inside the second's range; values compared per pair (of the "
+                "values, the rest colour's deliberate NaN on the domains' symmetric "
+                f"difference): {', '.join(per_case)}; each pair also compared in full against "
+                "colour's first step r.values op second[r.wavelengths]")
     rows.append(row)
 
     row = Row("Spectrum peak, regularity, shape, CIE 167 choice",
-              "numpy argmax, colour.utilities.is_uniform, SpectralDistribution.shape", EXACT,
-              ["Spectrum::peak", "Spectrum::is_regular", "Spectrum::shape", "Spectrum::interval",
-               "Spectrum::bounding_shape",
-               "interpolation::is_uniform", "Interpolator::resolve"])
+              "numpy argmax, colour.utilities.is_uniform, SpectralDistribution.shape", EXACT)
+
+    def describe(w, v):
+        s = T.Spectrum(v, w)
+        lam, peak = s.peak()
+        return [lam, peak, float(s.is_uniform()), s.interval,
+                float(S.cie167_interpolator(w) == "sprague"), *tuple(s.shape),
+                float(S.is_uniform(w)), float(s.regular_shape() is not None)]
+
     for _, w, v in inputs:
         sd = sd_of(w, v)
         k = int(np.argmax(sd.values))
         uniform = colour.utilities.is_uniform(sd.wavelengths)
-        row.case({"fn": "describe", "wavelengths": list(map(float, w)),
-                  "values": list(map(float, v))},
+        row.case(lambda w=w, v=v: describe(w, v),
                  [sd.wavelengths[k], sd.values[k], float(uniform), sd.shape.interval,
-                  float(uniform and len(w) >= 6), sd.shape.start, sd.shape.end, sd.shape.interval],
-                 lambda a: [a["peak"][0], a["peak"][1], float(a["regular"]), a["interval"],
-                            float(a["cie167_resolves_to"] == "sprague"), *a["bounding_shape"]])
+                  float(uniform and len(w) >= 6), sd.shape.start, sd.shape.end, sd.shape.interval,
+                  float(uniform), float(uniform)])
     rows.append(row)
-    row = Row("dense::DenselySampled (1 nm table, linear lookup)",
+    row = Row("spectrum.densely_sampled (1 nm table, linear lookup)",
               "numpy.interp over colour-science's sd[grid], constant beyond", SAME_ALGORITHM,
-              ["DenselySampled::new", "DenselySampled::evaluate"])
+              kind="independent")
     for _, w, v in inputs:
         sd = sd_of(w, v)
         grid = SpectralShape(360, 830, 1).wavelengths
         table = sd[grid]
         at = np.concatenate([RNG.uniform(340, 850, 60), grid[::37]])
-        row.case({"fn": "dense", "wavelengths": list(map(float, w)), "values": list(map(float, v)),
-                  "shape": [360.0, 830.0, 1.0], "at": at.tolist(),
-                  "interpolator": "sprague" if colour.utilities.is_uniform(w) else "cubic"},
-                 np.interp(at, grid, table).tolist())
+        how = "sprague" if colour.utilities.is_uniform(w) else "cubic"
+        row.case(lambda w=w, v=v, at=at, how=how:
+                 S.densely_sampled(T.Spectrum(v, w, interpolator=how), (360, 830, 1), at),
+                 np.interp(at, grid, table))
     rows.append(row)
-    row = Row("SpectralShape::wavelengths", "SpectralShape.wavelengths (numpy.linspace)", EXACT,
-              ["SpectralShape::wavelengths", "SpectralShape::new", "SpectralShape::len"])
+    row = Row("SpectralShape.wavelengths", "SpectralShape.wavelengths (numpy.linspace)", EXACT)
     for s in [(360, 830, 1), (360, 830, 5), (360, 830, 20), (380, 780, 0.1), (400.5, 700.25, 3.3)]:
-        row.case({"fn": "shape_wavelengths", "shape": list(map(float, s))},
-                 SpectralShape(*s).wavelengths.tolist())
+        row.case(lambda s=s: T.SpectralShape(*s).wavelengths, SpectralShape(*s).wavelengths)
     rows.append(row)
     return rows
 
 
 def planck_rows():
     rows = []
-    row = Row("blackbody::planck_law", "colour.colorimetry.planck_law", SAME_ALGORITHM,
-              ["blackbody::planck_law"])
+    row = Row("planck_law", "colour.colorimetry.planck_law", SAME_ALGORITHM)
     wavelengths_m = np.concatenate([np.linspace(200e-9, 2500e-9, 120), [1e-6, 5e-6, 1e-4]])
     for t in [300.0, 1000.0, 1500.0, 2856.0, 5000.0, 6500.0, 10000.0, 25000.0, 1e5, 1e6]:
-        row.case({"fn": "planck_law", "wavelength_m": wavelengths_m.tolist(), "temperature": t},
-                 planck_law(wavelengths_m, t).tolist())
+        row.case(lambda t=t: T.planck_law(wavelengths_m, t), planck_law(wavelengths_m, t))
     # Other constants and a medium (n = 1.00028, air).
-    row.case({"fn": "planck_law", "wavelength_m": wavelengths_m.tolist(), "temperature": 3000.0,
-              "c1": 3.741771852e-16, "c2": 1.438776877e-2, "n": 1.00028},
-             planck_law(wavelengths_m, 3000.0, 3.741771852e-16, 1.438776877e-2, 1.00028).tolist())
+    row.case(lambda: T.planck_law(wavelengths_m, 3000.0, 3.741771852e-16, 1.438776877e-2, 1.00028),
+             planck_law(wavelengths_m, 3000.0, 3.741771852e-16, 1.438776877e-2, 1.00028))
+    # Every wavelength against every temperature, as colour-science.
+    temps = np.array([1000.0, 5000.0, 9000.0])
+    row.case(lambda: T.planck_law(wavelengths_m[:20], temps), planck_law(wavelengths_m[:20], temps))
     rows.append(row)
-    row = Row("blackbody::blackbody (sd_blackbody)", "colour.sd_blackbody", SAME_ALGORITHM,
-              ["blackbody::blackbody", "Spectrum::blackbody"])
+    row = Row("sd_blackbody", "colour.sd_blackbody", SAME_ALGORITHM)
     for t, shape in [(6500.0, SpectralShape(360, 830, 1)), (2856.0, SpectralShape(300, 780, 5)),
                      (1000.0, SpectralShape(380, 780, 10)), (20000.0, SpectralShape(360, 830, 0.5))]:
-        row.case({"fn": "blackbody", "temperature": t,
-                  "shape": [shape.start, shape.end, shape.interval]},
+        row.case(lambda t=t, shape=shape: T.sd_blackbody(t, shape),
                  sd_expected(sd_blackbody(t, shape)), spectrum_answer)
     shape = SpectralShape(360, 830, 1)
-    row.case({"fn": "blackbody", "temperature": 3000.0, "shape": [360.0, 830.0, 1.0],
-              "c1": 3.741771852e-16, "c2": 1.438776877e-2, "n": 1.00028},
+    row.case(lambda: T.sd_blackbody(3000.0, (360, 830, 1), 3.741771852e-16, 1.438776877e-2, 1.00028),
              sd_expected(sd_blackbody(3000.0, shape, 3.741771852e-16, 1.438776877e-2, 1.00028)),
              spectrum_answer)
+    # colour-science's default shape, 360–780 nm at 1 nm.
+    row.case(lambda: T.sd_blackbody(5000.0), sd_expected(sd_blackbody(5000.0)), spectrum_answer)
     rows.append(row)
-    row = Row("blackbody::spectral_radiance (per nm)", "planck_law(λ·1e-9, T)·1e-9", SAME_ALGORITHM,
-              ["blackbody::spectral_radiance"])
+    row = Row("spectrum.spectral_radiance (per nm)", "planck_law(λ·1e-9, T)·1e-9", SAME_ALGORITHM)
     nm = np.linspace(300, 1000, 71)
     for t in [1000.0, 2856.0, 6500.0]:
-        row.case({"fn": "spectral_radiance", "wavelength_nm": nm.tolist(), "temperature": t},
-                 (planck_law(nm * 1e-9, t) * 1e-9).tolist())
+        row.case(lambda t=t: S.spectral_radiance(nm, t), planck_law(nm * 1e-9, t) * 1e-9)
     rows.append(row)
-    row = Row("blackbody::wien_peak_nm", "c2/(x·n·T), x the root of (x−5)eˣ+5 (scipy brentq)",
-              SAME_ALGORITHM, ["blackbody::wien_peak_nm"])
+    row = Row("spectrum.wien_peak_nm", "c2/(x·n·T), x the root of (x−5)eˣ+5 (scipy brentq)",
+              SAME_ALGORITHM, kind="independent")
     x = scipy.optimize.brentq(lambda x: (x - 5) * np.exp(x) + 5, 4, 6, xtol=1e-15, rtol=1e-15)
     for t in [300.0, 2856.0, 5778.0, 6500.0, 1e5]:
         for c2, n in [(1.4388e-2, 1.0), (1.438776877e-2, 1.00028)]:
-            row.case({"fn": "wien_peak_nm", "temperature": t, "c2": c2, "n": n},
-                     [c2 / (x * n * t) * 1e9], lambda a: [a])
+            row.case(lambda t=t, c2=c2, n=n: S.wien_peak_nm(t, c2=c2, n=n),
+                     [c2 / (x * n * t) * 1e9])
     rows.append(row)
-    row = Row("dense::Blackbody (absolute and peak-normalised)",
+    row = Row("spectrum.blackbody_evaluate / blackbody_max_value (absolute, peak-normalised)",
               "planck_law(λ·1e-9, T)·1e-9, divided by its value at Wien's peak", SAME_ALGORITHM,
-              ["Blackbody::new", "Blackbody::normalised", "Blackbody::evaluate",
-               "Blackbody::max_value"])
+              kind="independent")
     nm = np.linspace(300, 1000, 36)
     for t in [1000.0, 2856.0, 6500.0, 25000.0]:
         peak_nm = 1.4388e-2 / (x * t) * 1e9
         peak = float(planck_law(peak_nm * 1e-9, t) * 1e-9)
-        absolute = (planck_law(nm * 1e-9, t) * 1e-9).tolist()
-        row.case({"fn": "blackbody_function", "temperature": t, "at": nm.tolist()},
-                 {"values": absolute, "max": [peak]}, lambda a: {"values": a["values"], "max": [a["max"]]})
-        row.case({"fn": "blackbody_function", "temperature": t, "at": nm.tolist(), "normalised": True},
-                 {"values": (np.array(absolute) / peak).tolist(), "max": [1.0]},
-                 lambda a: {"values": a["values"], "max": [a["max"]]})
+        absolute = planck_law(nm * 1e-9, t) * 1e-9
+        row.case(lambda t=t: {"values": S.blackbody_evaluate(t, nm),
+                              "max": [S.blackbody_max_value(t)]},
+                 {"values": absolute, "max": [peak]})
+        row.case(lambda t=t: {"values": S.blackbody_evaluate(t, nm, normalised=True),
+                              "max": [S.blackbody_max_value(t, normalised=True)]},
+                 {"values": absolute / peak, "max": [1.0]})
     rows.append(row)
     row = Row("planck_law where it breaks down (errors expected)", "colour-science raises for λ ≤ 0",
-              EXACT, ["blackbody::planck_law"])
-    for lam, t in [(0.0, 6500.0), (-5e-7, 6500.0), (5e-7, 0.0), (5e-7, -10.0)]:
-        row.case({"fn": "planck_law", "wavelength_m": [lam], "temperature": t}, None)
+              EXACT)
+    for lam, t, says in [(0.0, 6500.0, "wavelength"), (-5e-7, 6500.0, "wavelength"),
+                         (5e-7, 0.0, "temperature"), (5e-7, -10.0, "temperature")]:
+        row.case(lambda lam=lam, t=t: T.planck_law([lam], t), None,
+                 error=f"planck_law: invalid {says}")
     rows.append(row)
     return rows
 
 
 def daylight_rows():
     rows = []
-    row = Row("daylight::daylight_xy_from_cct", "colour.temperature.CCT_to_xy_CIE_D",
-              SAME_ALGORITHM, ["daylight::daylight_xy_from_cct", "daylight::daylight_locus_y"])
-    for cct in np.concatenate([np.linspace(4000, 25000, 43), [6500 * 1.4388 / 1.4380, 7000.0]]):
-        row.case({"fn": "daylight_xy_from_cct", "cct": float(cct)},
-                 CCT_to_xy_CIE_D(cct).tolist())
+    row = Row("spectrum.daylight_xy_from_cct", "colour.temperature.CCT_to_xy_CIE_D", SAME_ALGORITHM)
+    ccts = np.concatenate([np.linspace(4000, 25000, 43), [6500 * 1.4388 / 1.4380, 7000.0]])
+    for cct in ccts:
+        row.case(lambda cct=cct: S.daylight_xy_from_cct(float(cct)), CCT_to_xy_CIE_D(cct))
+    # Many at once, as an array.
+    row.case(lambda: S.daylight_xy_from_cct(ccts), np.array([CCT_to_xy_CIE_D(c) for c in ccts]))
     rows.append(row)
-    row = Row("daylight::d_series_from_xy", "colour.sd_CIE_illuminant_D_series", SAME_ALGORITHM,
-              ["daylight::d_series_from_xy", "Spectrum::cie_daylight"])
+    row = Row("sd_CIE_illuminant_D_series", "colour.sd_CIE_illuminant_D_series", SAME_ALGORITHM)
     for cct in np.linspace(4000, 25000, 22):
         xy = CCT_to_xy_CIE_D(cct)
         for rounding in [True, False]:
-            row.case({"fn": "d_series_from_xy", "xy": xy.tolist(), "round": rounding},
+            row.case(lambda xy=xy, rounding=rounding:
+                     T.sd_CIE_illuminant_D_series(xy, M1_M2_rounding=rounding),
                      sd_expected(sd_CIE_illuminant_D_series(xy, M1_M2_rounding=rounding)),
                      spectrum_answer)
     for xy in [(0.3127, 0.3290), (0.34567, 0.35850), (0.3, 0.3)]:
-        row.case({"fn": "d_series_from_xy", "xy": list(xy)},
+        row.case(lambda xy=xy: T.sd_CIE_illuminant_D_series(list(xy)),
                  sd_expected(sd_CIE_illuminant_D_series(np.array(xy))), spectrum_answer)
     rows.append(row)
-    row = Row("daylight::d_series_from_xy on a shape (basis aligned first)",
-              "colour.sd_CIE_illuminant_D_series(xy, shape=...)", SAME_ALGORITHM,
-              ["daylight::d_series_from_xy"])
+    row = Row("sd_CIE_illuminant_D_series on a shape (basis aligned first)",
+              "colour.sd_CIE_illuminant_D_series(xy, shape=...)", SAME_ALGORITHM)
     for xy in [(0.3127, 0.3290), (0.34567, 0.35850), (0.28, 0.29)]:
         for shape in [SpectralShape(360, 830, 1), SpectralShape(380, 780, 5),
                       SpectralShape(400, 700, 10), SpectralShape(250, 900, 2)]:
             ref = sd_CIE_illuminant_D_series(np.array(xy), shape=shape)
-            row.case({"fn": "d_series_from_xy", "xy": list(xy),
-                      "shape": [shape.start, shape.end, shape.interval]},
+            row.case(lambda xy=xy, shape=shape: T.sd_CIE_illuminant_D_series(xy, shape=shape),
                      sd_expected(ref), spectrum_answer)
     rows.append(row)
-    row = Row("daylight::d_series_from_nominal_cct (×1.4388/1.4380)",
-              "sd_CIE_illuminant_D_series(CCT_to_xy_CIE_D(T·1.4388/1.4380))", SAME_ALGORITHM,
-              ["daylight::d_series_from_cct", "daylight::d_series_from_nominal_cct"])
+    row = Row("spectrum.d_series_from_cct (nominal: ×1.4388/1.4380)",
+              "sd_CIE_illuminant_D_series(CCT_to_xy_CIE_D(T·1.4388/1.4380))", SAME_ALGORITHM)
     for nominal in [5000.0, 5500.0, 6500.0, 7500.0, 9300.0]:
         xy = CCT_to_xy_CIE_D(nominal * 1.4388 / 1.4380)
-        row.case({"fn": "d_series_from_cct", "cct": nominal, "nominal": True},
+        row.case(lambda nominal=nominal: S.d_series_from_cct(nominal, nominal=True),
                  sd_expected(sd_CIE_illuminant_D_series(xy)), spectrum_answer)
-        row.case({"fn": "d_series_from_cct", "cct": nominal * 1.4388 / 1.4380},
+        row.case(lambda nominal=nominal: S.d_series_from_cct(nominal * 1.4388 / 1.4380),
                  sd_expected(sd_CIE_illuminant_D_series(xy)), spectrum_answer)
     rows.append(row)
     row = Row("daylight outside 4000–25000 K (errors expected)",
-              "CIE 015 defines daylight only there (colour-science warns)", EXACT,
-              ["daylight::daylight_xy_from_cct"])
+              "CIE 015 defines daylight only there (colour-science warns)", EXACT)
     for cct in [3999.0, 25001.0, 0.0, -6500.0]:
-        row.case({"fn": "daylight_xy_from_cct", "cct": cct}, None)
+        row.case(lambda cct=cct: S.daylight_xy_from_cct(cct), None,
+                 error="outside the domain [4000, 25000]")
     rows.append(row)
     return rows
 
@@ -641,10 +685,7 @@ def multi_rows():
     """MultiSpectrum reshaping against MultiSpectralDistributions."""
     row = Row("MultiSpectrum reshaping (CMFs, ColorChecker)",
               "MultiSpectralDistributions.interpolate/extrapolate/align/trim/normalise",
-              SAME_ALGORITHM,
-              ["MultiSpectrum::new", "MultiSpectrum::interpolate", "MultiSpectrum::extrapolate",
-               "MultiSpectrum::align", "MultiSpectrum::trim", "MultiSpectrum::normalise",
-               "MultiSpectrum::from_spectra", "MultiSpectrum::to_spectra"])
+              SAME_ALGORITHM)
     cmfs = MSDS_CMFS["CIE 1964 10 Degree Standard Observer"]
     coarse = colour.MultiSpectralDistributions(cmfs.values[::5], cmfs.wavelengths[::5])
     checker = SDS_COLOURCHECKERS["ColorChecker N Ohta"]
@@ -656,25 +697,27 @@ def multi_rows():
         np.stack([smooth_values(irregular) for _ in range(4)], axis=1), irregular)
     shapes = [SpectralShape(360, 830, 1), SpectralShape(400, 700, 2), SpectralShape(300, 900, 5)]
     for m in [coarse, patches, wild]:
-        base = {"fn": "multi", "wavelengths": m.wavelengths.tolist(),
-                "columns": m.values.T.tolist()}
+        ours = T.MultiSpectrum(m.values, m.wavelengths)
         for shape in shapes:
-            s3 = [shape.start, shape.end, shape.interval]
             for op in ["interpolate", "extrapolate", "align", "trim"]:
                 ref = getattr(m.copy(), op)(shape)
-                row.case({**base, "op": op, "shape": s3},
-                         {"wavelengths": ref.wavelengths.tolist(), "columns": ref.values.T.tolist()},
-                         lambda a: {"wavelengths": a["wavelengths"], "columns": a["columns"]})
+                row.case(lambda ours=ours, op=op, shape=shape: getattr(ours, op)(shape),
+                         {"wavelengths": ref.wavelengths, "columns": ref.values.T}, multi_answer)
         ref = m.copy().normalise(100)
-        row.case({**base, "op": "normalise", "factor": 100.0},
-                 {"columns": ref.values.T.tolist()}, lambda a: {"columns": a["columns"]})
+        row.case(lambda ours=ours: ours.normalise(100).values.T, ref.values.T)
+    # Columns out and back.
+    ours = T.MultiSpectrum(patches.values, patches.wavelengths, labels=list(checker.keys()))
+    row.case(lambda: np.stack([s.values for s in ours.to_spectra()]), patches.values.T)
+    row.case(lambda: ours.column("foliage").values, checker["foliage"].values)
+    row.case(lambda: ours.sample([400.0, 512.5, 700.0]), patches[[400.0, 512.5, 700.0]])
+    row.case(lambda: ours.copy().normalise(1.0).values, patches.copy().normalise(1.0).values)
     return [row]
 
 
 def csv_rows():
     """CSV parsing against Python's correctly rounded float()."""
-    row = Row("io::parse_csv (numbers as written)", "Python float() on the same text", EXACT,
-              ["io::parse_csv"])
+    row = Row("spectrum.parse_csv (numbers as written)", "Python float() on the same text", EXACT,
+              kind="independent")
     for case in range(6):
         n = 40
         # Whole steps plus a fraction under 0.4: distinct after any rounding.
@@ -691,12 +734,11 @@ def csv_rows():
         parsed = [[float(c) for c in line.split(",")] for line in lines
                   if line and not line.startswith("#") and not line.startswith("nm")]
         parsed = np.array(parsed)
-        row.case({"fn": "parse_csv", "text": text},
-                 {"wavelengths": parsed[:, 0].tolist(), "columns": parsed[:, 1:].T.tolist()},
-                 lambda a: {"wavelengths": a["wavelengths"], "columns": a["columns"]})
+        row.case(lambda text=text: S.parse_csv(text),
+                 {"wavelengths": parsed[:, 0], "columns": parsed[:, 1:].T}, multi_answer)
+    row.case(lambda: S.parse_csv("400,1\n410,x\n", "bad.csv"), None, error="bad.csv")
     rows = [row]
-    row = Row("io::read_csv (files with a header)", "colour.io.read_sds_from_csv_file", EXACT,
-              ["io::read_csv", "Spectrum::from_csv"])
+    row = Row("spectrum.read_csv (files with a header)", "colour.io.read_sds_from_csv_file", EXACT)
     tmp = tempfile.mkdtemp(prefix="tristim-harness-")
     checker = SDS_COLOURCHECKERS["ColorChecker N Ohta"]
     for i, keys in enumerate([["dark skin"], ["blue sky", "foliage", "cyan"]]):
@@ -709,14 +751,14 @@ def csv_rows():
                                                        for k in keys]) + "\n")
         ref = colour.io.read_sds_from_csv_file(path)
         labels = list(ref.keys())
-        want = {"wavelengths": ref[labels[0]].wavelengths.tolist(),
-                "columns": [ref[k].values.tolist() for k in labels]}
-        row.case({"fn": "read_csv", "path": path}, want,
-                 lambda a: {"wavelengths": a["wavelengths"], "columns": a["columns"]})
+        want = {"wavelengths": ref[labels[0]].wavelengths,
+                "columns": np.array([ref[k].values for k in labels])}
+        row.case(lambda path=path: S.read_csv(path), want, multi_answer)
         if len(keys) == 1:
-            row.case({"fn": "read_csv", "path": path, "single": True},
+            row.case(lambda path=path: T.Spectrum.from_csv(path),
                      {"wavelengths": want["wavelengths"], "values": want["columns"][0]},
                      spectrum_answer)
+    row.case(lambda: S.read_csv(os.path.join(tmp, "missing.csv")), None, error="missing.csv")
     rows.append(row)
     return rows
 
@@ -735,10 +777,6 @@ def cli_rows(binary):
             return ""
         return proc.stdout
 
-    def pairs(text):
-        return np.array([[float(c) for c in line.split(",")] for line in text.splitlines()])
-
-
     def csv_lines(text):
         return np.array([[float(c) for c in line.split(",")] for line in text.splitlines()])
 
@@ -747,34 +785,21 @@ def cli_rows(binary):
         return np.array([[float(c) for c in line.split(",")] for line in lines])
 
     def compare(row, got, want):
-        row.cli_cases = getattr(row, "cli_cases", 0) + 1
+        row.cases += 1
         if got.size == 0 and failed_commands:
-            row.failures.append(failed_commands.pop())
+            row.fail(failed_commands.pop())
             return
-        if not np.all(np.isfinite(got)):
-            row.failures.append("non-finite values in the output")
-            return
-        if got.shape != want.shape:
-            row.failures.append(f"shape {got.shape}, expected {want.shape}")
-            return
-        diff = np.abs(got - want)
-        scale = np.max(np.abs(want))
-        significant = np.abs(want) >= SIGNIFICANT * scale
-        row.max_abs = max(row.max_abs, float(diff.max()))
-        row.max_scaled = max(row.max_scaled, float(diff.max() / scale))
-        row.max_rel = max(row.max_rel, float(np.max(diff[significant] / np.abs(want[significant]))))
+        row.compare(got, want, f"case {row.cases}")
 
-    row = Row("tristim spectrum blackbody (CLI output)", "colour.sd_blackbody", SAME_ALGORITHM,
-              ["blackbody::blackbody", "io::format_f64"])
+    row = Row("tristim spectrum blackbody (CLI output)", "colour.sd_blackbody", SAME_ALGORITHM)
     for t, (a, b, c) in [(6500, (360, 830, 1)), (2856, (300, 780, 5)), (1500, (380, 2500, 10))]:
-        got = pairs(run("spectrum", "blackbody", "--temperature", str(t), "--range", f"{a},{b},{c}"))
+        got = csv_lines(run("spectrum", "blackbody", "--temperature", str(t), "--range", f"{a},{b},{c}"))
         sd = sd_blackbody(t, SpectralShape(a, b, c))
         compare(row, got, np.stack([sd.wavelengths, sd.values], axis=1))
     rows.append(row)
 
     row = Row("tristim spectrum resample (CLI output)",
-              "SpectralDistribution / MultiSpectralDistributions .align", SAME_ALGORITHM,
-              ["io::write_csv", "MultiSpectrum::align"])
+              "SpectralDistribution / MultiSpectralDistributions .align", SAME_ALGORITHM)
     cases = [
         (["--interval", "1", "D65"], SDS_ILLUMINANTS["D65"], None, SpectralShape(300, 780, 1)),
         (["--interval", "1", "--range", "360,830", "A"], SDS_ILLUMINANTS["A"], None,
@@ -794,8 +819,7 @@ def cli_rows(binary):
         compare(row, got, np.concatenate([ref.wavelengths[:, None], values], axis=1))
     rows.append(row)
     row = Row("tristim spectrum xyz (CLI: --scale 100, xyY, Lab, --emissive)",
-              "colour.sd_to_XYZ; XYZ_to_xyY; XYZ_to_Lab(white's xy)", SAME_INTEGRAL,
-              ["colorimetry::sd_to_xyz", "lab::xyz_to_lab"])
+              "colour.sd_to_XYZ; XYZ_to_xyY; XYZ_to_Lab(white's xy)", SAME_INTEGRAL)
     checker = SDS_COLOURCHECKERS["ColorChecker N Ohta"]
     tmp = tempfile.mkdtemp(prefix="tristim-xyz-")
     path = os.path.join(tmp, "checker.csv")
@@ -834,7 +858,7 @@ def cli_rows(binary):
     rows.append(row)
 
     row = Row("tristim spectrum photometry (CLI)", "colour.luminous_flux / efficiency / efficacy",
-              SAME_ALGORITHM, ["photometry::luminous_flux"])
+              SAME_ALGORITHM)
     from colour.colorimetry import SDS_LEFS_PHOTOPIC as PHOT, SDS_LEFS_SCOTOPIC as SCOT
     for name in ["A", "FL11"]:
         sd = SDS_ILLUMINANTS[name]
@@ -874,49 +898,55 @@ def colorimetry_rows():
     w = irregular_wavelengths(40, 385.0, 775.0)
     samples.append(("irregular", SpectralDistribution(smooth_values(w), w)))
 
-    def request(sd, observer, illuminant, method):
-        return {"fn": "sd_to_xyz", "wavelengths": sd.wavelengths.tolist(),
-                "values": sd.values.tolist(), "observer": observer,
-                "illuminant": illuminant_request(illuminant), "method": method}
-
-    for method, cs_method in [("integration", "Integration"), ("astm-e308", "ASTM E308")]:
-        row = Row(f"colorimetry::sd_to_xyz {method}",
-                  f"colour.sd_to_XYZ(method={cs_method!r}) / 100", SAME_INTEGRAL,
-                  ["colorimetry::sd_to_xyz", "integration::sd_to_xyz_integration",
-                   "astm_e308::sd_to_xyz_astm_e308", "Observer::named", "Weights::new",
-                   "Weights::apply"])
+    # colour's objects are passed as they are (their interpolators honoured);
+    # every other case names the observer or illuminant instead, which must
+    # reach the same tables.
+    observer_names = {"cie1931-2": "CIE 1931 2 Degree Standard Observer",
+                      "cie1964-10": "cie1964-10"}
+    for cs_method in ["Integration", "ASTM E308"]:
+        row = Row(f"sd_to_XYZ method={cs_method!r}", f"colour.sd_to_XYZ(method={cs_method!r})",
+                  SAME_INTEGRAL)
+        n = 0
         for obs_name, cmfs in observers.items():
             for il_name, illuminant in illuminants.items():
                 for label, sd in samples:
-                    if method == "astm-e308" and label == "irregular":
+                    if cs_method == "ASTM E308" and label == "irregular":
                         continue
-                    ref = colour.sd_to_XYZ(sd, cmfs, illuminant, method=cs_method) / 100
-                    row.case(request(sd, obs_name, illuminant, method), ref.tolist())
+                    ref = colour.sd_to_XYZ(sd, cmfs, illuminant, method=cs_method)
+                    n += 1
+                    c = observer_names[obs_name] if n % 2 else cmfs
+                    il = il_name if n % 3 == 0 else illuminant
+                    row.case(lambda sd=sd, c=c, il=il, m=cs_method: T.sd_to_XYZ(sd, c, il, method=m),
+                             ref)
+        # colour-science's defaults: CIE 1931 2° on 360–780 nm, illuminant E, ASTM E308.
+        for _, sd in samples[:6]:
+            if cs_method == "ASTM E308":
+                row.case(lambda sd=sd: T.sd_to_XYZ(sd), colour.sd_to_XYZ(sd))
+            else:
+                row.case(lambda sd=sd: T.sd_to_XYZ(sd, method="Integration"),
+                         colour.sd_to_XYZ(sd, method="Integration"))
         rows.append(row)
-    row = Row("colorimetry::sd_to_xyz absolute (k = 683, emissive)",
-              "colour.sd_to_XYZ(illuminant=E, k=683)", SAME_INTEGRAL,
-              ["colorimetry::sd_to_xyz"])
+    row = Row("sd_to_XYZ absolute (k = 683, emissive)",
+              "colour.sd_to_XYZ(illuminant=E, k=683)", SAME_INTEGRAL)
     for t in [2856.0, 6500.0]:
         for shape in [SpectralShape(360, 830, 1), SpectralShape(380, 780, 5),
                       SpectralShape(380, 780, 10)]:
             sd = sd_blackbody(t, shape)
-            for method, cs_method in [("integration", "Integration"), ("astm-e308", "ASTM E308")]:
+            for cs_method in ["Integration", "ASTM E308"]:
                 cmfs = observers["cie1931-2"]
                 ref = colour.sd_to_XYZ(sd, cmfs, SDS_ILLUMINANTS["E"].copy().align(cmfs.shape),
                                        k=683, method=cs_method)
-                req = {"fn": "sd_to_xyz", "wavelengths": sd.wavelengths.tolist(),
-                       "values": sd.values.tolist(), "observer": "cie1931-2", "k": 683.0,
-                       "method": method}
-                row.case(req, ref.tolist())
+                row.case(lambda sd=sd, m=cs_method: T.sd_to_XYZ(sd, "cie1931-2", k=683, method=m),
+                         ref)
     rows.append(row)
     # Offset grids: tristimulus samples the spectrum at the observer's
     # wavelengths; colour-science fails (360 nm observers) or stretches the
     # grid (2015 observers). The reference is that sampling done with
     # colour-science's own interpolators, then the integral in numpy; the
     # note measures how far colour-science's own sd_to_XYZ lands.
-    row = Row("sd_to_xyz on grids offset from the observer's (integration)",
+    row = Row("sd_to_XYZ on grids offset from the observer's (Integration)",
               "colour-science's interpolators at the observer's wavelengths, summed in numpy",
-              SAME_INTEGRAL, ["colorimetry::sd_to_xyz"])
+              SAME_INTEGRAL, kind="independent")
     cs_gap = 0.0
     for obs_name, key in [("cie1931-2", "CIE 1931 2 Degree Standard Observer"),
                           ("cie2015-2", "CIE 2015 2 Degree Standard Observer")]:
@@ -928,63 +958,143 @@ def colorimetry_rows():
                 il = SDS_ILLUMINANTS["D65"]
                 grid = cmfs.wavelengths
                 r, srel = sd[grid], il[grid]
-                xyz = (r * srel) @ cmfs.values / (srel @ cmfs.values[:, 1])
-                row.case({"fn": "sd_to_xyz", "wavelengths": w.tolist(), "values": sd.values.tolist(),
-                          "observer": obs_name, "method": "integration",
-                          "illuminant": illuminant_request(il)},
-                         xyz.tolist())
+                xyz = 100 * (r * srel) @ cmfs.values / (srel @ cmfs.values[:, 1])
+                row.case(lambda sd=sd, cmfs=cmfs, il=il:
+                         T.sd_to_XYZ(sd, cmfs, il, method="Integration"), xyz)
                 try:
-                    theirs = colour.sd_to_XYZ(sd, cmfs, il, method="Integration") / 100
+                    theirs = colour.sd_to_XYZ(sd, cmfs, il, method="Integration")
                     cs_gap = max(cs_gap, float(np.max(np.abs(theirs - xyz) / np.abs(xyz))))
                 except Exception:
                     pass
     row.note = (f"colour-science's own sd_to_XYZ, where it runs at all, is off this by up to "
                 f"{cs_gap:.2g} relative")
     rows.append(row)
-    row = Row("integration::msds_to_xyz (batch, weights once)",
-              "colour.msds_to_XYZ(method='Integration') / 100", SAME_INTEGRAL,
-              ["integration::msds_to_xyz_integration", "integration::rows_to_xyz"])
+    row = Row("msds_to_XYZ (batch, weights once; ndarray form and MultiSpectralDistributions)",
+              "colour.msds_to_XYZ", SAME_INTEGRAL)
     for obs_name, cmfs in observers.items():
         for il_name in ["D65", "FL2"]:
             il = illuminants[il_name]
             batch = np.stack([p.copy().align(cmfs.shape).values for p in patches] +
                              [RNG.uniform(0, 1, len(cmfs.wavelengths)) for _ in range(20)])
-            ref = colour.msds_to_XYZ(batch, cmfs, il, method="Integration", shape=cmfs.shape) / 100
-            row.case({"fn": "msds_to_xyz", "wavelengths": cmfs.wavelengths.tolist(),
-                      "columns": batch.tolist(), "observer": obs_name,
-                      "illuminant": illuminant_request(il)},
-                     ref.tolist())
+            ref = colour.msds_to_XYZ(batch, cmfs, il, method="Integration", shape=cmfs.shape)
+            row.case(lambda batch=batch, cmfs=cmfs, il=il:
+                     T.msds_to_XYZ(batch, cmfs, il, method="Integration", shape=cmfs.shape), ref)
+            # (h, w, n) images of spectra keep their leading shape.
+            cube = batch[:24].reshape(4, 6, -1)
+            row.case(lambda cube=cube, cmfs=cmfs, il=il:
+                     T.msds_to_XYZ(cube, cmfs, il, method="Integration", shape=cmfs.shape),
+                     ref[:24].reshape(4, 6, 3))
             msds = colour.MultiSpectralDistributions(
                 np.stack([p.values for p in patches], axis=1), patches[0].wavelengths)
-            ref = colour.msds_to_XYZ(msds, cmfs, il, method="Integration") / 100
-            row.case({"fn": "msds_to_xyz", "wavelengths": msds.wavelengths.tolist(),
-                      "columns": msds.values.T.tolist(), "observer": obs_name,
-                      "illuminant": illuminant_request(il)},
-                     ref.tolist())
+            for cs_method in ["Integration", "ASTM E308"]:
+                ref = colour.msds_to_XYZ(msds, cmfs, il, method=cs_method)
+                row.case(lambda msds=msds, cmfs=cmfs, il=il, m=cs_method:
+                         T.msds_to_XYZ(msds, cmfs, il, method=m), ref)
+    # colour-science's default observer (360–780 nm) stretched to a 360–830 nm shape.
+    batch = RNG.uniform(0, 1, (30, 471))
+    row.case(lambda: T.msds_to_XYZ(batch, method="Integration", shape=(360, 830, 1)),
+             colour.msds_to_XYZ(batch, method="Integration", shape=SpectralShape(360, 830, 1)))
+    row.case(lambda: T.msds_to_XYZ(batch[:, :10], method="Integration", shape=(360, 830, 1)),
+             None, error="10 values per spectrum")
     rows.append(row)
+
+    # sd → XYZ of the spectra where quadrature and interpolation are tested
+    # hardest: zero, spiky, a single line.
+    row = Row("sd_to_XYZ of zero, spiky and single-line spectra",
+              "colour.sd_to_XYZ (Integration, ASTM E308) on the same spectra", SAME_INTEGRAL)
+    grid = np.arange(360.0, 831.0, 1.0)
+    five = np.arange(380.0, 781.0, 5.0)
+    zero = SpectralDistribution(np.zeros(five.size), five)
+    spiky_values = np.full(grid.size, 0.02)
+    for at in RNG.choice(np.arange(20, grid.size - 20), 6, replace=False):
+        spiky_values[at] = RNG.uniform(0.5, 1.0)
+    spiky = SpectralDistribution(spiky_values, grid)
+    spiky5_values = np.full(five.size, 0.02)
+    spiky5_values[[10, 33, 57]] = [0.9, 0.7, 1.0]
+    spiky5 = SpectralDistribution(spiky5_values, five)
+    cases = [zero, spiky, spiky5]
+    for lam in [450.0, 555.0, 610.0]:
+        line = np.zeros(grid.size)
+        line[int(lam - 360)] = 1.0
+        cases.append(SpectralDistribution(line, grid))
+    compared = []
+    for sd in cases:
+        for il in [SDS_ILLUMINANTS["D65"], None]:
+            for cs_method in ["Integration", "ASTM E308"]:
+                ref = colour.sd_to_XYZ(sd, observers["cie1931-2"], il, method=cs_method)
+                row.case(lambda sd=sd, il=il, m=cs_method:
+                         T.sd_to_XYZ(sd, observers["cie1931-2"], il, method=m), ref)
+                compared.append(ref)
+    row.note = (f"{len(cases)} spectra: a zero one (XYZ 0 exactly), two spiky (1 nm and 5 nm), "
+                "three single 1 nm lines; under D65 and E, both methods")
+    rows.append(row)
+    row = Row("sd_to_XYZ of a single line (k = 683)",
+              "683 · P · x̄(λ₀) · 1 nm from colour's CIE 1931 table (closed form)", SAME_ALGORITHM,
+              kind="independent")
+    cmfs = observers["cie1931-2"]
+    for lam in [400.0, 450.0, 555.0, 610.0, 700.0]:
+        line = np.zeros(grid.size)
+        line[int(lam - 360)] = 2.5
+        row.case(lambda line=line: T.sd_to_XYZ((grid, line), "cie1931-2", k=683,
+                                               method="Integration"),
+                 683 * 2.5 * cmfs[lam])
+    rows.append(row)
+
+    # Gauss–Legendre (ours): against the trapezoidal rule on a 0.01 nm grid,
+    # every factor evaluated with colour-science's interpolators (the ones
+    # the quadrature honours: Sprague for the sample and the CMFs, linear for
+    # colour's illuminants).
+    row = Row("sd_to_XYZ method='Gauss-Legendre' (ours)",
+              "numpy.trapezoid at 0.01 nm of colour's sd[λ]·S[λ]·cmfs[λ]",
+              GAUSS_LEGENDRE_VS_FINE_GRID, kind="independent", bound=(
+                  "both sides approximate the same integral of R·S·x̄: the 0.01 nm "
+                  "trapezoids are within ~1e-9 of it, and 4096 Gauss nodes over 470 nm resolve "
+                  "the kinks of a linearly interpolated illuminant (every 5 nm) to about 1e-7 "
+                  "relative"))
+    fine = np.linspace(360.0, 830.0, 47001)
+    cmfs = observers["cie1931-2"]
+    cmf_fine = cmfs[fine]
+    gl_cases = [(patches[0], SDS_ILLUMINANTS["D65"]), (patches[2], SDS_ILLUMINANTS["A"]),
+                (patches[5], None), (sd_blackbody(4000, SpectralShape(360, 830, 1)), None)]
+    for sd, il in gl_cases:
+        s_fine = il[fine] if il is not None else np.ones(fine.size)
+        r_fine = sd[fine]
+        xyz = np.array([np.trapezoid(r_fine * s_fine * cmf_fine[:, j], fine) for j in range(3)])
+        ref = 100 * xyz / np.trapezoid(s_fine * cmf_fine[:, 1], fine)
+        row.case(lambda sd=sd, il=il: T.sd_to_XYZ(sd, cmfs, il, method="Gauss-Legendre", n=4096),
+                 ref)
+    row.case(lambda: T.sd_to_XYZ(patches[0], cmfs, method="Gauss-Legendre", n=0), None,
+             error="1 to 4096")
+    rows.append(row)
+
     row = Row("photometry (flux, efficiency, efficacy; photopic, scotopic)",
-              "colour.luminous_flux / luminous_efficiency / luminous_efficacy", SAME_ALGORITHM,
-              ["photometry::luminous_flux", "photometry::luminous_efficiency",
-               "photometry::luminous_efficacy"])
+              "colour.luminous_flux / luminous_efficiency / luminous_efficacy", SAME_ALGORITHM)
     from colour.colorimetry import SDS_LEFS_SCOTOPIC as SCOT, SDS_LEFS_PHOTOPIC as PHOT
     for sd in [SDS_ILLUMINANTS[k] for k in ["A", "D65", "FL11", "LED-B1"]] + [
             sd_blackbody(3000, SpectralShape(360, 830, 1)), sd_blackbody(6500, SpectralShape(300, 900, 5))]:
-        for vision, lef, km in [("photopic", PHOT["CIE 1924 Photopic Standard Observer"], 683),
-                                ("scotopic", SCOT["CIE 1951 Scotopic Standard Observer"], 1700)]:
+        for lef, km in [(PHOT["CIE 1924 Photopic Standard Observer"], 683),
+                        (SCOT["CIE 1951 Scotopic Standard Observer"], 1700)]:
             want = {"flux": [colour.luminous_flux(sd, lef, km)],
                     "efficiency": [colour.luminous_efficiency(sd, lef)],
                     "efficacy": [colour.luminous_efficacy(sd, lef)]}
-            row.case({"fn": "photometry", "wavelengths": sd.wavelengths.tolist(),
-                      "values": sd.values.tolist(), "vision": vision,
-                      "own_interpolator": "linear" if sd.interpolator is LinearInterpolator else "cie167"},
-                     want, lambda a: {k: [v] for k, v in a.items()})
+            row.case(lambda sd=sd, lef=lef, km=km: {
+                "flux": [T.luminous_flux(sd, lef, km)],
+                "efficiency": [T.luminous_efficiency(sd, lef)],
+                "efficacy": [T.luminous_efficacy(sd, lef)]}, want)
+    # Defaults (CIE 1924 photopic, 683 lm/W), and another lef refused.
+    d65 = SDS_ILLUMINANTS["D65"]
+    row.case(lambda: [T.luminous_flux(d65), T.luminous_efficiency(d65), T.luminous_efficacy(d65)],
+             [colour.luminous_flux(d65), colour.luminous_efficiency(d65),
+              colour.luminous_efficacy(d65)])
+    row.case(lambda: T.luminous_flux(d65, PHOT["CIE 1964 Photopic 10 Degree Standard Observer"]),
+             None, error="only the CIE 1924 photopic and CIE 1951 scotopic")
     rows.append(row)
     # Photometry where colour-science's alignment of V(λ) stretches the grid:
     # the reference is V evaluated at the spectrum's own wavelengths with
     # colour-science's interpolator (zero beyond its table), then trapezoids.
     row = Row("photometry on grids colour-science stretches",
               "V at the spectrum's wavelengths (colour's Sprague, 0 beyond), numpy.trapezoid",
-              SAME_ALGORITHM, ["photometry::luminous_flux", "photometry::luminous_efficiency"])
+              SAME_ALGORITHM, kind="independent")
     cs_gap = 0.0
     lef = PHOT["CIE 1924 Photopic Standard Observer"]
     for w in [np.arange(300.0, 901.0, 20.0), np.arange(360.5, 831.0, 1.0)]:
@@ -994,57 +1104,59 @@ def colorimetry_rows():
                      lef[np.clip(w, lef.wavelengths[0], lef.wavelengths[-1])], 0.0)
         flux = 683 * np.trapezoid(v * sd.values, w)
         eff = np.trapezoid(v * sd.values, w) / np.trapezoid(sd.values, w)
-        row.case({"fn": "photometry", "wavelengths": w.tolist(), "values": sd.values.tolist(),
-                  "vision": "photopic"}, {"flux": [flux], "efficiency": [eff]},
-                 lambda a: {"flux": [a["flux"]], "efficiency": [a["efficiency"]]})
+        row.case(lambda sd=sd: {"flux": [T.luminous_flux(sd)], "efficiency": [T.luminous_efficiency(sd)]},
+                 {"flux": [flux], "efficiency": [eff]})
         try:
             cs_gap = max(cs_gap, abs(colour.luminous_flux(sd, lef) / flux - 1))
         except Exception:
             pass
     row.note = f"colour-science's own luminous_flux is off this by up to {cs_gap:.2g} relative"
     rows.append(row)
-    row = Row("Observer::spectral_locus and wavelength_to_xyz",
-              "MSDS_CMFS values; colour.wavelength_to_XYZ", SAME_ALGORITHM,
-              ["Observer::spectral_locus", "Observer::wavelength_to_xyz"])
+    row = Row("spectrum.spectral_locus and wavelength_to_XYZ",
+              "MSDS_CMFS values; colour.wavelength_to_XYZ", SAME_ALGORITHM)
     for obs_name, cmfs in observers.items():
-        row.case({"fn": "spectral_locus", "observer": obs_name},
-                 np.concatenate([cmfs.wavelengths[:, None], cmfs.values], axis=1).tolist())
+        row.case(lambda obs_name=obs_name: S.spectral_locus(obs_name),
+                 np.concatenate([cmfs.wavelengths[:, None], cmfs.values], axis=1))
         at = RNG.uniform(360, 830, 40)
-        row.case({"fn": "spectral_locus", "observer": obs_name, "at": at.tolist()},
-                 colour.wavelength_to_XYZ(at, cmfs).tolist())
+        row.case(lambda at=at, cmfs=cmfs: T.wavelength_to_XYZ(at, cmfs),
+                 colour.wavelength_to_XYZ(at, cmfs))
+    at = RNG.uniform(360, 780, 40)
+    row.case(lambda: T.wavelength_to_XYZ(at), colour.wavelength_to_XYZ(at))
     rows.append(row)
     from colour.colorimetry import RGB_2_degree_cmfs_to_XYZ_2_degree_cmfs as rgb_to_xyz_cmfs
-    row = Row("cie_rgb::rgb_cmfs_to_xyz_cmfs (Wright & Guild → XYZ)",
-              "colour.colorimetry.RGB_2_degree_cmfs_to_XYZ_2_degree_cmfs", SAME_ALGORITHM,
-              ["cie_rgb::rgb_cmfs_to_xyz_cmfs", "cie_rgb::xyz_from_cie_rgb_1931"])
+    row = Row("RGB_2_degree_cmfs_to_XYZ_2_degree_cmfs (Wright & Guild → XYZ)",
+              "colour.colorimetry.RGB_2_degree_cmfs_to_XYZ_2_degree_cmfs", SAME_ALGORITHM)
     at = np.concatenate([np.arange(380, 781, 5.0), RNG.uniform(380, 780, 40)])
-    row.case({"fn": "cie_rgb", "op": "xyz_cmfs", "at": at.tolist()}, rgb_to_xyz_cmfs(at).tolist())
+    row.case(lambda: T.RGB_2_degree_cmfs_to_XYZ_2_degree_cmfs(at), rgb_to_xyz_cmfs(at))
     rows.append(row)
-    row = Row("cie_rgb::rgb_cmfs_to_xyz_cmfs against the CIE 1931 XYZ table",
+    row = Row("RGB_2_degree_cmfs_to_XYZ_2_degree_cmfs against the CIE 1931 XYZ table",
               "MSDS_CMFS['CIE 1931 2 Degree Standard Observer'] (scale-relative)",
-              CIE_1931_TABLE_VS_WRIGHT_GUILD, ["cie_rgb::rgb_cmfs_to_xyz_cmfs"],
+              CIE_1931_TABLE_VS_WRIGHT_GUILD, kind="independent", scaled_only=True,
+              bound="the CIE smoothed and adjusted its 1931 tables by hand (Fairman, Brill & "
+                    "Hemmendinger 1997): a few tenths of a percent of the peaks",
               note="verdict on max err/scale only: the CIE adjusted its 1931 table by hand, "
                    "so small values differ by more, relatively")
-    row.scaled_only = True
-    grid = np.arange(380, 781, 5.0)
-    row.case({"fn": "cie_rgb", "op": "xyz_cmfs", "at": grid.tolist()},
-             observers["cie1931-2"][grid].tolist())
+    grid5 = np.arange(380, 781, 5.0)
+    row.case(lambda: T.RGB_2_degree_cmfs_to_XYZ_2_degree_cmfs(grid5), observers["cie1931-2"][grid5])
     rows.append(row)
-    row = Row("cie_rgb::xyz_from_rgb_primaries (700, 546.1, 435.8 nm; E)",
+    row = Row("spectrum.xyz_from_cie_rgb_primaries (700, 546.1, 435.8 nm; E)",
               "numpy: primaries' xy from colour's CIE 1931 table, normalised primary matrix",
-              SAME_ALGORITHM, ["cie_rgb::xyz_from_rgb_primaries", "cie_rgb::cie_rgb_primaries",
-                               "cie_rgb::cie_rgb_from_xyz_1931"])
+              SAME_ALGORITHM, kind="independent")
     for obs_name, cmfs in observers.items():
         P = np.array([cmfs[w] for w in [700, 546.1, 435.8]])
         xy = P[:, :2] / P.sum(1)[:, None]
         Pm = np.array([[x / y, 1, (1 - x - y) / y] for x, y in xy]).T
-        row.case({"fn": "cie_rgb", "op": "derived_matrix", "observer": obs_name},
-                 (Pm * np.linalg.solve(Pm, np.ones(3))).tolist())
-    row.case({"fn": "cie_rgb", "op": "inverse_1931"}, np.eye(3).tolist())
+        row.case(lambda obs_name=obs_name: S.xyz_from_cie_rgb_primaries(obs_name),
+                 Pm * np.linalg.solve(Pm, np.ones(3)))
+        row.case(lambda obs_name=obs_name: S.cie_rgb_primaries(obs_name), xy)
     rows.append(row)
-    row = Row("cie_rgb::sd_to_cie_rgb (RGB CMFs)",
+    row = Row("spectrum.cie_rgb_from_xyz_1931 · xyz_from_cie_rgb_1931", "the identity",
+              SAME_ALGORITHM, kind="self-consistency")
+    row.case(lambda: S.cie_rgb_from_xyz_1931() @ S.xyz_from_cie_rgb_1931(), np.eye(3))
+    rows.append(row)
+    row = Row("spectrum.sd_to_cie_rgb (RGB CMFs)",
               "colour.sd_to_XYZ(cmfs=MSDS_CMFS_RGB[...], method='Integration') / 100",
-              SAME_INTEGRAL, ["cie_rgb::sd_to_cie_rgb"])
+              SAME_INTEGRAL)
     for name, key in [("wright-guild1931-2", "Wright & Guild 1931 2 Degree RGB CMFs"),
                       ("stiles-burch1955-2", "Stiles & Burch 1955 2 Degree RGB CMFs"),
                       ("stiles-burch1959-10", "Stiles & Burch 1959 10 Degree RGB CMFs")]:
@@ -1053,14 +1165,10 @@ def colorimetry_rows():
             il = SDS_ILLUMINANTS[il_name]
             for p in patches[:4]:
                 ref = colour.sd_to_XYZ(p, rgb_cmfs, il, method="Integration") / 100
-                row.case({"fn": "cie_rgb", "op": "sd_to_rgb", "cmfs": name,
-                          "wavelengths": p.wavelengths.tolist(), "values": p.values.tolist(),
-                          "illuminant": illuminant_request(il)},
-                         ref.tolist())
+                row.case(lambda p=p, name=name, il=il: S.sd_to_cie_rgb(p, name, il), ref)
     rows.append(row)
-    row = Row("ciede2000::delta_e_2000 (random pairs, k = 1 and 2,1,1)",
-              "colour.difference.delta_E_CIE2000", SAME_ALGORITHM,
-              ["ciede2000::delta_e_2000", "ciede2000::delta_e_2000_weighted"])
+    row = Row("delta_E CIE 2000 (random pairs, textiles k = 2,1,1)",
+              "colour.difference.delta_E_CIE2000", SAME_ALGORITHM)
     lab1 = np.column_stack([RNG.uniform(0, 100, 500), RNG.uniform(-100, 100, 500),
                             RNG.uniform(-100, 100, 500)])
     lab2 = lab1 + RNG.normal(0, 5, (500, 3))
@@ -1077,47 +1185,169 @@ def colorimetry_rows():
                        [40, 3, 4], [70, 20, -20]])
     lab1 = np.concatenate([lab1, edges1])
     lab2 = np.concatenate([lab2, edges2])
-    pairs = np.concatenate([lab1, lab2], axis=1)
-    for k in [(1.0, 1.0, 1.0), (2.0, 1.0, 1.0)]:
-        row.case({"fn": "delta_e_2000", "pairs": pairs.tolist(), "k": list(k)},
-                 colour.difference.delta_E_CIE2000(lab1, lab2, textiles=k[0] == 2.0).tolist())
+    for textiles in [False, True]:
+        row.case(lambda textiles=textiles: T.delta_E(lab1, lab2, method="CIE 2000",
+                                                     textiles=textiles),
+                 colour.difference.delta_E_CIE2000(lab1, lab2, textiles=textiles))
     rows.append(row)
-    row = Row("lab::xyz_to_lab", "colour.XYZ_to_Lab", SAME_ALGORITHM, ["lab::xyz_to_lab"])
-    white = colour.xy_to_XYZ([0.3127, 0.3290])
+    row = Row("XYZ_to_Lab", "colour.XYZ_to_Lab", SAME_ALGORITHM)
     for xyz in [RNG.uniform(0, 1, 3) for _ in range(20)] + [np.full(3, 0.001), np.zeros(3)]:
-        row.case({"fn": "xyz_to_lab", "xyz": xyz.tolist(), "white": white.tolist()},
-                 colour.XYZ_to_Lab(xyz, [0.3127, 0.3290]).tolist())
+        row.case(lambda xyz=xyz: T.XYZ_to_Lab(xyz, [0.3127, 0.3290]),
+                 colour.XYZ_to_Lab(xyz, [0.3127, 0.3290]))
     rows.append(row)
-    row = Row("wyman2013::cmfs_1931 (multi-lobe fit)",
+    row = Row("spectrum.wyman2013_cmfs (multi-lobe fit)",
               "the paper's Eq. 2 re-evaluated in numpy (checks the code; the chart's "
-              "ΔE checks the constants)", SAME_ALGORITHM,
-              ["wyman2013::cmfs_1931", "wyman2013::observer"])
+              "ΔE checks the constants)", SAME_ALGORITHM, kind="independent")
 
     def g(l, mu, t1, t2):
         t = (l - mu) * np.where(l < mu, t1, t2)
         return np.exp(-0.5 * t * t)
+
+    def fit(lam):
+        return np.stack([
+            1.056 * g(lam, 599.8, 0.0264, 0.0323) + 0.362 * g(lam, 442.0, 0.0624, 0.0374)
+            - 0.065 * g(lam, 501.1, 0.0490, 0.0382),
+            0.821 * g(lam, 568.8, 0.0213, 0.0247) + 0.286 * g(lam, 530.9, 0.0613, 0.0322),
+            1.217 * g(lam, 437.0, 0.0845, 0.0278) + 0.681 * g(lam, 459.0, 0.0385, 0.0725)],
+            axis=1)
+
     lam = np.linspace(360, 830, 300)
-    fit = np.stack([1.056 * g(lam, 599.8, 0.0264, 0.0323) + 0.362 * g(lam, 442.0, 0.0624, 0.0374)
-                    - 0.065 * g(lam, 501.1, 0.0490, 0.0382),
-                    0.821 * g(lam, 568.8, 0.0213, 0.0247) + 0.286 * g(lam, 530.9, 0.0613, 0.0322),
-                    1.217 * g(lam, 437.0, 0.0845, 0.0278) + 0.681 * g(lam, 459.0, 0.0385, 0.0725)],
-                   axis=1)
-    row.case({"fn": "wyman2013", "at": lam.tolist()}, fit.tolist())
+    row.case(lambda: S.wyman2013_cmfs(lam), fit(lam))
     rows.append(row)
-    row = Row("quadrature::gauss_legendre", "numpy.polynomial.legendre.leggauss",
-              NODES_ON_UNIT_INTERVAL, ["quadrature::gauss_legendre"],
+    # The fit as an observer: tabulated by the library, integrated by sd_to_XYZ,
+    # against colour-science integrating the numpy table of the same fit.
+    row = Row("spectrum.wyman2013_observer in sd_to_XYZ",
+              "colour.sd_to_XYZ(cmfs=MultiSpectralDistributions(numpy fit table), "
+              "method='Integration')", SAME_INTEGRAL)
+    for shape in [SpectralShape(360, 830, 1), SpectralShape(380, 780, 5)]:
+        table = colour.MultiSpectralDistributions(fit(shape.wavelengths), shape.wavelengths)
+        for p in patches[:3]:
+            for il in [SDS_ILLUMINANTS["D65"], None]:
+                ref = colour.sd_to_XYZ(p, table, il, method="Integration")
+                row.case(lambda shape=shape, p=p, il=il:
+                         T.sd_to_XYZ(p, S.wyman2013_observer(shape), il, method="Integration"),
+                         ref)
+    rows.append(row)
+    row = Row("spectrum.gauss_legendre", "numpy.polynomial.legendre.leggauss",
+              NODES_ON_UNIT_INTERVAL, kind="independent", scaled_only=True,
               note="verdict on max err/scale: nodes near 0 have no meaningful relative error")
-    row.scaled_only = True
     for n in [1, 2, 3, 8, 16, 32, 64, 128]:
         x, w = np.polynomial.legendre.leggauss(n)
-        row.case({"fn": "gauss_legendre", "n": n}, {"nodes": x.tolist(), "weights": w.tolist()})
+        row.case(lambda n=n: dict(zip(["nodes", "weights"], S.gauss_legendre(n))),
+                 {"nodes": x, "weights": w})
+    row.case(lambda: S.gauss_legendre(0), None, error="1 to 4096")
     rows.append(row)
-    row = Row("Xyz::to_xyy and XyY::to_xyz", "colour.XYZ_to_xyY / xyY_to_XYZ", SAME_ALGORITHM,
-              ["Xyz::to_xyy", "Xyz::to_xyy_or", "Xyz::try_xy", "Xyz::xy_or", "XyY::to_xyz"])
+    row = Row("XYZ_to_xyY and xyY_to_XYZ", "colour.XYZ_to_xyY / xyY_to_XYZ", SAME_ALGORITHM)
     for xyz in [RNG.uniform(0, 1, 3) for _ in range(20)] + [np.zeros(3), np.array([0.5, 0.0, 0.2])]:
         xyy = colour.XYZ_to_xyY(xyz)
-        row.case({"fn": "xyy", "xyz": xyz.tolist()},
-                 {"xyY": xyy.tolist(), "back": colour.xyY_to_XYZ(xyy).tolist()})
+        row.case(lambda xyz=xyz: {"xyY": T.XYZ_to_xyY(xyz), "back": T.xyY_to_XYZ(T.XYZ_to_xyY(xyz))},
+                 {"xyY": xyy, "back": colour.xyY_to_XYZ(xyy)})
+    rows.append(row)
+    rows += density_rows()
+    return rows
+
+
+def density_rows():
+    """The renderer's wavelength densities against closed forms and scipy."""
+    import scipy.integrate
+
+    rows = []
+    D = S.WavelengthDensity
+
+    def bump(l):
+        return float(np.exp(-0.5 * ((l - 550.0) / 40.0) ** 2) + 0.1 * np.exp(-0.5 * ((l - 440.0) / 10.0) ** 2))
+
+    densities = {
+        "uniform 380–780": (D.uniform(380, 780), (380.0, 780.0),
+                            lambda l: np.where((l >= 380) & (l <= 780), 1 / 400, 0.0)),
+        "visible (pbrt-v4)": (D.visible(), (360.0, 830.0),
+                              lambda l: np.where((l >= 360) & (l <= 830),
+                                                 0.0039398042 / np.cosh(0.0072 * (l - 538)) ** 2, 0.0)),
+    }
+    # Tabulated: the cell averages of f at its quarter points, normalised.
+    cells, lo, hi = 94, 360.0, 830.0
+    width = (hi - lo) / cells
+    starts = lo + np.arange(cells) * width
+    table = np.array([sum(bump(a + q * width) for q in (0.25, 0.5, 0.75)) / 3 for a in starts])
+    table /= table.sum() * width
+
+    def tab_pdf(l):
+        l = np.asarray(l, float)
+        i = np.clip(((l - lo) / (hi - lo) * cells).astype(int), 0, cells - 1)
+        return np.where((l >= lo) & (l <= hi), table[i], 0.0)
+
+    densities["tabulated (94 cells)"] = (D.tabulated(lo, hi, cells, bump), (lo, hi), tab_pdf)
+    row = Row("spectrum.WavelengthDensity.pdf (closed forms)",
+              "1/(b−a); pbrt's 0.0039398042/cosh²(0.0072(λ−538)); the cell averages of f",
+              SAME_ALGORITHM, kind="independent")
+    for name, (d, (a, b), pdf) in densities.items():
+        at = np.concatenate([RNG.uniform(a - 20, b + 20, 200), [a, b]])
+        row.case(lambda d=d, at=at: d.pdf(at), pdf(at))
+    rows.append(row)
+    row = Row("spectrum.WavelengthDensity.pdf integrates to 1",
+              "scipy.integrate.quad of pdf over the range", DENSITY_NORMALISATION,
+              kind="independent",
+              bound="pbrt-v4's visible density carries its normalising constant to 8 digits "
+                    "(0.0039398042), so its integral is 1 to about 1e-8")
+    for name, (d, (a, b), _) in densities.items():
+        breaks = list(starts) if "tabulated" in name else None
+        integral = scipy.integrate.quad(lambda l: float(d.pdf(l)), a, b, points=breaks,
+                                        limit=400, epsabs=1e-14, epsrel=1e-13)[0]
+        row.case(lambda integral=integral: [integral], [1.0])
+    rows.append(row)
+    row = Row("spectrum.WavelengthDensity.cdf", "scipy.integrate.quad of the closed-form pdf",
+              SAME_INTEGRAL, kind="independent")
+    for name, (d, (a, b), pdf) in densities.items():
+        at = np.sort(RNG.uniform(a + 1, b - 1, 30))
+        breaks = list(starts)
+        want = [scipy.integrate.quad(lambda l: float(pdf(l)), a, x, limit=400, epsabs=1e-15,
+                                     epsrel=1e-14,
+                                     points=[p for p in breaks if a < p < x] or None)[0]
+                for x in at]
+        row.case(lambda d=d, at=at: d.cdf(at), want)
+        row.case(lambda d=d, a=a, b=b: d.cdf([a - 5, a, b, b + 5]), [0.0, 0.0, 1.0, 1.0])
+        row.case(lambda d=d: d.range(), [a, b])
+    rows.append(row)
+    row = Row("spectrum.WavelengthDensity.sample (inverse CDF)",
+              "scipy.optimize.brentq on the closed-form CDF (tabulated: numpy.interp on its "
+              "cell edges)", SAMPLE_INVERSE_CDF_NM, kind="independent",
+              bound="pbrt-v4's inverse for the visible density uses constants to 8–9 digits "
+                    "(0.85691062, 1.82750197, 138.888889): its wavelengths sit within ~3e-5 nm "
+                    "of the exact inverse, ~6e-8 of the wavelength")
+    u = np.concatenate([RNG.uniform(0, 1, 60), [0.0, 0.5, 0.999999]])
+    for name, (d, (a, b), pdf) in densities.items():
+        if name.startswith("uniform"):
+            want = a + u * (b - a)
+        elif name.startswith("visible"):
+            c = 0.0039398042 / 0.0072
+
+            def cdf(l):
+                return c * (np.tanh(0.0072 * (l - 538)) - np.tanh(0.0072 * (a - 538)))
+            want = np.array([scipy.optimize.brentq(lambda l: cdf(l) - x, a, b, xtol=1e-13)
+                             if cdf(b) > x else b for x in u])
+        else:
+            edges = np.concatenate([[0.0], np.cumsum(table * width)])
+            edges /= edges[-1]
+            want = np.interp(u, edges, np.concatenate([starts, [hi]]))
+        row.case(lambda d=d: d.sample(u), want)
+    # cdf(sample(u)) = u: the sampler inverts the library's own CDF.
+    rows.append(row)
+    row = Row("spectrum.WavelengthDensity cdf(sample(u)) = u",
+              "the identity", CDF_OF_SAMPLE, kind="self-consistency", scaled_only=True,
+              bound="pbrt's visible inverse lands within ~3e-5 nm of the exact one, where "
+                    "p ≤ 0.004/nm: ≤ 1.2e-7 in the CDF (absolute, so the verdict is on "
+                    "err/scale; near u = 0 a relative error says nothing)")
+    for name, (d, _, _) in densities.items():
+        uu = RNG.uniform(0.001, 0.999, 50)
+        row.case(lambda d=d, uu=uu: d.cdf(d.sample(uu)), uu)
+    visible, uniform = densities["visible (pbrt-v4)"][0], densities["uniform 380–780"][0]
+    uu = RNG.uniform(0.001, 0.999, 50)
+
+    def mixed_round_trip():
+        mixed = visible.mixed_with(uniform, 0.25, 200)
+        return mixed.cdf(mixed.sample(uu))
+
+    row.case(mixed_round_trip, uu)
     rows.append(row)
     return rows
 

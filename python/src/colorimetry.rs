@@ -183,7 +183,10 @@ fn one_xyz(
 ) -> tristimulus::Result<tristimulus::xyz::Xyz> {
     match method {
         SdMethod::Integration => {
-            integration::sd_to_xyz_integration(sample, observer, illuminant, norm)
+            lib_colorimetry::sd_to_xyz(sample, observer, illuminant, Method::Integration, norm)
+        }
+        SdMethod::Astm(o) if o == Options::default() => {
+            lib_colorimetry::sd_to_xyz(sample, observer, illuminant, Method::AstmE308, norm)
         }
         SdMethod::Astm(o) => astm_e308::sd_to_xyz_astm_e308(sample, observer, illuminant, norm, o),
         SdMethod::GaussLegendre(n) => {
@@ -711,6 +714,7 @@ fn dataset<'py>(py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyDict>> {
 /// Every built-in dataset: a list of dicts with ``name``, ``aliases``,
 /// ``kind`` and ``title``.
 #[pyfunction]
+#[pyo3(name = "datasets")]
 fn datasets_list<'py>(py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
     let items = datasets::all()
         .iter()
@@ -746,6 +750,7 @@ fn parse_csv(text: &str, source_name: &str) -> PyResult<PyMultiSpectrum> {
 /// exact for polynomials of degree 2n − 1. Raises ValueError unless
 /// 1 ≤ n ≤ 4096.
 #[pyfunction]
+#[pyo3(name = "gauss_legendre")]
 fn gauss_legendre_rule<'py>(
     py: Python<'py>,
     n: i64,
@@ -1331,12 +1336,10 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     // What colour-science lacks: datasets, CSV, quadrature, wavelength densities.
     let sub = crate::submodule(m, "spectrum")?;
     sub.add_function(wrap_pyfunction!(dataset, &sub)?)?;
-    let list = wrap_pyfunction!(datasets_list, &sub)?;
-    sub.add("datasets", list)?;
+    sub.add_function(wrap_pyfunction!(datasets_list, &sub)?)?;
     sub.add_function(wrap_pyfunction!(read_csv, &sub)?)?;
     sub.add_function(wrap_pyfunction!(parse_csv, &sub)?)?;
-    let rule = wrap_pyfunction!(gauss_legendre_rule, &sub)?;
-    sub.add("gauss_legendre", rule)?;
+    sub.add_function(wrap_pyfunction!(gauss_legendre_rule, &sub)?)?;
     for f in [
         wrap_pyfunction!(wyman2013_cmfs, &sub)?,
         wrap_pyfunction!(wyman2013_observer, &sub)?,
@@ -1362,6 +1365,5 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
         sub.add_function(f)?;
     }
     sub.add_class::<PyWavelengthDensity>()?;
-    let _ = lib_colorimetry::K_M;
     Ok(())
 }
