@@ -105,6 +105,12 @@ SPLINE_NEAR_COINCIDENT_KNOTS = 1e-11
 #: 1e-12 is the same-algorithm bound (SAME_ALGORITHM), not the 1e-10 it was.
 SAME_INTEGRAL = SAME_ALGORITHM
 
+#: The same integrals carried on to CIELAB: a* and b* are differences of
+#: cube roots times 500 and 200, so near-neutral colours (|a*| ~ 0.1 where
+#: L* ~ 50) amplify the XYZ's few-ulp differences by |f·500/a*| ~ 1e3:
+#: observed 1.2e-12 on the ColorChecker's greys.
+SAME_INTEGRAL_THROUGH_LAB = 1e-11
+
 #: Gauss–Legendre (4096 nodes) against colour's Integration on a 0.01 nm
 #: grid: two approximations of the same integral; see the row's bound.
 GAUSS_LEGENDRE_VS_FINE_GRID = 1e-6
@@ -819,7 +825,7 @@ def cli_rows(binary):
         compare(row, got, np.concatenate([ref.wavelengths[:, None], values], axis=1))
     rows.append(row)
     row = Row("tristim spectrum xyz (CLI: --scale 100, xyY, Lab, --emissive)",
-              "colour.sd_to_XYZ; XYZ_to_xyY; XYZ_to_Lab(white's xy)", SAME_INTEGRAL)
+              "colour.sd_to_XYZ; XYZ_to_xyY; XYZ_to_Lab(white's xy)", SAME_INTEGRAL_THROUGH_LAB)
     checker = SDS_COLOURCHECKERS["ColorChecker N Ohta"]
     tmp = tempfile.mkdtemp(prefix="tristim-xyz-")
     path = os.path.join(tmp, "checker.csv")

@@ -1301,16 +1301,20 @@ fn elementwise<'py>(
     )
 }
 
+/// Rebuilds a pickled uniform density (``WavelengthDensity.__reduce__``).
 #[pyfunction]
 fn _density_uniform(lo: f64, hi: f64) -> PyResult<PyWavelengthDensity> {
     PyWavelengthDensity::uniform(lo, hi)
 }
 
+/// Rebuilds a pickled visible density.
 #[pyfunction]
 fn _density_visible() -> PyWavelengthDensity {
     PyWavelengthDensity::visible()
 }
 
+/// Rebuilds a pickled tabulated density from the function values recorded
+/// when it was built, replayed in the same order.
 #[pyfunction]
 fn _density_replay(
     lo: f64,
