@@ -315,27 +315,9 @@ fn finish<'py>(
     Ok(array)
 }
 
-/// `out[i] = kernel(a[i])` over every element of `a`: `m` outputs per element
-/// (`None`: one, without a trailing axis).
-pub fn map1<'py>(
-    py: Python<'py>,
-    function: &str,
-    a: &Vectors<'py>,
-    m: Option<usize>,
-    kernel: impl Fn(&[f64], &mut [f64]) -> Kernel + Sync,
-) -> PyResult<Bound<'py, PyAny>> {
-    let n = a.n;
-    let data = a.as_slice();
-    let count = a.count();
-    let lead = a.lead.clone();
-    let array = new_array(py, &lead, m, |out| {
-        run(count, m.unwrap_or(1), out, &|i, o| {
-            kernel(&data[i * n..(i + 1) * n], o)
-        })
-        .map_err(|(i, e)| at_element(function, &lead, i, e))
-    })?;
-    finish(array, &a.lead, m)
-}
+/// One broadcast input of [`map_n`]: its data, components per element, and
+/// the map from an output element to the input element it reads.
+type Source<'a> = (&'a [f64], usize, Box<dyn Fn(usize) -> usize + Sync + 'a>);
 
 /// `out[i] = kernel(&[a[i], b[i], ...])` over inputs broadcast together:
 /// each input is `(vectors, argument name)`.
@@ -357,10 +339,10 @@ pub fn map_n<'py>(
             name = format!("{name} and {n}");
         }
     }
-    let sources: Vec<(&[f64], usize, Box<dyn Fn(usize) -> usize + Sync>)> = inputs
+    let sources: Vec<Source<'_>> = inputs
         .iter()
         .map(|(v, _)| {
-            let index: Box<dyn Fn(usize) -> usize + Sync> = if v.count() == 1 {
+            let index: Box<dyn Fn(usize) -> usize + Sync + '_> = if v.count() == 1 {
                 Box::new(|_| 0)
             } else if v.lead == lead {
                 Box::new(|i| i)
