@@ -10,7 +10,9 @@ use std::sync::OnceLock;
 
 use pyo3::prelude::*;
 use pyo3::types::{PyFloat, PySlice, PyTuple};
-use tristimulus::chromaticity::{self as chroma, AgainstWhite, Containment, Polygon, SpectralLocus};
+use tristimulus::chromaticity::{
+    self as chroma, AgainstWhite, Containment, Polygon, SpectralLocus,
+};
 use tristimulus::colorimetry::Observer;
 use tristimulus::spectrum::SpectralShape;
 use tristimulus::xyz::Xy;
@@ -59,7 +61,9 @@ impl Locus {
         match cmfs {
             Some(c) if !c.is_none() => {
                 let observer = crate::spectra::observer_arg(c, function)?;
-                Ok(Locus::Own(SpectralLocus::new(&observer).or_value_error(function)?))
+                Ok(Locus::Own(
+                    SpectralLocus::new(&observer).or_value_error(function)?,
+                ))
             }
             _ => Ok(Locus::Default),
         }
@@ -112,6 +116,7 @@ fn answer(a: &AgainstWhite<'_>, ask: Ask, xy: Xy, o: &mut [f64], snapped: bool) 
 }
 
 /// Runs `ask` over `xy` broadcast against `white`, `m` values per colour.
+#[allow(clippy::too_many_arguments)]
 fn against_many<'py>(
     py: Python<'py>,
     function: &str,
@@ -130,18 +135,37 @@ fn against_many<'py>(
             answer(&a, ask, xy_of(args[0]), o, snapped)
         });
     }
-    arrays::map_n(py, function, &[(xy, xy_name), (white, white_name)], m, |args, o| {
-        let a = locus.against(xy_of(args[1]))?;
-        answer(&a, ask, xy_of(args[0]), o, snapped)
-    })
+    arrays::map_n(
+        py,
+        function,
+        &[(xy, xy_name), (white, white_name)],
+        m,
+        |args, o| {
+            let a = locus.against(xy_of(args[1]))?;
+            answer(&a, ask, xy_of(args[0]), o, snapped)
+        },
+    )
 }
 
 /// `array[..., start:stop]` (or `array[..., start]` when `stop` is None).
-fn last_axis<'py>(array: &Bound<'py, PyAny>, start: isize, stop: Option<isize>) -> PyResult<Bound<'py, PyAny>> {
+fn last_axis<'py>(
+    array: &Bound<'py, PyAny>,
+    start: isize,
+    stop: Option<isize>,
+) -> PyResult<Bound<'py, PyAny>> {
     let py = array.py();
     let index = match stop {
-        Some(stop) => PyTuple::new(py, [py.Ellipsis(), PySlice::new(py, start, stop, 1).into_any().unbind()])?,
-        None => PyTuple::new(py, [py.Ellipsis(), start.into_pyobject(py)?.into_any().unbind()])?,
+        Some(stop) => PyTuple::new(
+            py,
+            [
+                py.Ellipsis(),
+                PySlice::new(py, start, stop, 1).into_any().unbind(),
+            ],
+        )?,
+        None => PyTuple::new(
+            py,
+            [py.Ellipsis(), start.into_pyobject(py)?.into_any().unbind()],
+        )?,
     };
     array.get_item(index)
 }
@@ -161,14 +185,17 @@ fn split_wavelengths<'py>(
             Ok(w)
         }
     };
-    let mut items = vec![scalar(0)?, last_axis(&out, 1, Some(3))?, last_axis(&out, 3, Some(5))?];
+    let mut items = vec![
+        scalar(0)?,
+        last_axis(&out, 1, Some(3))?,
+        last_axis(&out, 3, Some(5))?,
+    ];
     if snapped {
         items.push(scalar(5)?);
     }
     PyTuple::new(py, items)
 }
 
-#[allow(clippy::too_many_arguments)]
 fn wavelength_function<'py>(
     py: Python<'py>,
     function: &str,
@@ -181,7 +208,16 @@ fn wavelength_function<'py>(
     let xy = arrays::vectors(xy, 2, "xy")?;
     let white = arrays::vectors(xy_n, 2, "xy_n")?;
     let single = xy.lead.is_empty() && white.lead.is_empty();
-    let out = against_many(py, function, locus.get(), &xy, &white, ("xy", "xy_n"), ask, Some(5))?;
+    let out = against_many(
+        py,
+        function,
+        locus.get(),
+        &xy,
+        &white,
+        ("xy", "xy_n"),
+        ask,
+        Some(5),
+    )?;
     split_wavelengths(out, single, false)
 }
 
@@ -219,7 +255,11 @@ pub fn dominant_wavelength<'py>(
     cmfs: Option<&Bound<'py, PyAny>>,
     inverse: bool,
 ) -> PyResult<Bound<'py, PyTuple>> {
-    let ask = if inverse { Ask::Complementary } else { Ask::Dominant };
+    let ask = if inverse {
+        Ask::Complementary
+    } else {
+        Ask::Dominant
+    };
     wavelength_function(py, "dominant_wavelength", xy, xy_n, cmfs, ask)
 }
 
@@ -242,7 +282,14 @@ pub fn complementary_wavelength<'py>(
     xy_n: &Bound<'py, PyAny>,
     cmfs: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyTuple>> {
-    wavelength_function(py, "complementary_wavelength", xy, xy_n, cmfs, Ask::Complementary)
+    wavelength_function(
+        py,
+        "complementary_wavelength",
+        xy,
+        xy_n,
+        cmfs,
+        Ask::Complementary,
+    )
 }
 
 /// Computes the excitation purity of CIE xy chromaticities against an achromatic stimulus.
@@ -268,7 +315,16 @@ pub fn excitation_purity<'py>(
     let locus = Locus::of(cmfs, NAME)?;
     let xy = arrays::vectors(xy, 2, "xy")?;
     let white = arrays::vectors(xy_n, 2, "xy_n")?;
-    against_many(py, NAME, locus.get(), &xy, &white, ("xy", "xy_n"), Ask::Excitation, None)
+    against_many(
+        py,
+        NAME,
+        locus.get(),
+        &xy,
+        &white,
+        ("xy", "xy_n"),
+        Ask::Excitation,
+        None,
+    )
 }
 
 /// Computes the colorimetric purity of CIE xy chromaticities against an achromatic stimulus.
@@ -293,7 +349,16 @@ pub fn colorimetric_purity<'py>(
     let locus = Locus::of(cmfs, NAME)?;
     let xy = arrays::vectors(xy, 2, "xy")?;
     let white = arrays::vectors(xy_n, 2, "xy_n")?;
-    against_many(py, NAME, locus.get(), &xy, &white, ("xy", "xy_n"), Ask::Colorimetric, None)
+    against_many(
+        py,
+        NAME,
+        locus.get(),
+        &xy,
+        &white,
+        ("xy", "xy_n"),
+        Ask::Colorimetric,
+        None,
+    )
 }
 
 // -- the submodule ---------------------------------------------------------
@@ -307,12 +372,18 @@ fn polygon_arg(obj: &Bound<'_, PyAny>, name: &str, function: &str) -> PyResult<P
     if v.lead.len() != 1 {
         return Err(errors::invalid(
             function,
-            format!("{name}: expected vertices of shape (n, 2), got {} leading axes", v.lead.len()),
+            format!(
+                "{name}: expected vertices of shape (n, 2), got {} leading axes",
+                v.lead.len()
+            ),
         ));
     }
     let points = v.as_slice().chunks_exact(2).map(xy_of).collect();
     Polygon::new(points).ok_or_else(|| {
-        errors::invalid(function, format!("{name}: a polygon needs 3 or more vertices, all finite"))
+        errors::invalid(
+            function,
+            format!("{name}: a polygon needs 3 or more vertices, all finite"),
+        )
     })
 }
 
@@ -329,9 +400,15 @@ fn contains_many<'py>(
 ) -> PyResult<Bound<'py, PyAny>> {
     let v = arrays::vectors(xy, 2, "xy")?;
     let data = v.as_slice();
-    let codes: Vec<i64> = py.detach(|| data.chunks_exact(2).map(|p| code(test(xy_of(p)))).collect());
+    let codes: Vec<i64> =
+        py.detach(|| data.chunks_exact(2).map(|p| code(test(xy_of(p)))).collect());
     if v.lead.is_empty() {
-        return Ok(codes.first().copied().unwrap_or(OUTSIDE).into_pyobject(py)?.into_any());
+        return Ok(codes
+            .first()
+            .copied()
+            .unwrap_or(OUTSIDE)
+            .into_pyobject(py)?
+            .into_any());
     }
     arrays::from_vec(py, codes, &v.lead)
 }
@@ -343,7 +420,11 @@ fn contains_many<'py>(
 /// containment by the crossing number (a point within 1e-12 of the
 /// polygon's diameter from an edge is on it), Sutherland–Hodgman clipping
 /// to a convex polygon.
-#[pyclass(name = "Polygon", module = "tristimulus._tristimulus.chromaticity", frozen)]
+#[pyclass(
+    name = "Polygon",
+    module = "tristimulus._tristimulus.chromaticity",
+    frozen
+)]
 #[derive(Clone)]
 pub struct PyPolygon {
     inner: Polygon,
@@ -353,7 +434,9 @@ pub struct PyPolygon {
 impl PyPolygon {
     #[new]
     fn py_new(vertices: &Bound<'_, PyAny>) -> PyResult<Self> {
-        Ok(PyPolygon { inner: polygon_arg(vertices, "vertices", "Polygon")? })
+        Ok(PyPolygon {
+            inner: polygon_arg(vertices, "vertices", "Polygon")?,
+        })
     }
 
     /// The vertices, ``(n, 2)``.
@@ -379,7 +462,11 @@ impl PyPolygon {
     /// Where each point of ``xy`` (``(..., 2)``) is: ``1`` inside, ``0`` on
     /// the boundary (within 1e-12 of the diameter), ``-1`` outside (NaN
     /// coordinates too); an int array ``(...)``, an int for one point.
-    fn contains<'py>(&self, py: Python<'py>, xy: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    fn contains<'py>(
+        &self,
+        py: Python<'py>,
+        xy: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
         contains_many(py, xy, |p| self.inner.contains(p))
     }
 
@@ -390,9 +477,15 @@ impl PyPolygon {
         const NAME: &str = "Polygon.clip_to_convex";
         let clip = polygon_arg(clip, "clip", NAME)?;
         if !clip.is_convex() {
-            return Err(errors::invalid(NAME, "clip: the clipping polygon must be convex"));
+            return Err(errors::invalid(
+                NAME,
+                "clip: the clipping polygon must be convex",
+            ));
         }
-        Ok(self.inner.clip_to_convex(&clip).map(|inner| PyPolygon { inner }))
+        Ok(self
+            .inner
+            .clip_to_convex(&clip)
+            .map(|inner| PyPolygon { inner }))
     }
 
     /// The area common to this polygon and ``other`` (at least one of them
@@ -430,12 +523,21 @@ impl PyPolygon {
     }
 
     fn __repr__(&self) -> String {
-        format!("Polygon({} vertices, area {})", self.inner.vertices().len(), self.inner.area())
+        format!(
+            "Polygon({} vertices, area {})",
+            self.inner.vertices().len(),
+            self.inner.area()
+        )
     }
 
-    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyAny>,))> {
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyAny>,))> {
         let py = slf.py();
-        Ok((slf.get_type().into_any(), (points_array(py, slf.get().inner.vertices())?,)))
+        Ok((
+            slf.get_type().into_any(),
+            (points_array(py, slf.get().inner.vertices())?,),
+        ))
     }
 }
 
@@ -447,7 +549,11 @@ impl PyPolygon {
 /// ``MultiSpectralDistributions`` or a ``MultiSpectrum``, on its own
 /// wavelengths (the CIE 1931 2° table is 360–830 nm; samples with
 /// x̄ + ȳ + z̄ = 0 are skipped). Reference: CIE 015:2018 §9.1.
-#[pyclass(name = "SpectralLocus", module = "tristimulus._tristimulus.chromaticity", frozen)]
+#[pyclass(
+    name = "SpectralLocus",
+    module = "tristimulus._tristimulus.chromaticity",
+    frozen
+)]
 pub struct PySpectralLocus {
     inner: SpectralLocus,
     observer: Observer,
@@ -505,7 +611,9 @@ impl PySpectralLocus {
 
     /// The locus closed by the line of purples, as a ``Polygon``.
     fn polygon(&self) -> PyPolygon {
-        PyPolygon { inner: self.inner.polygon().clone() }
+        PyPolygon {
+            inner: self.inner.polygon().clone(),
+        }
     }
 
     /// The two ends of the line of purples (first and last samples), ``(2, 2)``.
@@ -517,7 +625,11 @@ impl PySpectralLocus {
     /// Where each point of ``xy`` (``(..., 2)``) is against the visible
     /// gamut: ``1`` inside, ``0`` on the locus or the line of purples,
     /// ``-1`` outside (not a real colour); an int for one point.
-    fn contains<'py>(&self, py: Python<'py>, xy: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    fn contains<'py>(
+        &self,
+        py: Python<'py>,
+        xy: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
         contains_many(py, xy, |p| self.inner.contains(p))
     }
 
@@ -525,11 +637,19 @@ impl PySpectralLocus {
     /// locus, as a white point must be (a real colour); otherwise raises
     /// ``ValueError`` naming it as ``what``.
     #[pyo3(signature = (white, what="white"))]
-    fn check_white<'py>(&self, py: Python<'py>, white: &Bound<'py, PyAny>, what: &str) -> PyResult<Bound<'py, PyAny>> {
+    fn check_white<'py>(
+        &self,
+        py: Python<'py>,
+        white: &Bound<'py, PyAny>,
+        what: &str,
+    ) -> PyResult<Bound<'py, PyAny>> {
         const NAME: &str = "SpectralLocus.check_white";
         let w = arrays::vectors(white, 2, "white")?;
         let Some(p) = w.single() else {
-            return Err(errors::invalid(NAME, "white: expected one xy pair, shape (2,)"));
+            return Err(errors::invalid(
+                NAME,
+                "white: expected one xy pair, shape (2,)",
+            ));
         };
         // The library names the white by a static string; the caller's name
         // goes in front.
@@ -548,25 +668,63 @@ impl PySpectralLocus {
     /// sample as colour-science's ``dominant_wavelength`` gives it. Raises
     /// ``ValueError`` at the white itself, for NaN, and for a white not
     /// strictly inside the locus. Reference: CIE 015:2018 §9.1.
-    fn dominant<'py>(&self, py: Python<'py>, xy: &Bound<'py, PyAny>, white: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    fn dominant<'py>(
+        &self,
+        py: Python<'py>,
+        xy: &Bound<'py, PyAny>,
+        white: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
         self.ask(py, "SpectralLocus.dominant", xy, white, Ask::Dominant)
     }
 
     /// Complementary wavelength of ``xy`` against ``white``: as
     /// :meth:`dominant`, along the ray from the colour through the white.
-    fn complementary<'py>(&self, py: Python<'py>, xy: &Bound<'py, PyAny>, white: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        self.ask(py, "SpectralLocus.complementary", xy, white, Ask::Complementary)
+    fn complementary<'py>(
+        &self,
+        py: Python<'py>,
+        xy: &Bound<'py, PyAny>,
+        white: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        self.ask(
+            py,
+            "SpectralLocus.complementary",
+            xy,
+            white,
+            Ask::Complementary,
+        )
     }
 
     /// Excitation purity of ``xy`` against ``white`` (CIE 015:2018 §9.2).
-    fn excitation_purity<'py>(&self, py: Python<'py>, xy: &Bound<'py, PyAny>, white: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        self.ask(py, "SpectralLocus.excitation_purity", xy, white, Ask::Excitation)
+    fn excitation_purity<'py>(
+        &self,
+        py: Python<'py>,
+        xy: &Bound<'py, PyAny>,
+        white: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        self.ask(
+            py,
+            "SpectralLocus.excitation_purity",
+            xy,
+            white,
+            Ask::Excitation,
+        )
     }
 
     /// Colorimetric purity of ``xy`` against ``white`` (CIE 015:2018 §9.2);
     /// raises ``ValueError`` for y = 0.
-    fn colorimetric_purity<'py>(&self, py: Python<'py>, xy: &Bound<'py, PyAny>, white: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        self.ask(py, "SpectralLocus.colorimetric_purity", xy, white, Ask::Colorimetric)
+    fn colorimetric_purity<'py>(
+        &self,
+        py: Python<'py>,
+        xy: &Bound<'py, PyAny>,
+        white: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        self.ask(
+            py,
+            "SpectralLocus.colorimetric_purity",
+            xy,
+            white,
+            Ask::Colorimetric,
+        )
     }
 
     fn __len__(&self) -> usize {
@@ -584,7 +742,9 @@ impl PySpectralLocus {
         )
     }
 
-    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyAny>,))> {
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyAny>,))> {
         // The observer as a (wavelengths, values (n, 3)) pair, which
         // `observer_arg` reads back.
         let py = slf.py();
@@ -594,10 +754,21 @@ impl PySpectralLocus {
         let mut values = Vec::with_capacity(3 * n);
         for i in 0..n {
             for j in 0..3 {
-                values.push(cmfs.values(j).and_then(|c| c.get(i)).copied().unwrap_or(f64::NAN));
+                values.push(
+                    cmfs.values(j)
+                        .and_then(|c| c.get(i))
+                        .copied()
+                        .unwrap_or(f64::NAN),
+                );
             }
         }
-        let pair = PyTuple::new(py, [arrays::from_vec(py, w, &[n])?, arrays::from_vec(py, values, &[n, 3])?])?;
+        let pair = PyTuple::new(
+            py,
+            [
+                arrays::from_vec(py, w, &[n])?,
+                arrays::from_vec(py, values, &[n, 3])?,
+            ],
+        )?;
         Ok((slf.get_type().into_any(), (pair.into_any(),)))
     }
 }

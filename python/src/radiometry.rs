@@ -61,11 +61,21 @@ pub fn triangle<'py>(
     b: &Bound<'py, PyAny>,
     c: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let (a, b, c) = (arrays::vectors(a, 3, "a")?, arrays::vectors(b, 3, "b")?, arrays::vectors(c, 3, "c")?);
-    arrays::map_n(py, "radiometry.triangle", &[(&a, "a"), (&b, "b"), (&c, "c")], None, |v, o| {
-        o[0] = sa::triangle(v3(v[0]), v3(v[1]), v3(v[2]))?.value();
-        Ok(())
-    })
+    let (a, b, c) = (
+        arrays::vectors(a, 3, "a")?,
+        arrays::vectors(b, 3, "b")?,
+        arrays::vectors(c, 3, "c")?,
+    );
+    arrays::map_n(
+        py,
+        "radiometry.triangle",
+        &[(&a, "a"), (&b, "b"), (&c, "c")],
+        None,
+        |v, o| {
+            o[0] = sa::triangle(v3(v[0]), v3(v[1]), v3(v[2]))?.value();
+            Ok(())
+        },
+    )
 }
 
 /// The solid angle a planar convex polygon subtends at the origin.
@@ -104,10 +114,16 @@ pub fn rectangle<'py>(
     d: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let (w, h, d) = (s(w, "w")?, s(h, "h")?, s(d, "d")?);
-    arrays::map_n(py, "radiometry.rectangle", &[(&w, "w"), (&h, "h"), (&d, "d")], None, |a, o| {
-        o[0] = sa::rectangle(a[0][0], a[1][0], a[2][0])?.value();
-        Ok(())
-    })
+    arrays::map_n(
+        py,
+        "radiometry.rectangle",
+        &[(&w, "w"), (&h, "h"), (&d, "d")],
+        None,
+        |a, o| {
+            o[0] = sa::rectangle(a[0][0], a[1][0], a[2][0])?.value();
+            Ok(())
+        },
+    )
 }
 
 /// Irradiance from a point source: E = I cos θ / d².
@@ -162,14 +178,22 @@ fn point_source<'py>(
     let d = s(d, "d")?;
     let zero = 0.0f64.into_pyobject(py)?.into_any();
     let t = s(theta.unwrap_or(&zero), "theta")?;
-    arrays::map_n(py, name, &[(&i, "I"), (&d, "d"), (&t, "theta")], None, |a, o| {
-        o[0] = if luminous {
-            sa::point_source_illuminance(LuminousIntensity::new(a[0][0]), a[1][0], a[2][0])?.value()
-        } else {
-            sa::point_source_irradiance(RadiantIntensity::new(a[0][0]), a[1][0], a[2][0])?.value()
-        };
-        Ok(())
-    })
+    arrays::map_n(
+        py,
+        name,
+        &[(&i, "I"), (&d, "d"), (&t, "theta")],
+        None,
+        |a, o| {
+            o[0] = if luminous {
+                sa::point_source_illuminance(LuminousIntensity::new(a[0][0]), a[1][0], a[2][0])?
+                    .value()
+            } else {
+                sa::point_source_irradiance(RadiantIntensity::new(a[0][0]), a[1][0], a[2][0])?
+                    .value()
+            };
+            Ok(())
+        },
+    )
 }
 
 /// Irradiance on the axis of a uniform Lambertian disk: E = π L r² / (r² + d²).
@@ -189,10 +213,16 @@ pub fn disk_irradiance<'py>(
     d: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let (l, r, d) = (s(L, "L")?, s(r, "r")?, s(d, "d")?);
-    arrays::map_n(py, "radiometry.disk_irradiance", &[(&l, "L"), (&r, "r"), (&d, "d")], None, |a, o| {
-        o[0] = sa::disk_irradiance(Radiance::new(a[0][0]), a[1][0], a[2][0])?.value();
-        Ok(())
-    })
+    arrays::map_n(
+        py,
+        "radiometry.disk_irradiance",
+        &[(&l, "L"), (&r, "r"), (&d, "d")],
+        None,
+        |a, o| {
+            o[0] = sa::disk_irradiance(Radiance::new(a[0][0]), a[1][0], a[2][0])?.value();
+            Ok(())
+        },
+    )
 }
 
 /// Irradiance from a uniform Lambertian sphere: E = π L (r/d)².
@@ -211,10 +241,16 @@ pub fn sphere_irradiance<'py>(
     d: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let (l, r, d) = (s(L, "L")?, s(r, "r")?, s(d, "d")?);
-    arrays::map_n(py, "radiometry.sphere_irradiance", &[(&l, "L"), (&r, "r"), (&d, "d")], None, |a, o| {
-        o[0] = sa::sphere_irradiance(Radiance::new(a[0][0]), a[1][0], a[2][0])?.value();
-        Ok(())
-    })
+    arrays::map_n(
+        py,
+        "radiometry.sphere_irradiance",
+        &[(&l, "L"), (&r, "r"), (&d, "d")],
+        None,
+        |a, o| {
+            o[0] = sa::sphere_irradiance(Radiance::new(a[0][0]), a[1][0], a[2][0])?.value();
+            Ok(())
+        },
+    )
 }
 
 /// Radiant exitance of a Lambertian emitter: M = π L.
@@ -225,19 +261,28 @@ pub fn sphere_irradiance<'py>(
 ///
 /// Reference: PBRT 4th ed., §4.1.
 #[pyfunction]
-pub fn lambertian_exitance<'py>(py: Python<'py>, L: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+pub fn lambertian_exitance<'py>(
+    py: Python<'py>,
+    L: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyAny>> {
     let l = s(L, "L")?;
-    arrays::map_n(py, "radiometry.lambertian_exitance", &[(&l, "L")], None, |a, o| {
-        let m = sa::lambertian_exitance(Radiance::new(a[0][0])).value();
-        if !m.is_finite() {
-            return Err(tristimulus::Error::InvalidArgument {
-                what: "radiance",
-                message: format!("{} W/(m²·sr): π L is not finite", a[0][0]),
-            });
-        }
-        o[0] = m;
-        Ok(())
-    })
+    arrays::map_n(
+        py,
+        "radiometry.lambertian_exitance",
+        &[(&l, "L")],
+        None,
+        |a, o| {
+            let m = sa::lambertian_exitance(Radiance::new(a[0][0])).value();
+            if !m.is_finite() {
+                return Err(tristimulus::Error::InvalidArgument {
+                    what: "radiance",
+                    message: format!("{} W/(m²·sr): π L is not finite", a[0][0]),
+                });
+            }
+            o[0] = m;
+            Ok(())
+        },
+    )
 }
 
 fn vision_arg(vision: &str, function: &str) -> PyResult<Vision> {
@@ -273,10 +318,16 @@ pub fn monochromatic<'py>(
     const NAME: &str = "radiometry.monochromatic";
     let vision = vision_arg(vision, NAME)?;
     let (p, w) = (s(power, "power")?, s(wavelength, "wavelength")?);
-    arrays::map_n(py, NAME, &[(&p, "power"), (&w, "wavelength")], None, |a, o| {
-        o[0] = spectral::monochromatic(RadiantFlux::new(a[0][0]), a[1][0], vision)?.value();
-        Ok(())
-    })
+    arrays::map_n(
+        py,
+        NAME,
+        &[(&p, "power"), (&w, "wavelength")],
+        None,
+        |a, o| {
+            o[0] = spectral::monochromatic(RadiantFlux::new(a[0][0]), a[1][0], vision)?.value();
+            Ok(())
+        },
+    )
 }
 
 /// The total of a spectral quantity: ∫ Q_λ dλ by the trapezoidal rule.
@@ -307,7 +358,10 @@ pub fn spectral_luminous(sd: &Bound<'_, PyAny>, vision: &str) -> PyResult<f64> {
     const NAME: &str = "radiometry.spectral_luminous";
     let vision = vision_arg(vision, NAME)?;
     let sd = crate::spectra::spectrum_arg(sd, "sd", NAME)?;
-    Ok(SpectralFlux::new(sd).luminous(vision).or_value_error(NAME)?.value())
+    Ok(SpectralFlux::new(sd)
+        .luminous(vision)
+        .or_value_error(NAME)?
+        .value())
 }
 
 /// The luminous efficacy of radiation, lm/W: photometric over radiometric total.
@@ -322,7 +376,9 @@ pub fn spectral_luminous_efficacy(sd: &Bound<'_, PyAny>, vision: &str) -> PyResu
     const NAME: &str = "radiometry.spectral_luminous_efficacy";
     let vision = vision_arg(vision, NAME)?;
     let sd = crate::spectra::spectrum_arg(sd, "sd", NAME)?;
-    SpectralFlux::new(sd).luminous_efficacy(vision).or_value_error(NAME)
+    SpectralFlux::new(sd)
+        .luminous_efficacy(vision)
+        .or_value_error(NAME)
 }
 
 // -- directions and hemisphere integrals --------------------------------------
@@ -332,13 +388,23 @@ pub fn spectral_luminous_efficacy(sd: &Bound<'_, PyAny>, vision: &str) -> PyResu
 /// Radians (any shapes, broadcast); returns ``(..., 3)``,
 /// (sin θ cos φ, sin θ sin φ, cos θ), the surface normal along +z.
 #[pyfunction]
-pub fn direction<'py>(py: Python<'py>, theta: &Bound<'py, PyAny>, phi: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+pub fn direction<'py>(
+    py: Python<'py>,
+    theta: &Bound<'py, PyAny>,
+    phi: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyAny>> {
     let (t, p) = (s(theta, "theta")?, s(phi, "phi")?);
-    arrays::map_n(py, "radiometry.direction", &[(&t, "theta"), (&p, "phi")], Some(3), |a, o| {
-        let d = hemisphere::direction(a[0][0], a[1][0]);
-        o.copy_from_slice(&[d.x, d.y, d.z]);
-        Ok(())
-    })
+    arrays::map_n(
+        py,
+        "radiometry.direction",
+        &[(&t, "theta"), (&p, "phi")],
+        Some(3),
+        |a, o| {
+            let d = hemisphere::direction(a[0][0], a[1][0]);
+            o.copy_from_slice(&[d.x, d.y, d.z]);
+            Ok(())
+        },
+    )
 }
 
 fn sampler<'py>(
@@ -382,8 +448,16 @@ pub fn sample_cosine<'py>(py: Python<'py>, u: &Bound<'py, PyAny>) -> PyResult<Bo
 ///
 /// Reference: PBRT 4th ed., §A.5.
 #[pyfunction]
-pub fn sample_uniform_sphere<'py>(py: Python<'py>, u: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-    sampler(py, "radiometry.sample_uniform_sphere", u, hemisphere::sample_uniform_sphere)
+pub fn sample_uniform_sphere<'py>(
+    py: Python<'py>,
+    u: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyAny>> {
+    sampler(
+        py,
+        "radiometry.sample_uniform_sphere",
+        u,
+        hemisphere::sample_uniform_sphere,
+    )
 }
 
 /// The most integrand evaluations an integral with a Python integrand may
@@ -423,7 +497,10 @@ fn call_vectorised(
     if values.count() != k {
         return Err(errors::invalid(
             function,
-            format!("{what} returned {} values for {k} directions", values.count()),
+            format!(
+                "{what} returned {} values for {k} directions",
+                values.count()
+            ),
         ));
     }
     let _ = py;
@@ -468,12 +545,19 @@ fn integrate(
 ///
 /// Reference: PBRT 4th ed., §2.1–2.3; Gauss–Legendre quadrature.
 #[pyfunction]
-pub fn gauss_legendre_product(py: Python<'_>, f: &Bound<'_, PyAny>, n_theta: usize, n_phi: usize) -> PyResult<(f64, f64, usize)> {
+pub fn gauss_legendre_product(
+    py: Python<'_>,
+    f: &Bound<'_, PyAny>,
+    n_theta: usize,
+    n_phi: usize,
+) -> PyResult<(f64, f64, usize)> {
     const NAME: &str = "radiometry.gauss_legendre_product";
     let fine = n_theta.checked_mul(n_phi);
     let coarse = n_theta.div_ceil(2).checked_mul(n_phi.div_ceil(2));
     check_evaluations(NAME, fine.zip(coarse).and_then(|(a, b)| a.checked_add(b)))?;
-    integrate(py, NAME, f, |g| hemisphere::gauss_legendre_product(g, n_theta, n_phi))
+    integrate(py, NAME, f, |g| {
+        hemisphere::gauss_legendre_product(g, n_theta, n_phi)
+    })
 }
 
 /// ∫ f(ω) dω over the upper hemisphere by stratified Monte Carlo.
@@ -487,7 +571,12 @@ pub fn gauss_legendre_product(py: Python<'_>, f: &Bound<'_, PyAny>, n_theta: usi
 /// Reference: PBRT 4th ed., §2.2 (stratified sampling).
 #[pyfunction]
 #[pyo3(signature = (f, k, seed=0))]
-pub fn stratified(py: Python<'_>, f: &Bound<'_, PyAny>, k: usize, seed: u64) -> PyResult<(f64, f64, usize)> {
+pub fn stratified(
+    py: Python<'_>,
+    f: &Bound<'_, PyAny>,
+    k: usize,
+    seed: u64,
+) -> PyResult<(f64, f64, usize)> {
     const NAME: &str = "radiometry.stratified";
     check_evaluations(NAME, k.checked_mul(k).and_then(|n| n.checked_mul(2)))?;
     integrate(py, NAME, f, |g| hemisphere::stratified(g, k, seed))
@@ -505,7 +594,12 @@ pub fn stratified(py: Python<'_>, f: &Bound<'_, PyAny>, k: usize, seed: u64) -> 
 /// Numer. Anal. 13(6), 904–914.
 #[pyfunction]
 #[pyo3(signature = (f, n, seed=0))]
-pub fn halton(py: Python<'_>, f: &Bound<'_, PyAny>, n: usize, seed: u64) -> PyResult<(f64, f64, usize)> {
+pub fn halton(
+    py: Python<'_>,
+    f: &Bound<'_, PyAny>,
+    n: usize,
+    seed: u64,
+) -> PyResult<(f64, f64, usize)> {
     const NAME: &str = "radiometry.halton";
     check_evaluations(NAME, n.checked_mul(8))?;
     integrate(py, NAME, f, |g| hemisphere::halton(g, n, seed))
@@ -521,7 +615,12 @@ pub fn halton(py: Python<'_>, f: &Bound<'_, PyAny>, n: usize, seed: u64) -> PyRe
 /// Reference: PBRT 4th ed., §A.5.
 #[pyfunction]
 #[pyo3(signature = (f, n, seed=0))]
-pub fn cosine_weighted(py: Python<'_>, f: &Bound<'_, PyAny>, n: usize, seed: u64) -> PyResult<(f64, f64, usize)> {
+pub fn cosine_weighted(
+    py: Python<'_>,
+    f: &Bound<'_, PyAny>,
+    n: usize,
+    seed: u64,
+) -> PyResult<(f64, f64, usize)> {
     const NAME: &str = "radiometry.cosine_weighted";
     check_evaluations(NAME, Some(n))?;
     integrate(py, NAME, f, |g| hemisphere::cosine_weighted(g, n, seed))
@@ -579,7 +678,11 @@ pub fn importance_sampled(
     if dirs.count() != k || pdf.count() != k {
         return Err(errors::invalid(
             NAME,
-            format!("sample returned {} directions and {} pdfs for {k} draws", dirs.count(), pdf.count()),
+            format!(
+                "sample returned {} directions and {} pdfs for {k} draws",
+                dirs.count(),
+                pdf.count()
+            ),
         ));
     }
     let (dirs, pdf) = (dirs.as_slice().to_vec(), pdf.as_slice().to_vec());

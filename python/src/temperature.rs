@@ -79,7 +79,8 @@ const XY_METHODS: &[(&str, XyMethod)] = &[
     ("Kang 2002", XyMethod::Kang),
     ("McCamy 1992", XyMethod::McCamy),
 ];
-const XY_LISTED: &str = "'CIE Illuminant D Series' ('daylight'), 'Hernandez 1999', 'Kang 2002', 'McCamy 1992'";
+const XY_LISTED: &str =
+    "'CIE Illuminant D Series' ('daylight'), 'Hernandez 1999', 'Kang 2002', 'McCamy 1992'";
 
 /// The keyword arguments colour-science's `uv_to_CCT` and `CCT_to_uv`
 /// forward to their methods (each method takes those it knows, as
@@ -116,7 +117,10 @@ fn read_kwargs<'py>(
         if !KNOWN_KWARGS.contains(&key.as_str()) {
             return Err(errors::invalid(
                 function,
-                format!("unexpected keyword argument {key:?}; the methods take {}", KNOWN_KWARGS.join(", ")),
+                format!(
+                    "unexpected keyword argument {key:?}; the methods take {}",
+                    KNOWN_KWARGS.join(", ")
+                ),
             ));
         }
         if value.is_none() {
@@ -158,7 +162,8 @@ fn read_kwargs<'py>(
 /// c2 = 1.4388e-2 m·K, as colour-science's `CCT_to_uv_Planck1900`).
 fn locus_of(cmfs: &Bound<'_, PyAny>, function: &str) -> PyResult<PlanckianLocus> {
     let observer = crate::spectra::observer_arg(cmfs, function)?;
-    PlanckianLocus::new(&observer, observer.shape(), PlanckConstants::CIE_015).or_value_error(function)
+    PlanckianLocus::new(&observer, observer.shape(), PlanckConstants::CIE_015)
+        .or_value_error(function)
 }
 
 /// `Err` unless the locus point at `t` is finite (Planck's law at a
@@ -174,7 +179,9 @@ fn planck_uv(locus: &PlanckianLocus, t: f64) -> tristimulus::Result<[f64; 2]> {
     if !(uv[0].is_finite() && uv[1].is_finite()) {
         return Err(tristimulus::Error::InvalidArgument {
             what: "CCT",
-            message: format!("{t} K: the Planckian locus there is not finite in double precision ({uv:?})"),
+            message: format!(
+                "{t} K: the Planckian locus there is not finite in double precision ({uv:?})"
+            ),
         });
     }
     Ok(uv)
@@ -350,7 +357,11 @@ pub fn CCT_to_uv<'py>(
 /// 41(6), 865–871; McCamy, C. S. (1992), Color Res. Appl. 17(2), 142–144.
 #[pyfunction]
 #[pyo3(signature = (xy, method="CIE Illuminant D Series"))]
-pub fn xy_to_CCT<'py>(py: Python<'py>, xy: &Bound<'py, PyAny>, method: &str) -> PyResult<Bound<'py, PyAny>> {
+pub fn xy_to_CCT<'py>(
+    py: Python<'py>,
+    xy: &Bound<'py, PyAny>,
+    method: &str,
+) -> PyResult<Bound<'py, PyAny>> {
     const NAME: &str = "xy_to_CCT";
     let m = pick(NAME, method, XY_METHODS, XY_LISTED)?;
     let xy = arrays::vectors(xy, 2, "xy")?;
@@ -382,7 +393,11 @@ pub fn xy_to_CCT<'py>(py: Python<'py>, xy: &Bound<'py, PyAny>, method: &str) -> 
 /// Soc. 41(6), 865–871.
 #[pyfunction]
 #[pyo3(signature = (CCT, method="CIE Illuminant D Series"))]
-pub fn CCT_to_xy<'py>(py: Python<'py>, CCT: &Bound<'py, PyAny>, method: &str) -> PyResult<Bound<'py, PyAny>> {
+pub fn CCT_to_xy<'py>(
+    py: Python<'py>,
+    CCT: &Bound<'py, PyAny>,
+    method: &str,
+) -> PyResult<Bound<'py, PyAny>> {
     const NAME: &str = "CCT_to_xy";
     let m = pick(NAME, method, XY_METHODS, XY_LISTED)?;
     if matches!(m, XyMethod::McCamy | XyMethod::Hernandez) {
