@@ -315,6 +315,28 @@ fn finish<'py>(
     Ok(array)
 }
 
+/// `out[i] = kernel(a[i])` over every element of `a`: `m` outputs per element
+/// (`None`: one, without a trailing axis).
+pub fn map1<'py>(
+    py: Python<'py>,
+    function: &str,
+    a: &Vectors<'py>,
+    m: Option<usize>,
+    kernel: impl Fn(&[f64], &mut [f64]) -> Kernel + Sync,
+) -> PyResult<Bound<'py, PyAny>> {
+    let n = a.n;
+    let data = a.as_slice();
+    let count = a.count();
+    let lead = a.lead.clone();
+    let array = new_array(py, &lead, m, |out| {
+        run(count, m.unwrap_or(1), out, &|i, o| {
+            kernel(&data[i * n..(i + 1) * n], o)
+        })
+        .map_err(|(i, e)| at_element(function, &lead, i, e))
+    })?;
+    finish(array, &a.lead, m)
+}
+
 /// One broadcast input of [`map_n`]: its data, components per element, and
 /// the map from an output element to the input element it reads.
 type Source<'a> = (&'a [f64], usize, Box<dyn Fn(usize) -> usize + Sync + 'a>);
