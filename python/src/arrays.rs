@@ -76,7 +76,8 @@ fn contiguous<'py>(obj: &Bound<'py, PyAny>, name: &str) -> PyResult<(Data<'py>, 
     if let Ok(a) = obj.cast::<PyArrayDyn<f64>>() {
         let r = a.readonly();
         let shape = r.shape().to_vec();
-        if r.as_slice().is_ok() {
+        // `as_slice` also accepts Fortran order, which is not element after element.
+        if r.is_c_contiguous() && r.as_slice().is_ok() {
             return Ok((Data::Borrowed(r), shape));
         }
         return Ok((Data::Owned(r.as_array().iter().copied().collect()), shape));

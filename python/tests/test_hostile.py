@@ -1,7 +1,8 @@
 """Nothing panics across the boundary: every function of the package, called
 with hostile arguments (NaN, infinities, empty and zero-size arrays, huge
 numbers, wrong shapes, wrong types, unknown names), either answers or raises
-ValueError or TypeError with a message. A Rust panic would surface as
+ValueError or TypeError with a message (or OverflowError, Python's own
+error for an integer too large for the machine type of a count). A Rust panic would surface as
 pyo3's PanicException (a BaseException); a crash would kill the test run."""
 
 from __future__ import annotations
@@ -61,7 +62,7 @@ def test_hostile_arguments_answer_or_raise_value_or_type_errors(name, function):
             continue
         try:
             function(*args)
-        except (ValueError, TypeError) as e:
+        except (ValueError, TypeError, OverflowError) as e:
             assert str(e), f"{name}{args!r}: {type(e).__name__} without a message"
         except BaseException as e:  # noqa: BLE001 - a PanicException lands here
             pytest.fail(f"{name}{args!r} raised {type(e).__module__}.{type(e).__name__}: {e}")
