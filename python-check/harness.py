@@ -1361,7 +1361,7 @@ def density_rows():
 def regeneration_row():
     """The committed data/*.csv are exactly what the generator writes today."""
     row = Row("data/ (CSV and README) regenerates identically", "python-check/generate_data.py",
-              EXACT, [])
+              EXACT, kind="self-consistency")
     with tempfile.TemporaryDirectory() as tmp:
         subprocess.run([sys.executable, os.path.join(HERE, "generate_data.py"), tmp], check=True)
         data = os.path.join(ROOT, "data")
@@ -1372,10 +1372,12 @@ def regeneration_row():
         for f in fresh:
             a = open(os.path.join(tmp, f), "rb").read()
             b = open(os.path.join(data, f), "rb").read() if f in committed else b""
+            # Byte for byte: each file is one value compared, 1 when identical.
+            row.cases += 1
+            row.compare([float(a == b)], [1.0], label=f"data/{f}")
             if a != b:
                 row.failures.append(f"data/{f} differs from a fresh generation")
-        row.note = f"{len(fresh)} files"
-        row.static_cases = len(fresh)
+        row.note = f"{len(fresh)} files, compared byte for byte"
     return row
 
 
