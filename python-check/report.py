@@ -81,7 +81,8 @@ def package_functions():
             elif isinstance(obj, type) and obj.__module__.startswith("tristimulus"):
                 for attr, value in vars(obj).items():
                     if not attr.startswith("_") and type(value).__name__ in (
-                            "method_descriptor", "classmethod_descriptor", "builtin_function_or_method"):
+                            "method_descriptor", "classmethod_descriptor", "builtin_function_or_method",
+                            "staticmethod"):
                         names.add(f"{prefix}{obj.__name__}.{attr}")
             elif type(obj).__name__ == "module" and obj.__name__.startswith(ext.__name__ + "."):
                 walk(obj, prefix + key + ".")

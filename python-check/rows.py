@@ -62,17 +62,46 @@ def _rectangular(value) -> bool:
         return False
 
 
+_CLASS_MODULES: dict | None = None
+
+
+def _class_modules() -> dict:
+    """The package's classes by name → their module (for static methods,
+    whose function objects carry neither a module nor an owner)."""
+    global _CLASS_MODULES
+    if _CLASS_MODULES is None:
+        import tristimulus._tristimulus as ext
+
+        found = {}
+
+        def walk(module):
+            for key in dir(module):
+                obj = getattr(module, key)
+                if isinstance(obj, type) and obj.__module__.startswith(EXTENSION):
+                    found.setdefault(obj.__name__, obj.__module__)
+                elif type(obj).__name__ == "module" and obj.__name__.startswith(EXTENSION + "."):
+                    walk(obj)
+
+        walk(ext)
+        _CLASS_MODULES = found
+    return _CLASS_MODULES
+
+
 def _called_name(arg) -> str | None:
     """The package-qualified name of a C function about to be called, or None
     when it is not the package's."""
     module = getattr(arg, "__module__", None)
     owner = getattr(arg, "__self__", None)
-    if module is None and owner is not None:
-        module = type(owner).__module__
+    qualname = getattr(arg, "__qualname__", None) or getattr(arg, "__name__", "?")
+    if module is None and isinstance(owner, type):
+        module = owner.__module__  # a classmethod: bound to its class
+    elif module is None and owner is not None:
+        module = type(owner).__module__  # a method: bound to an instance
+    elif module is None and "." in qualname:
+        module = _class_modules().get(qualname.split(".")[0])  # a staticmethod
     if not module or not (module == PACKAGE or module.startswith(PACKAGE + ".")):
         return None
-    qualname = getattr(arg, "__qualname__", None) or getattr(arg, "__name__", "?")
-    if owner is not None and not isinstance(owner, type(sys)) and "." not in qualname:
+    if owner is not None and not isinstance(owner, (type, type(sys))) and "." not in qualname:
         qualname = f"{type(owner).__name__}.{qualname}"
     # Relative to the extension: "XYZ_to_Lab", "Spectrum.align",
     # "chromaticity.gamut_area".
