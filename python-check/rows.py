@@ -68,7 +68,8 @@ def _called_name(arg) -> str | None:
     module = getattr(arg, "__module__", None)
     owner = getattr(arg, "__self__", None)
     if module is None and owner is not None:
-        module = type(owner).__module__
+        # A classmethod is bound to its class: the class's module.
+        module = owner.__module__ if isinstance(owner, type) else type(owner).__module__
     if not module or not (module == PACKAGE or module.startswith(PACKAGE + ".")):
         return None
     qualname = getattr(arg, "__qualname__", None) or getattr(arg, "__name__", "?")

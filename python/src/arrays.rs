@@ -60,7 +60,11 @@ fn shape_text(shape: &[usize]) -> String {
         [one] => format!("({one},)"),
         _ => format!(
             "({})",
-            shape.iter().map(|d| d.to_string()).collect::<Vec<_>>().join(", ")
+            shape
+                .iter()
+                .map(|d| d.to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
         ),
     }
 }
@@ -80,7 +84,10 @@ fn contiguous<'py>(obj: &Bound<'py, PyAny>, name: &str) -> PyResult<(Data<'py>, 
     if let Ok(a) = obj.cast::<PyArrayDyn<f32>>() {
         let r = a.readonly();
         let shape = r.shape().to_vec();
-        return Ok((Data::Owned(r.as_array().iter().map(|&v| v as f64).collect()), shape));
+        return Ok((
+            Data::Owned(r.as_array().iter().map(|&v| v as f64).collect()),
+            shape,
+        ));
     }
     // A flat list or tuple of Python numbers: read directly, which saves
     // numpy's conversion (about 1 µs) on one colour per call.
@@ -101,10 +108,14 @@ fn contiguous<'py>(obj: &Bound<'py, PyAny>, name: &str) -> PyResult<(Data<'py>, 
     let numpy = obj.py().import("numpy")?;
     let converted = numpy
         .call_method1("asarray", (obj, "float64"))
-        .map_err(|e| PyValueError::new_err(format!("{name}: cannot be read as an array of numbers: {e}")))?;
-    let a = converted
-        .cast::<PyArrayDyn<f64>>()
-        .map_err(|_| PyValueError::new_err(format!("{name}: cannot be read as an array of numbers")))?;
+        .map_err(|e| {
+            PyValueError::new_err(format!(
+                "{name}: cannot be read as an array of numbers: {e}"
+            ))
+        })?;
+    let a = converted.cast::<PyArrayDyn<f64>>().map_err(|_| {
+        PyValueError::new_err(format!("{name}: cannot be read as an array of numbers"))
+    })?;
     let r = a.readonly();
     let shape = r.shape().to_vec();
     Ok((Data::Owned(r.as_array().iter().copied().collect()), shape))
@@ -131,7 +142,11 @@ pub fn vectors<'py>(obj: &Bound<'py, PyAny>, n: usize, name: &str) -> PyResult<V
     match shape.last() {
         Some(&last) if last == n => {
             shape.pop();
-            Ok(Vectors { data, lead: shape, n })
+            Ok(Vectors {
+                data,
+                lead: shape,
+                n,
+            })
         }
         _ => Err(PyValueError::new_err(format!(
             "{name}: expected an array whose last axis has {n} values, got shape {}",
@@ -143,7 +158,11 @@ pub fn vectors<'py>(obj: &Bound<'py, PyAny>, n: usize, name: &str) -> PyResult<V
 /// `obj` as an array of numbers of any shape (a scalar is shape `()`).
 pub fn scalars<'py>(obj: &Bound<'py, PyAny>, name: &str) -> PyResult<Vectors<'py>> {
     let (data, shape) = contiguous(obj, name)?;
-    Ok(Vectors { data, lead: shape, n: 1 })
+    Ok(Vectors {
+        data,
+        lead: shape,
+        n: 1,
+    })
 }
 
 /// numpy's broadcast of two leading shapes, or an error naming both.
@@ -151,8 +170,16 @@ pub fn broadcast(a: &[usize], b: &[usize], names: (&str, &str)) -> PyResult<Vec<
     let len = a.len().max(b.len());
     let mut out = vec![0; len];
     for i in 0..len {
-        let da = if i + a.len() >= len { a[i + a.len() - len] } else { 1 };
-        let db = if i + b.len() >= len { b[i + b.len() - len] } else { 1 };
+        let da = if i + a.len() >= len {
+            a[i + a.len() - len]
+        } else {
+            1
+        };
+        let db = if i + b.len() >= len {
+            b[i + b.len() - len]
+        } else {
+            1
+        };
         out[i] = match (da, db) {
             (x, y) if x == y => x,
             (1, y) => y,
@@ -204,7 +231,11 @@ fn at_element(function: &str, lead: &[usize], flat: usize, e: tristimulus::Error
         index[axis] = rest % lead[axis];
         rest /= lead[axis];
     }
-    let text = index.iter().map(|i| i.to_string()).collect::<Vec<_>>().join(", ");
+    let text = index
+        .iter()
+        .map(|i| i.to_string())
+        .collect::<Vec<_>>()
+        .join(", ");
     PyValueError::new_err(format!(
         "{function}: {} (at index [{text}])",
         tristimulus::error::shorten_long_numbers(&e.to_string())
@@ -272,7 +303,11 @@ pub fn new_array<'py>(
 
 /// Float output for a scalar result: a Python float for shape `()`,
 /// otherwise the array (colour-science returns `numpy.float64` there).
-fn finish<'py>(array: Bound<'py, PyAny>, lead: &[usize], m: Option<usize>) -> PyResult<Bound<'py, PyAny>> {
+fn finish<'py>(
+    array: Bound<'py, PyAny>,
+    lead: &[usize],
+    m: Option<usize>,
+) -> PyResult<Bound<'py, PyAny>> {
     if lead.is_empty() && m.is_none() {
         let v: f64 = array.call_method0("item")?.extract()?;
         return Ok(PyFloat::new(array.py(), v).into_any());
@@ -294,8 +329,10 @@ pub fn map1<'py>(
     let count = a.count();
     let lead = a.lead.clone();
     let array = new_array(py, &lead, m, |out| {
-        run(count, m.unwrap_or(1), out, &|i, o| kernel(&data[i * n..(i + 1) * n], o))
-            .map_err(|(i, e)| at_element(function, &lead, i, e))
+        run(count, m.unwrap_or(1), out, &|i, o| {
+            kernel(&data[i * n..(i + 1) * n], o)
+        })
+        .map_err(|(i, e)| at_element(function, &lead, i, e))
     })?;
     finish(array, &a.lead, m)
 }
@@ -349,7 +386,11 @@ pub fn map_n<'py>(
 }
 
 /// A float64 array from a vector of values and its shape.
-pub fn from_vec<'py, T: Element>(py: Python<'py>, values: Vec<T>, shape: &[usize]) -> PyResult<Bound<'py, PyAny>> {
+pub fn from_vec<'py, T: Element>(
+    py: Python<'py>,
+    values: Vec<T>,
+    shape: &[usize],
+) -> PyResult<Bound<'py, PyAny>> {
     let array = numpy::PyArray1::from_vec(py, values);
     Ok(array.reshape(shape)?.into_any())
 }

@@ -1,8 +1,8 @@
 //! One error mapping: a library error becomes `ValueError` with the library's
 //! message, prefixed by the Python function's name.
 
-use pyo3::exceptions::PyValueError;
 use pyo3::PyErr;
+use pyo3::exceptions::PyValueError;
 
 /// `ValueError("function: message")` for a library error.
 pub fn value_error(function: &str, e: tristimulus::Error) -> PyErr {

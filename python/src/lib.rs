@@ -37,7 +37,9 @@ pub fn submodule<'py>(parent: &Bound<'py, PyModule>, name: &str) -> PyResult<Bou
     let full = format!("{MODULE}.{name}");
     let sub = PyModule::new(py, &full)?;
     parent.add(name, &sub)?;
-    py.import("sys")?.getattr("modules")?.set_item(&full, &sub)?;
+    py.import("sys")?
+        .getattr("modules")?
+        .set_item(&full, &sub)?;
     Ok(sub)
 }
 

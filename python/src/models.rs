@@ -17,7 +17,11 @@ pub const D65_XY: [f64; 2] = [0.3127, 0.3290];
 pub fn illuminant<'py>(py: Python<'py>, obj: Option<&Bound<'py, PyAny>>) -> PyResult<Vectors<'py>> {
     match obj {
         Some(o) => arrays::vectors(o, 2, "illuminant"),
-        None => arrays::vectors(&pyo3::types::PyList::new(py, D65_XY)?.into_any(), 2, "illuminant"),
+        None => arrays::vectors(
+            &pyo3::types::PyList::new(py, D65_XY)?.into_any(),
+            2,
+            "illuminant",
+        ),
     }
 }
 
@@ -55,11 +59,17 @@ pub fn XYZ_to_Lab<'py>(
             });
         }
     }
-    arrays::map_n(py, NAME, &[(&xyz, "XYZ"), (&il, "illuminant")], Some(3), |a, o| {
-        let l = lab::xyz_to_lab(Xyz::new(a[0][0], a[0][1], a[0][2]), white_of(a[1]));
-        o.copy_from_slice(&[l.l, l.a, l.b]);
-        Ok(())
-    })
+    arrays::map_n(
+        py,
+        NAME,
+        &[(&xyz, "XYZ"), (&il, "illuminant")],
+        Some(3),
+        |a, o| {
+            let l = lab::xyz_to_lab(Xyz::new(a[0][0], a[0][1], a[0][2]), white_of(a[1]));
+            o.copy_from_slice(&[l.l, l.a, l.b]);
+            Ok(())
+        },
+    )
 }
 
 /// Registers this module's functions.

@@ -49,7 +49,12 @@ pub fn interpolator_arg(obj: &Bound<'_, PyAny>, function: &str) -> PyResult<Inte
     } else {
         obj.getattr("__name__")
             .and_then(|n| n.extract())
-            .map_err(|_| crate::errors::invalid(function, "interpolator: expected a name or colour's interpolator class"))?
+            .map_err(|_| {
+                crate::errors::invalid(
+                    function,
+                    "interpolator: expected a name or colour's interpolator class",
+                )
+            })?
     };
     let known = match name.as_str() {
         "SpragueInterpolator" => "sprague",
@@ -75,9 +80,12 @@ pub fn extrapolator_arg(obj: &Bound<'_, PyAny>, function: &str) -> PyResult<Extr
     if let Ok(s) = obj.cast::<PyString>() {
         return Extrapolator::from_name(&s.to_cow()?).or_value_error(function);
     }
-    let kwargs = obj
-        .cast::<PyDict>()
-        .map_err(|_| crate::errors::invalid(function, "extrapolator: expected a name or colour's extrapolator_kwargs"))?;
+    let kwargs = obj.cast::<PyDict>().map_err(|_| {
+        crate::errors::invalid(
+            function,
+            "extrapolator: expected a name or colour's extrapolator_kwargs",
+        )
+    })?;
     let method: String = match kwargs.get_item("method")? {
         Some(m) => m.extract()?,
         None => "Constant".into(),
@@ -89,7 +97,9 @@ pub fn extrapolator_arg(obj: &Bound<'_, PyAny>, function: &str) -> PyResult<Extr
         }
     };
     match (side("left")?, side("right")?) {
-        (None, None) => Extrapolator::from_name(&method.to_ascii_lowercase()).or_value_error(function),
+        (None, None) => {
+            Extrapolator::from_name(&method.to_ascii_lowercase()).or_value_error(function)
+        }
         (Some(left), Some(right)) => Ok(Extrapolator::Fill { left, right }),
         _ => Err(crate::errors::invalid(
             function,
@@ -99,9 +109,14 @@ pub fn extrapolator_arg(obj: &Bound<'_, PyAny>, function: &str) -> PyResult<Extr
 }
 
 /// The interpolator and extrapolator a colour-science signal carries, if any.
-fn colour_methods(obj: &Bound<'_, PyAny>, function: &str) -> PyResult<(Option<Interpolator>, Option<Extrapolator>)> {
+fn colour_methods(
+    obj: &Bound<'_, PyAny>,
+    function: &str,
+) -> PyResult<(Option<Interpolator>, Option<Extrapolator>)> {
     let interpolator = match obj.getattr("interpolator") {
-        Ok(i) if !i.is_none() && !i.is_instance_of::<PyString>() => Some(interpolator_arg(&i, function)?),
+        Ok(i) if !i.is_none() && !i.is_instance_of::<PyString>() => {
+            Some(interpolator_arg(&i, function)?)
+        }
         _ => None,
     };
     let extrapolator = match obj.getattr("extrapolator_kwargs") {
@@ -140,8 +155,11 @@ pub fn spectrum_arg(obj: &Bound<'_, PyAny>, name: &str, function: &str) -> PyRes
     }
     if let Ok(t) = obj.cast::<PyTuple>() {
         if t.len() == 2 {
-            return Spectrum::new(float_vec(&t.get_item(0)?, name)?, float_vec(&t.get_item(1)?, name)?)
-                .map_err(|e| crate::errors::invalid(function, format!("{name}: {e}")));
+            return Spectrum::new(
+                float_vec(&t.get_item(0)?, name)?,
+                float_vec(&t.get_item(1)?, name)?,
+            )
+            .map_err(|e| crate::errors::invalid(function, format!("{name}: {e}")));
         }
     }
     Err(PyValueError::new_err(format!(
@@ -161,12 +179,17 @@ pub fn multi_arg(obj: &Bound<'_, PyAny>, name: &str, function: &str) -> PyResult
     if let Ok(s) = obj.cast::<PyString>() {
         return MultiSpectrum::named(&s.to_cow()?).or_value_error(function);
     }
-    let (w, v, labels, methods) = if let (Ok(w), Ok(v)) = (obj.getattr("wavelengths"), obj.getattr("values")) {
+    let (w, v, labels, methods) = if let (Ok(w), Ok(v)) =
+        (obj.getattr("wavelengths"), obj.getattr("values"))
+    {
         let labels: Option<Vec<String>> = obj.getattr("labels").ok().and_then(|l| l.extract().ok());
         (w, v, labels, Some(colour_methods(obj, function)?))
     } else if let Ok(t) = obj.cast::<PyTuple>() {
         if t.len() != 2 {
-            return Err(crate::errors::invalid(function, format!("{name}: expected a (wavelengths, values) pair")));
+            return Err(crate::errors::invalid(
+                function,
+                format!("{name}: expected a (wavelengths, values) pair"),
+            ));
         }
         (t.get_item(0)?, t.get_item(1)?, None, None)
     } else {
@@ -183,18 +206,26 @@ pub fn multi_arg(obj: &Bound<'_, PyAny>, name: &str, function: &str) -> PyResult
         other => {
             return Err(crate::errors::invalid(
                 function,
-                format!("{name}: values must be (wavelengths, n), got {} axes", other.len()),
+                format!(
+                    "{name}: values must be (wavelengths, n), got {} axes",
+                    other.len()
+                ),
             ));
         }
     };
     if rows != wavelengths.len() {
         return Err(crate::errors::invalid(
             function,
-            format!("{name}: {rows} rows of values for {} wavelengths", wavelengths.len()),
+            format!(
+                "{name}: {rows} rows of values for {} wavelengths",
+                wavelengths.len()
+            ),
         ));
     }
     let data = values.as_slice();
-    let columns: Vec<Vec<f64>> = (0..cols).map(|j| (0..rows).map(|i| data[i * cols + j]).collect()).collect();
+    let columns: Vec<Vec<f64>> = (0..cols)
+        .map(|j| (0..rows).map(|i| data[i * cols + j]).collect())
+        .collect();
     let labels = labels
         .filter(|l| l.len() == cols)
         .unwrap_or_else(|| (0..cols).map(|j| j.to_string()).collect());
@@ -241,8 +272,11 @@ impl PySpectrum {
         extrapolator: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
         const F: &str = "Spectrum";
-        let mut inner = Spectrum::new(float_vec(wavelengths, "wavelengths")?, float_vec(values, "values")?)
-            .or_value_error(F)?;
+        let mut inner = Spectrum::new(
+            float_vec(wavelengths, "wavelengths")?,
+            float_vec(values, "values")?,
+        )
+        .or_value_error(F)?;
         if let Some(i) = interpolator {
             inner = inner.with_interpolator(interpolator_arg(i, F)?);
         }
@@ -299,7 +333,8 @@ impl PyMultiSpectrum {
             let columns: Vec<Vec<f64>> = (0..inner.n_columns())
                 .map(|j| inner.values(j).unwrap_or(&[]).to_vec())
                 .collect();
-            inner = MultiSpectrum::new(inner.wavelengths().to_vec(), columns, labels).or_value_error("MultiSpectrum")?;
+            inner = MultiSpectrum::new(inner.wavelengths().to_vec(), columns, labels)
+                .or_value_error("MultiSpectrum")?;
         }
         Ok(PyMultiSpectrum { inner })
     }
@@ -307,7 +342,11 @@ impl PyMultiSpectrum {
     /// The wavelengths, nm.
     #[getter]
     fn wavelengths<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        arrays::from_vec(py, self.inner.wavelengths().to_vec(), &[self.inner.wavelengths().len()])
+        arrays::from_vec(
+            py,
+            self.inner.wavelengths().to_vec(),
+            &[self.inner.wavelengths().len()],
+        )
     }
 
     /// The values, shape `(len(wavelengths), n)`.
