@@ -1,1 +1,146 @@
 """Stubs of tristimulus.brdf."""
+
+from typing import Callable, Literal, Union
+
+from ._types import ArrayLike, NDArrayFloat
+
+__all__ = [
+    "ALPHA_MAX", "ALPHA_MIN", "DEFAULT_BUDGET", "MIN_TOLERANCE", "AshikhminShirley", "BlinnPhong",
+    "Fresnel", "Lambert", "LocalModel", "Microfacet", "Mixture", "OrenNayar", "Phong", "erf_inv",
+    "fresnel_conductor", "fresnel_dielectric", "fresnel_schlick", "hemisphere_integral",
+]
+
+ALPHA_MIN: float
+ALPHA_MAX: float
+MIN_TOLERANCE: float
+DEFAULT_BUDGET: int
+
+#: A float for a single input (shape ()), an array otherwise.
+FloatOrArray = Union[float, NDArrayFloat]
+IntegratorName = Literal["adaptive", "gauss-legendre", "stratified", "halton", "cosine", "brdf-sampling"]
+
+class _Brdf:
+    def eval(self, wo: ArrayLike, wi: ArrayLike) -> FloatOrArray: ...
+    def sample(self, wo: ArrayLike, u: ArrayLike) -> tuple[NDArrayFloat, FloatOrArray, FloatOrArray]: ...
+    def pdf(self, wo: ArrayLike, wi: ArrayLike) -> FloatOrArray: ...
+    def albedo(
+        self,
+        theta_o: ArrayLike | None = None,
+        *,
+        wo: ArrayLike | None = None,
+        integrator: IntegratorName = "adaptive",
+        tolerance: float | None = None,
+        budget: int | None = None,
+        n_theta: int | None = None,
+        n_phi: int | None = None,
+        k: int | None = None,
+        n: int | None = None,
+        seed: int = 0,
+    ) -> tuple[FloatOrArray, FloatOrArray]: ...
+    def is_reciprocal(self) -> bool: ...
+    def sampler_breaks(self) -> list[float]: ...
+
+class Lambert(_Brdf):
+    def __init__(self, reflectance: float) -> None: ...
+    def reflectance(self) -> float: ...
+
+class OrenNayar(_Brdf):
+    def __init__(self, reflectance: float, sigma: float) -> None: ...
+
+class Phong(_Brdf):
+    def __init__(self, ks: float, n: float, normalised: bool = True) -> None: ...
+    @classmethod
+    def original(cls, ks: float, n: float) -> "Phong": ...
+    @classmethod
+    def normalised(cls, ks: float, n: float) -> "Phong": ...
+
+class BlinnPhong(_Brdf):
+    def __init__(self, ks: float, n: float) -> None: ...
+
+class Fresnel:
+    def __init__(
+        self,
+        kind: Literal["none", "schlick", "dielectric", "conductor"] = "none",
+        f0: float | None = None,
+        eta: float | None = None,
+        k: float | None = None,
+    ) -> None: ...
+    @classmethod
+    def none(cls) -> "Fresnel": ...
+    @classmethod
+    def schlick(cls, f0: float) -> "Fresnel": ...
+    @classmethod
+    def dielectric(cls, eta: float) -> "Fresnel": ...
+    @classmethod
+    def conductor(cls, eta: float, k: float) -> "Fresnel": ...
+    def eval(self, cos_theta: ArrayLike) -> FloatOrArray: ...
+    @property
+    def kind(self) -> str: ...
+
+Distribution = Literal["ggx", "trowbridge-reitz", "beckmann"]
+SmithForm = Literal["height-correlated", "separable"]
+
+class Microfacet(_Brdf):
+    def __init__(
+        self,
+        distribution: Distribution,
+        alpha_x: float,
+        alpha_y: float | None = None,
+        smith: SmithForm = "height-correlated",
+        fresnel: Fresnel | None = None,
+    ) -> None: ...
+    @classmethod
+    def isotropic(
+        cls,
+        distribution: Distribution,
+        alpha: float,
+        smith: SmithForm = "height-correlated",
+        fresnel: Fresnel | None = None,
+    ) -> "Microfacet": ...
+    def with_fresnel(self, fresnel: Fresnel | None) -> "Microfacet": ...
+    def alpha(self) -> tuple[float, float]: ...
+    def d(self, h: ArrayLike) -> FloatOrArray: ...
+    def lambda_(self, w: ArrayLike) -> FloatOrArray: ...
+    def g1(self, w: ArrayLike) -> FloatOrArray: ...
+    def g(self, wo: ArrayLike, wi: ArrayLike) -> FloatOrArray: ...
+    def normal_pdf(self, h: ArrayLike) -> FloatOrArray: ...
+    def sample_normal(self, u: ArrayLike) -> NDArrayFloat: ...
+    def visible_normal_pdf(self, wo: ArrayLike, h: ArrayLike) -> FloatOrArray: ...
+    def sample_visible_normal(self, wo: ArrayLike, u: ArrayLike) -> NDArrayFloat: ...
+
+class AshikhminShirley(_Brdf):
+    def __init__(self, rs: float, rd: float, nu: float, nv: float) -> None: ...
+    def specular(self, wo: ArrayLike, wi: ArrayLike) -> FloatOrArray: ...
+    def diffuse(self, wo: ArrayLike, wi: ArrayLike) -> FloatOrArray: ...
+
+class Mixture(_Brdf):
+    def __init__(self, a: _Brdf, b: _Brdf, p_a: float) -> None: ...
+
+class LocalModel:
+    def __init__(
+        self,
+        ambient: float = 0.0,
+        diffuse: float = 1.0,
+        specular: float = 0.0,
+        shininess: float = 1.0,
+        attenuation: tuple[float, float, float] = (1.0, 0.0, 0.0),
+        highlight: Literal["reflection", "halfway"] = "reflection",
+    ) -> None: ...
+    def shade(self, point: ArrayLike, normal: ArrayLike, eye: ArrayLike,
+              lights: ArrayLike) -> FloatOrArray: ...
+    def attenuation_at(self, d: ArrayLike) -> FloatOrArray: ...
+
+def fresnel_schlick(cos_theta: ArrayLike, f0: ArrayLike) -> FloatOrArray: ...
+def fresnel_dielectric(cos_theta: ArrayLike, eta: ArrayLike) -> FloatOrArray: ...
+def fresnel_conductor(cos_theta: ArrayLike, eta: ArrayLike, k: ArrayLike) -> FloatOrArray: ...
+def erf_inv(x: ArrayLike) -> FloatOrArray: ...
+def hemisphere_integral(
+    f: Callable[[float, float, float], float],
+    integrator: Literal["gauss-legendre", "stratified", "halton", "cosine"] = "gauss-legendre",
+    *,
+    n_theta: int | None = None,
+    n_phi: int | None = None,
+    k: int | None = None,
+    n: int | None = None,
+    seed: int = 0,
+) -> tuple[float, float]: ...

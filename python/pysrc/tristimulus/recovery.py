@@ -1,3 +1,6 @@
-"""tristimulus.recovery: what colour-science lacks, under the library's Rust names."""
+"""tristimulus.recovery: Jakob & Hanika's (2019) sigmoid-polynomial spectral
+recovery under the library's Rust names (``Fitter``, ``SigmoidPolynomial``)."""
 
-from ._tristimulus.recovery import *  # noqa: F401,F403
+from ._tristimulus.recovery import DELTA_E_TOLERANCE, Fitter, SigmoidPolynomial  # noqa: F401
+
+__all__ = ["DELTA_E_TOLERANCE", "Fitter", "SigmoidPolynomial"]
