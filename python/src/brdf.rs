@@ -25,6 +25,9 @@ use tristimulus::radiometry::hemisphere::{self, Estimate, direction};
 use crate::arrays::{self, Vectors};
 use crate::errors::{self, OrValueError};
 
+/// What `__reduce__` returns: the class and its constructor's arguments.
+type Reduced<'py, A> = PyResult<(Bound<'py, PyType>, A)>;
+
 fn v3(s: &[f64]) -> Vector3<f64> {
     Vector3::new(s[0], s[1], s[2])
 }
@@ -131,7 +134,7 @@ fn scalar_out<'py>(
 fn eval_impl<'py>(
     py: Python<'py>,
     function: &str,
-    b: &(impl Brdf + Sync),
+    b: &impl Brdf,
     wo: &Bound<'py, PyAny>,
     wi: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyAny>> {
@@ -146,7 +149,7 @@ fn eval_impl<'py>(
 fn pdf_impl<'py>(
     py: Python<'py>,
     function: &str,
-    b: &(impl Brdf + Sync),
+    b: &impl Brdf,
     wo: &Bound<'py, PyAny>,
     wi: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyAny>> {
@@ -161,7 +164,7 @@ fn pdf_impl<'py>(
 fn sample_impl<'py>(
     py: Python<'py>,
     function: &str,
-    b: &(impl Brdf + Sync),
+    b: &impl Brdf,
     wo: &Bound<'py, PyAny>,
     u: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyTuple>> {
@@ -277,7 +280,7 @@ const DEFAULT_TOLERANCE: f64 = 1e-6;
 fn albedo_impl<'py>(
     py: Python<'py>,
     function: &str,
-    b: &(impl Brdf + Sync),
+    b: &impl Brdf,
     theta_o: Option<&Bound<'py, PyAny>>,
     wo: Option<&Bound<'py, PyAny>>,
     integrator: Integrator,
@@ -944,9 +947,7 @@ brdf_class!(PyAshikhminShirley, "AshikhminShirley", {
         )
     }
 
-    fn __reduce__<'py>(
-        slf: &Bound<'py, Self>,
-    ) -> PyResult<(Bound<'py, PyType>, (f64, f64, f64, f64))> {
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> Reduced<'py, (f64, f64, f64, f64)> {
         Ok((slf.get_type(), slf.get().args))
     }
 
@@ -1484,6 +1485,73 @@ impl PyLocalModel {
     }
 }
 
+/// The photometric value, radiometric total and luminous efficacy of a
+/// spectral radiometric quantity: ``(luminous, total, efficacy)``.
+///
+/// ``sd``: the spectrum of the quantity per nm (``Spectrum``, colour's
+/// ``SpectralDistribution`` with its interpolator, or a ``(wavelengths,
+/// values)`` pair); ``quantity``: ``"flux"`` (W/nm → lm), ``"irradiance"``
+/// (W/(m²·nm) → lx), ``"intensity"`` (W/(sr·nm) → cd) or ``"radiance"``
+/// (W/(m²·sr·nm) → cd/m²); ``vision``: ``"photopic"`` (CIE 1924 V(λ), K_m =
+/// 683 lm/W) or ``"scotopic"`` (CIE 1951 V′(λ), K′_m = 1700 lm/W). luminous =
+/// K_m ∫ V Q_λ dλ (as ``colour.luminous_flux(sd, lef, K_m)``), total = ∫ Q_λ dλ
+/// by the trapezoidal rule over the spectrum's wavelengths, efficacy =
+/// luminous / total in lm/W with the vision's own K_m (colour's
+/// ``luminous_efficacy`` always uses 683). ValueError when the total is 0.
+///
+/// Reference: CIE 015:2018 §6; CIE S 017:2020 (ILV) 17-21-050.
+#[pyfunction]
+#[pyo3(signature = (sd, quantity="flux", vision="photopic"))]
+fn spectral_luminous(
+    sd: &Bound<'_, PyAny>,
+    quantity: &str,
+    vision: &str,
+) -> PyResult<(f64, f64, f64)> {
+    use tristimulus::colorimetry::photometry::Vision;
+    use tristimulus::radiometry::spectral::{
+        Radiometric, Spectral, SpectralFlux, SpectralIntensity, SpectralIrradiance,
+        SpectralRadiance,
+    };
+    const NAME: &str = "spectral_luminous";
+    let s = crate::spectra::spectrum_arg(sd, "sd", NAME)?;
+    let vision = match vision {
+        "photopic" => Vision::Photopic,
+        "scotopic" => Vision::Scotopic,
+        other => {
+            return Err(errors::invalid(
+                NAME,
+                format!("unknown vision {other:?}; expected photopic or scotopic"),
+            ));
+        }
+    };
+    fn values<Q: Radiometric>(
+        q: Spectral<Q>,
+        vision: Vision,
+    ) -> tristimulus::Result<(f64, f64, f64)> {
+        let luminous = q.luminous(vision)?;
+        Ok((
+            Q::photometric_value(luminous),
+            q.total().si(),
+            q.luminous_efficacy(vision)?,
+        ))
+    }
+    match quantity {
+        "flux" => values(SpectralFlux::new(s), vision),
+        "irradiance" => values(SpectralIrradiance::new(s), vision),
+        "intensity" => values(SpectralIntensity::new(s), vision),
+        "radiance" => values(SpectralRadiance::new(s), vision),
+        other => {
+            return Err(errors::invalid(
+                NAME,
+                format!(
+                    "unknown quantity {other:?}; expected flux, irradiance, intensity or radiance"
+                ),
+            ));
+        }
+    }
+    .or_value_error(NAME)
+}
+
 /// Registers this family.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let sub = crate::submodule(m, "brdf")?;
@@ -1505,5 +1573,10 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     sub.add("ALPHA_MAX", ALPHA_MAX)?;
     sub.add("MIN_TOLERANCE", adaptive::MIN_TOLERANCE)?;
     sub.add("DEFAULT_BUDGET", adaptive::DEFAULT_BUDGET)?;
+    // Photometry on the radiometric types (the luminous row of
+    // python-check/brdf_rows.py) belongs with radiometry: it is added to that
+    // submodule, which radiometry::register has made by now.
+    let radiometry = m.getattr("radiometry")?.cast_into::<PyModule>()?;
+    radiometry.add_function(wrap_pyfunction!(spectral_luminous, &radiometry)?)?;
     Ok(())
 }

@@ -124,12 +124,15 @@ fn fits<'py>(
 /// 1931 2°, D65, 360–780 nm at 5 nm (``Fitter.cie1931_d65()``).
 ///
 /// Reference: Jakob & Hanika (2019), doi:10.1111/cgf.13626.
+/// `Fitter`'s (observer, illuminant, shape) as given.
+type FitterArgs = (Option<Py<PyAny>>, Option<Py<PyAny>>, Option<Py<PyAny>>);
+
 #[pyclass(name = "Fitter", module = "tristimulus._tristimulus.recovery", frozen)]
 pub struct PyFitter {
     inner: Fitter,
     shape: SpectralShape,
     /// The arguments as given, for pickling.
-    args: (Option<Py<PyAny>>, Option<Py<PyAny>>, Option<Py<PyAny>>),
+    args: FitterArgs,
 }
 
 #[pymethods]
