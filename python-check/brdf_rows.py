@@ -584,9 +584,11 @@ def brdf_rows(Row):
             lum = colour.luminous_flux(sd, lef, km)
             total = float(np.trapezoid(sd.values, sd.wavelengths))
             for quantity in ["flux", "irradiance", "intensity", "radiance"]:
-                row.case(lambda sd=sd, quantity=quantity, vision=vision:
-                         tristimulus.radiometry.spectral_luminous(sd, quantity, vision),
-                         [lum, total, lum / total], lambda a: list(a))
+                row.case(lambda sd=sd, quantity=quantity, vision=vision: [
+                    tristimulus.radiometry.spectral_luminous(sd, vision, quantity),
+                    tristimulus.radiometry.spectral_total(sd, quantity),
+                    tristimulus.radiometry.spectral_luminous_efficacy(sd, vision, quantity)],
+                    [lum, total, lum / total])
     rows.append(row)
     rows.append(render_row(Row))
     return rows

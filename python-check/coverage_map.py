@@ -256,8 +256,6 @@ BRDF = {
                                  "hemisphere::sample_cosine", "SplitMix64::next_f64"],
     "brdf.LocalModel.shade": ["LocalModel::shade", "LocalModel::attenuation_at"],
     "brdf.LocalModel.attenuation_at": ["LocalModel::attenuation_at"],
-    "radiometry.spectral_luminous": ["Spectral::luminous", "Spectral::total",
-                                     "Spectral::luminous_efficacy", "photometry::luminous_flux"],
     "recovery.Fitter.cie1931_d65": ["Fitter::cie1931_d65"],
     "recovery.Fitter.fit": ["Fitter::fit"],
     "recovery.Fitter.fit_rgb": ["Fitter::fit_rgb", "Fitter::fit", "RgbSpace::named",

@@ -1485,73 +1485,6 @@ impl PyLocalModel {
     }
 }
 
-/// The photometric value, radiometric total and luminous efficacy of a
-/// spectral radiometric quantity: ``(luminous, total, efficacy)``.
-///
-/// ``sd``: the spectrum of the quantity per nm (``Spectrum``, colour's
-/// ``SpectralDistribution`` with its interpolator, or a ``(wavelengths,
-/// values)`` pair); ``quantity``: ``"flux"`` (W/nm → lm), ``"irradiance"``
-/// (W/(m²·nm) → lx), ``"intensity"`` (W/(sr·nm) → cd) or ``"radiance"``
-/// (W/(m²·sr·nm) → cd/m²); ``vision``: ``"photopic"`` (CIE 1924 V(λ), K_m =
-/// 683 lm/W) or ``"scotopic"`` (CIE 1951 V′(λ), K′_m = 1700 lm/W). luminous =
-/// K_m ∫ V Q_λ dλ (as ``colour.luminous_flux(sd, lef, K_m)``), total = ∫ Q_λ dλ
-/// by the trapezoidal rule over the spectrum's wavelengths, efficacy =
-/// luminous / total in lm/W with the vision's own K_m (colour's
-/// ``luminous_efficacy`` always uses 683). ValueError when the total is 0.
-///
-/// Reference: CIE 015:2018 §6; CIE S 017:2020 (ILV) 17-21-050.
-#[pyfunction]
-#[pyo3(signature = (sd, quantity="flux", vision="photopic"))]
-fn spectral_luminous(
-    sd: &Bound<'_, PyAny>,
-    quantity: &str,
-    vision: &str,
-) -> PyResult<(f64, f64, f64)> {
-    use tristimulus::colorimetry::photometry::Vision;
-    use tristimulus::radiometry::spectral::{
-        Radiometric, Spectral, SpectralFlux, SpectralIntensity, SpectralIrradiance,
-        SpectralRadiance,
-    };
-    const NAME: &str = "spectral_luminous";
-    let s = crate::spectra::spectrum_arg(sd, "sd", NAME)?;
-    let vision = match vision {
-        "photopic" => Vision::Photopic,
-        "scotopic" => Vision::Scotopic,
-        other => {
-            return Err(errors::invalid(
-                NAME,
-                format!("unknown vision {other:?}; expected photopic or scotopic"),
-            ));
-        }
-    };
-    fn values<Q: Radiometric>(
-        q: Spectral<Q>,
-        vision: Vision,
-    ) -> tristimulus::Result<(f64, f64, f64)> {
-        let luminous = q.luminous(vision)?;
-        Ok((
-            Q::photometric_value(luminous),
-            q.total().si(),
-            q.luminous_efficacy(vision)?,
-        ))
-    }
-    match quantity {
-        "flux" => values(SpectralFlux::new(s), vision),
-        "irradiance" => values(SpectralIrradiance::new(s), vision),
-        "intensity" => values(SpectralIntensity::new(s), vision),
-        "radiance" => values(SpectralRadiance::new(s), vision),
-        other => {
-            return Err(errors::invalid(
-                NAME,
-                format!(
-                    "unknown quantity {other:?}; expected flux, irradiance, intensity or radiance"
-                ),
-            ));
-        }
-    }
-    .or_value_error(NAME)
-}
-
 /// Registers this family.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let sub = crate::submodule(m, "brdf")?;
@@ -1573,10 +1506,5 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     sub.add("ALPHA_MAX", ALPHA_MAX)?;
     sub.add("MIN_TOLERANCE", adaptive::MIN_TOLERANCE)?;
     sub.add("DEFAULT_BUDGET", adaptive::DEFAULT_BUDGET)?;
-    // Photometry on the radiometric types (the luminous row of
-    // python-check/brdf_rows.py) belongs with radiometry: it is added to that
-    // submodule, which radiometry::register has made by now.
-    let radiometry = m.getattr("radiometry")?.cast_into::<PyModule>()?;
-    radiometry.add_function(wrap_pyfunction!(spectral_luminous, &radiometry)?)?;
     Ok(())
 }

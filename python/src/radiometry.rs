@@ -13,8 +13,12 @@ use pyo3::types::PyTuple;
 use tristimulus::colorimetry::photometry::Vision;
 use tristimulus::radiometry::hemisphere::{self, Estimate};
 use tristimulus::radiometry::solid_angle as sa;
-use tristimulus::radiometry::spectral::{self, SpectralFlux};
+use tristimulus::radiometry::spectral::{
+    self, Radiometric, Spectral, SpectralFlux, SpectralIntensity, SpectralIrradiance,
+    SpectralRadiance,
+};
 use tristimulus::radiometry::units::{LuminousIntensity, Radiance, RadiantFlux, RadiantIntensity};
+use tristimulus::spectrum::Spectrum;
 
 use crate::arrays::{self, Vectors};
 use crate::errors::{self, OrValueError};
@@ -330,55 +334,117 @@ pub fn monochromatic<'py>(
     )
 }
 
+/// A spectral quantity's kind by name, with the library's type behind it.
+#[derive(Clone, Copy)]
+enum Quantity {
+    Flux,
+    Irradiance,
+    Intensity,
+    Radiance,
+}
+
+fn quantity_arg(name: &str, function: &str) -> PyResult<Quantity> {
+    match name {
+        "flux" => Ok(Quantity::Flux),
+        "irradiance" => Ok(Quantity::Irradiance),
+        "intensity" => Ok(Quantity::Intensity),
+        "radiance" => Ok(Quantity::Radiance),
+        other => Err(crate::errors::invalid(
+            function,
+            format!("unknown quantity {other:?}; expected flux, irradiance, intensity or radiance"),
+        )),
+    }
+}
+
+/// (photometric value, radiometric total, luminous efficacy) of `sd` as a
+/// spectral quantity of kind `q`, through the library's typed `Spectral<Q>`.
+fn photometry_of(
+    sd: Spectrum,
+    q: Quantity,
+    vision: Vision,
+    efficacy: bool,
+) -> tristimulus::Result<(f64, f64, f64)> {
+    fn values<Q: Radiometric>(
+        q: Spectral<Q>,
+        vision: Vision,
+        efficacy: bool,
+    ) -> tristimulus::Result<(f64, f64, f64)> {
+        let luminous = Q::photometric_value(q.luminous(vision)?);
+        let total = q.total().si();
+        let eff = if efficacy {
+            q.luminous_efficacy(vision)?
+        } else {
+            f64::NAN
+        };
+        Ok((luminous, total, eff))
+    }
+    match q {
+        Quantity::Flux => values(SpectralFlux::new(sd), vision, efficacy),
+        Quantity::Irradiance => values(SpectralIrradiance::new(sd), vision, efficacy),
+        Quantity::Intensity => values(SpectralIntensity::new(sd), vision, efficacy),
+        Quantity::Radiance => values(SpectralRadiance::new(sd), vision, efficacy),
+    }
+}
+
 /// The total of a spectral quantity: ∫ Q_λ dλ by the trapezoidal rule.
 ///
-/// ``sd``: a spectrum of a quantity per nm (W/nm, W/(m²·nm), W/(sr·nm) or
-/// W/(m²·sr·nm); a ``Spectrum``, colour's ``SpectralDistribution``, a
-/// ``(wavelengths, values)`` pair or a dataset name), integrated over its
-/// own wavelengths; returns the quantity (W, W/m², W/sr, W/(m²·sr)).
+/// ``sd``: a spectrum of a quantity per nm (a ``Spectrum``, colour's
+/// ``SpectralDistribution``, a ``(wavelengths, values)`` pair or a dataset
+/// name), integrated over its own wavelengths; ``quantity`` ``"flux"``
+/// (W/nm → W, the default), ``"irradiance"`` (W/(m²·nm) → W/m²),
+/// ``"intensity"`` (W/(sr·nm) → W/sr) or ``"radiance"`` (W/(m²·sr·nm) →
+/// W/(m²·sr)).
 ///
 /// Reference: the trapezoidal rule, as colour-science's ``luminous_flux``.
 #[pyfunction]
-pub fn spectral_total(sd: &Bound<'_, PyAny>) -> PyResult<f64> {
-    let sd = crate::spectra::spectrum_arg(sd, "sd", "radiometry.spectral_total")?;
-    Ok(SpectralFlux::new(sd).total().value())
+#[pyo3(signature = (sd, quantity="flux"))]
+pub fn spectral_total(sd: &Bound<'_, PyAny>, quantity: &str) -> PyResult<f64> {
+    const NAME: &str = "radiometry.spectral_total";
+    let q = quantity_arg(quantity, NAME)?;
+    let sd = crate::spectra::spectrum_arg(sd, "sd", NAME)?;
+    Ok(photometry_of(sd, q, Vision::Photopic, false)
+        .or_value_error(NAME)?
+        .1)
 }
 
 /// The photometric value of a spectral quantity: K_m ∫ V(λ) Q_λ dλ.
 ///
-/// ``sd`` as :func:`spectral_total`; ``vision`` ``"photopic"`` (683 lm/W)
-/// or ``"scotopic"`` (1700 lm/W). Returns lm from W/nm, lx from W/(m²·nm),
-/// cd from W/(sr·nm), cd/m² from W/(m²·sr·nm) (trapezoidal rule over the
-/// spectrum's wavelengths, as colour-science's ``luminous_flux``).
+/// ``sd`` and ``quantity`` as :func:`spectral_total`; ``vision``
+/// ``"photopic"`` (683 lm/W) or ``"scotopic"`` (1700 lm/W). Returns lm from
+/// flux, lx from irradiance, cd from intensity, cd/m² from radiance
+/// (trapezoidal rule over the spectrum's wavelengths, as colour-science's
+/// ``luminous_flux``).
 ///
 /// Reference: CIE 015:2018 §6.
 #[pyfunction]
-#[pyo3(signature = (sd, vision="photopic"))]
-pub fn spectral_luminous(sd: &Bound<'_, PyAny>, vision: &str) -> PyResult<f64> {
+#[pyo3(signature = (sd, vision="photopic", quantity="flux"))]
+pub fn spectral_luminous(sd: &Bound<'_, PyAny>, vision: &str, quantity: &str) -> PyResult<f64> {
     const NAME: &str = "radiometry.spectral_luminous";
     let vision = vision_arg(vision, NAME)?;
+    let q = quantity_arg(quantity, NAME)?;
     let sd = crate::spectra::spectrum_arg(sd, "sd", NAME)?;
-    Ok(SpectralFlux::new(sd)
-        .luminous(vision)
-        .or_value_error(NAME)?
-        .value())
+    Ok(photometry_of(sd, q, vision, false).or_value_error(NAME)?.0)
 }
 
 /// The luminous efficacy of radiation, lm/W: photometric over radiometric total.
 ///
-/// ``sd`` and ``vision`` as :func:`spectral_luminous`. Raises
-/// ``ValueError`` when the radiometric total is 0.
+/// ``sd``, ``vision`` and ``quantity`` as :func:`spectral_luminous` (the
+/// ratio is the same for every kind of quantity). Raises ``ValueError`` when
+/// the radiometric total is 0.
 ///
 /// Reference: CIE 015:2018 §6.
 #[pyfunction]
-#[pyo3(signature = (sd, vision="photopic"))]
-pub fn spectral_luminous_efficacy(sd: &Bound<'_, PyAny>, vision: &str) -> PyResult<f64> {
+#[pyo3(signature = (sd, vision="photopic", quantity="flux"))]
+pub fn spectral_luminous_efficacy(
+    sd: &Bound<'_, PyAny>,
+    vision: &str,
+    quantity: &str,
+) -> PyResult<f64> {
     const NAME: &str = "radiometry.spectral_luminous_efficacy";
     let vision = vision_arg(vision, NAME)?;
+    let q = quantity_arg(quantity, NAME)?;
     let sd = crate::spectra::spectrum_arg(sd, "sd", NAME)?;
-    SpectralFlux::new(sd)
-        .luminous_efficacy(vision)
-        .or_value_error(NAME)
+    Ok(photometry_of(sd, q, vision, true).or_value_error(NAME)?.2)
 }
 
 // -- directions and hemisphere integrals --------------------------------------
