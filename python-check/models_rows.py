@@ -1,15 +1,19 @@
-"""Rows for the colour models (issue 4), checked against colour-science.
+"""Rows for the colour models (issue 4), checked against colour-science
+through the ``tristimulus`` package.
 
-The conversions of ``tristim convert`` between its 27 spaces, the RGB
-spaces' matrices and transfer functions, RGB → RGB, chromatic adaptation,
-colour differences, uv, hex, YIQ, illuminant chromaticities, the bulk (slice)
-paths, and the ``convert`` / ``delta-e`` CLI.
+The package's colour-science functions (``XYZ_to_Lab``, ``RGB_to_XYZ``,
+``delta_E``, ``cctf_encoding``, ``chromatic_adaptation``…) against
+colour's own; ``tristimulus.models.convert`` (the converter of ``tristim
+convert``) between its 27 spaces; the RGB spaces' matrices and transfer
+functions, RGB → RGB, chromatic adaptation, colour differences, uv, hex, YIQ,
+illuminant chromaticities, the bulk (slice) paths, and the ``convert`` /
+``delta-e`` CLI (run through the binary).
 
 harness.py imports this module and hands it its ``Row`` class, so nothing
 here imports harness.py (which runs as ``__main__``):
 
-    rows += model_rows(Row)                            # before run_rows
-    rows += model_cli_rows(Row, binary, SIGNIFICANT)   # after, like cli_rows
+    rows += model_rows(Row)
+    rows += model_cli_rows(Row, binary, SIGNIFICANT)
 
 Conventions, as in tristimulus's ``convert`` (src/models/convert.rs):
 everything goes through XYZ relative to the working white (D65, x = 0.3127,
@@ -28,6 +32,8 @@ import subprocess
 
 import numpy as np
 import colour
+import tristimulus
+from tristimulus import models as tm
 from colour import CCS_ILLUMINANTS, RGB_COLOURSPACES
 from colour.adaptation import CHROMATIC_ADAPTATION_TRANSFORMS
 from colour.models import WEIGHTS_YCBCR
@@ -124,9 +130,10 @@ class Opts:
         self.send = send
 
     def fields(self):
+        """The keyword arguments of ``tristimulus.models.convert``."""
         if not self.send:
             return {}
-        return {"white": self.white.tolist(), "cat": self.cat, "rgb": self.rgb, "yiq": self.yiq,
+        return {"white": self.white, "cat": self.cat, "rgb": self.rgb, "yiq": self.yiq,
                 "ycbcr_weights": self.weights, "ycbcr_range": self.bits}
 
     def label(self):
@@ -365,8 +372,10 @@ def xyz_set(white_xy):
 
 
 def convert_request(src, dst, values, o):
-    return {"fn": "convert", "from": src, "to": dst,
-            "values": np.asarray(values, dtype=float).tolist(), **o.fields()}
+    """The package call converting ``values`` from ``src`` to ``dst`` under ``o``."""
+    v = np.asarray(values, dtype=float)
+    kw = o.fields()
+    return lambda: tm.convert(v, src, dst, **kw)
 
 
 def source_values(X, o):
@@ -377,36 +386,6 @@ def source_values(X, o):
         v = from_xyz(s, X, o)
         out[s] = v[finite_rows(v)]
     return out
-
-
-COVERS_CIE = {
-    "xyz": [], "xyy": ["XyY::to_xyz", "Xyz::to_xyy"],
-    "lab": ["lab::lab_to_xyz", "lab::xyz_to_lab"],
-    "lch": ["Lab::to_lch", "Lch::to_lab", "lab::lab_to_xyz", "lab::xyz_to_lab"],
-    "luv": ["luv::xyz_to_luv", "luv::luv_to_xyz", "luv::lightness", "luv::luminance"],
-    "lchuv": ["Luv::to_lch", "LchUv::to_luv", "luv::xyz_to_luv", "luv::luv_to_xyz"],
-    "uv": ["ucs::xyz_to_uvl_1976", "ucs::uvl_1976_to_xyz", "Uv1976::from_xyz"],
-    "uv1960": ["ucs::xyz_to_uvy_1960", "ucs::uvy_1960_to_xyz", "Uv1960::from_xyz", "Uv1960::to_xy"],
-}
-COVERS_SIGNAL = {
-    "cmy": ["cmy::rgb_to_cmy", "cmy::cmy_to_rgb"],
-    "cmyk": ["cmy::cmy_to_cmyk", "cmy::cmyk_to_cmy", "cmy::rgb_to_cmy", "cmy::cmy_to_rgb"],
-    "yiq": ["yiq::rgb_to_yiq", "yiq::yiq_to_rgb"],
-    "ycbcr": ["ycbcr::rgb_to_ycbcr", "ycbcr::ycbcr_to_rgb"],
-    "hsv": ["hsv::rgb_to_hsv", "hsv::hsv_to_rgb"],
-    "hsl": ["hsv::rgb_to_hsl", "hsv::hsl_to_rgb"],
-}
-CONVERTER = ["Converter::new", "Converter::convert", "Space::named", "Space::components",
-             "Space::rgb_space"]
-
-
-def covers_of(space):
-    if space in COVERS_CIE:
-        return CONVERTER + COVERS_CIE[space]
-    if space in RGB:
-        return CONVERTER + ["RgbSpace::decode", "RgbSpace::encode", "RgbSpace::xyz_from_rgb",
-                            "RgbSpace::rgb_from_xyz", "adaptation::dst_from_src"]
-    return CONVERTER + COVERS_SIGNAL[space] + ["RgbSpace::decode", "RgbSpace::encode"]
 
 
 def reference_of(space):
@@ -457,8 +436,8 @@ def space_rows(Row):
     X = xyz_set(D65)
     values = source_values(X, DEFAULT)
     for s in SPACES:
-        row = Row(f"convert {s} <-> xyz", reference_of(s), SAME_ALGORITHM, covers_of(s),
-                  note=note_of(s))
+        row = Row(f"convert {s} <-> xyz", reference_of(s), SAME_ALGORITHM, note=note_of(s),
+                  kind="self-consistency" if s == "xyz" else "colour-science")
         V = from_xyz(s, X, DEFAULT)
         keep = finite_rows(V)
         row.case(convert_request("xyz", s, X[keep], DEFAULT), comparable(s, V[keep]),
@@ -477,7 +456,7 @@ def pair_row(Row):
     xyz_of = {s: to_xyz(s, values[s], DEFAULT) for s in SPACES}
     row = Row("convert: all 702 ordered pairs of the 27 spaces",
               "the same colour-science chain through XYZ; the RGB-signal models directly",
-              SAME_ALGORITHM, CONVERTER)
+              SAME_ALGORITHM)
     n_direct = 0
     for src in SPACES:
         for dst in SPACES:
@@ -488,13 +467,20 @@ def pair_row(Row):
             keep = finite_rows(ref)
             row.case(convert_request(src, dst, values[src][keep], DEFAULT),
                      comparable(dst, ref[keep], True), lambda a, d=dst: comparable(d, a, True))
-    for fields in [{"white": [0.3, 0.0]}, {"ycbcr_range": 7}, {"ycbcr_range": 17},
-                   {"rgb": "lab"}, {"cat": "bradfrd"}, {"ycbcr_weights": "bt999"}]:
-        row.case({"fn": "convert", "from": "xyz", "to": "ycbcr", "values": [[0.2, 0.3, 0.4]],
-                  **fields}, None)
-    row.case({"fn": "convert", "from": "srbg", "to": "lab", "values": [[0.1, 0.2, 0.3]]}, None)
-    row.case({"fn": "convert", "from": "cmyk", "to": "lab", "values": [[0.1, 0.2, 0.3]]}, None)
-    row.case({"fn": "convert", "from": "lab", "to": "cmyk", "values": [[50, 0, 0, 1]]}, None)
+    for fields, says in [({"white": [0.3, 0.0]}, "not strictly inside the spectral locus"),
+                         ({"ycbcr_range": 7}, "legal range needs 8 to 16 bits, got 7"),
+                         ({"ycbcr_range": 17}, "legal range needs 8 to 16 bits, got 17"),
+                         ({"rgb": "lab"}, '"lab" is not an RGB space'),
+                         ({"cat": "bradfrd"}, 'unknown transform "bradfrd"'),
+                         ({"ycbcr_weights": "bt999"}, 'unknown weights "bt999"')]:
+        row.case(lambda f=fields: tm.convert([[0.2, 0.3, 0.4]], "xyz", "ycbcr", **f), None,
+                 error=says)
+    row.case(lambda: tm.convert([[0.1, 0.2, 0.3]], "srbg", "lab"), None,
+             error='unknown space "srbg"')
+    row.case(lambda: tm.convert([[0.1, 0.2, 0.3]], "cmyk", "lab"), None,
+             error="last axis has 4 values, got shape (1, 3)")
+    row.case(lambda: tm.convert([[50, 0, 0, 1]], "lab", "cmyk"), None,
+             error="last axis has 3 values, got shape (1, 4)")
     row.note = (f"{n_direct} pairs stand on one RGB signal (encoded sRGB) and skip XYZ; hue "
                 "outputs compared as (C cos h, C sin h) with HSV/HSL's C = max - min; gamma-law "
                 "outputs compared in linear light (x^(1/γ)'s slope is unbounded at 0); errors "
@@ -523,8 +509,7 @@ def option_rows(Row):
     ]
     rows = []
     for name, opts, spaces in groups:
-        row = Row(name, "the same colour-science chain with those options", SAME_ALGORITHM,
-                  CONVERTER + ["LumaWeights::named"])
+        row = Row(name, "the same colour-science chain with those options", SAME_ALGORITHM)
         for o in opts:
             X = xyz_set(o.white)
             values = {s: v for s, v in source_values(X, o).items() if s in spaces}
@@ -566,22 +551,35 @@ def transfer_name(cs):
     return TRANSFER_NAMES[f.__name__]
 
 
+def space_call(name, derived=False):
+    """The package's view of an RGB space: tristimulus.models.rgb_space and
+    normalised_primary_matrix of its primaries."""
+    def call():
+        s = tm.rgb_space(name, derived)
+        return {"xyz_from_rgb": s.matrix_RGB_to_XYZ, "rgb_from_xyz": s.matrix_XYZ_to_RGB,
+                "npm": tristimulus.normalised_primary_matrix(s.primaries, s.whitepoint),
+                "primaries": s.primaries, "white": s.whitepoint, "white_name": s.whitepoint_name,
+                "transfer": s.cctf}
+    return call
+
+
 def rgb_space_rows(Row):
     """the 12 RGB spaces' constants and matrices."""
     rows = []
     exact = Row("RgbSpace constants: primaries, white, white and transfer names",
-                "cs.primaries / cs.whitepoint / whitepoint_name / cctf", EXACT,
-                ["RgbSpace::named", "RgbSpace::primaries", "RgbSpace::white",
-                 "RgbSpace::white_name", "RgbSpace::transfer", "RgbSpace::names"]
-                + [f"RgbSpace::{c}" for c in ["srgb", "rec709", "rec2020", "display_p3", "dci_p3",
-                                              "adobe_rgb", "prophoto_rgb", "aces2065_1", "acescg",
-                                              "cie_rgb", "ntsc1953", "smpte_c"]])
+                "cs.primaries / cs.whitepoint / whitepoint_name / cctf", EXACT)
     rows.append(exact)
     derived = Row("RgbSpace derived matrices (normalised primary matrix, inverse)",
                   "colour.normalised_primary_matrix(primaries, whitepoint), numpy.linalg.inv; "
-                  "cs.matrix_* where colour derives them", SAME_ALGORITHM,
-                  ["rgb::xyz_from_rgb_primaries", "RgbSpace::with_derived_matrices",
-                   "RgbSpace::from_primaries", "RgbSpace::xyz_from_rgb", "RgbSpace::rgb_from_xyz"])
+                  "cs.matrix_* where colour derives them", SAME_ALGORITHM)
+    names = Row("rgb_space_names: the 12 spaces, each reached by its name",
+                "the list of RGB spaces this file checks (independent)", EXACT,
+                kind="independent", note="every listed name builds a space of that name")
+    names.case(lambda: [float(n in tm.rgb_space_names() and tm.rgb_space(n).name == n)
+                        for n in RGB_SPACES] + [float(len(tm.rgb_space_names()))],
+               [1.0] * len(RGB_SPACES) + [float(len(RGB_SPACES))])
+    names.case(lambda: tm.rgb_space("srbg"), None, error='unknown RGB space "srbg"')
+    rows.append(names)
     published = []
     for s in RGB_SPACES:
         cs = RGB_COLOURSPACES[RGB[s][0]]
@@ -594,7 +592,7 @@ def rgb_space_rows(Row):
             return {"primaries": a["primaries"], "white": a["white"],
                     "names": [float(a["white_name"] == cs.whitepoint_name),
                               float(a["transfer"] == transfer_name(cs))]}
-        exact.case({"fn": "rgb_space", "name": s},
+        exact.case(space_call(s),
                    {"primaries": cs.primaries.tolist(), "white": cs.whitepoint.tolist(),
                     "names": [1.0, 1.0]}, pick)
         want = {"npm": npm.tolist()}
@@ -607,9 +605,8 @@ def rgb_space_rows(Row):
             keys = ["xyz_from_rgb"] if computed_inverse else ["xyz_from_rgb", "rgb_from_xyz"]
             row = Row(f"RgbSpace {s}: colour's published matrices ('{cs.name}')",
                       "cs.matrix_RGB_to_XYZ" + ("" if computed_inverse
-                                                else " / cs.matrix_XYZ_to_RGB"), EXACT,
-                      ["RgbSpace::xyz_from_rgb", "RgbSpace::rgb_from_xyz"])
-            row.case({"fn": "rgb_space", "name": s},
+                                                else " / cs.matrix_XYZ_to_RGB"), EXACT)
+            row.case(space_call(s),
                      {k: {"xyz_from_rgb": cs.matrix_RGB_to_XYZ,
                           "rgb_from_xyz": cs.matrix_XYZ_to_RGB}[k] for k in keys},
                      lambda a, keys=keys: {k: a[k] for k in keys})
@@ -620,14 +617,17 @@ def rgb_space_rows(Row):
         else:
             want["xyz_from_rgb"] = cs.matrix_RGB_to_XYZ.tolist()
             want["rgb_from_xyz"] = cs.matrix_XYZ_to_RGB.tolist()
-        derived.case({"fn": "rgb_space", "name": s}, want, lambda a, k=list(want): {x: a[x] for x in k})
-        derived.case({"fn": "rgb_space", "name": s, "derived": True},
+        derived.case(space_call(s), want, lambda a, k=list(want): {x: a[x] for x in k})
+        derived.case(space_call(s, True),
                      {"xyz_from_rgb": npm.tolist(), "rgb_from_xyz": np.linalg.inv(npm).tolist()},
                      lambda a: {"xyz_from_rgb": a["xyz_from_rgb"], "rgb_from_xyz": a["rgb_from_xyz"]})
     # colour-science's own names reach the same spaces.
     for s in ["ITU-R BT.2020", "Adobe RGB (1998)", "ProPhoto RGB", "ACES2065-1", "SMPTE C"]:
         cs = RGB_COLOURSPACES[s]
-        exact.case({"fn": "rgb_space", "name": s}, {"primaries": cs.primaries.tolist()},
+        exact.case(space_call(s), {"primaries": cs.primaries.tolist()},
+                   lambda a: {"primaries": a["primaries"]})
+        # colour's own RGB_Colourspace object, read through its .name.
+        exact.case(space_call(cs), {"primaries": cs.primaries.tolist()},
                    lambda a: {"primaries": a["primaries"]})
     derived.note = (f"colour uses published matrices for {', '.join(published)} (their own "
                     "rows); the others are derived")
@@ -647,18 +647,24 @@ BASE_VALUES = [0.0, 1e-6, 1e-3, 0.01, 0.05, 0.1, 0.18, 0.25, 0.5, 0.75, 0.9, 1.0
                -1e-6, -1e-3, -0.01, -0.18, -0.5, -1.0]
 
 
+def transfer_call(name, values, **kw):
+    """cctf_encoding and cctf_decoding of ``values`` by the package."""
+    v = np.asarray(values, dtype=float)
+    return lambda: {"encode": tristimulus.cctf_encoding(v, name, **kw),
+                    "decode": tristimulus.cctf_decoding(v, name, **kw)}
+
+
 def transfer_rows(Row):
     """one row per transfer function."""
     m = colour.models
     rows = []
 
     def row_for(name, reference, encode, decode, thresholds, note, values=None, extra=()):
-        row = Row(f"Transfer {name}", reference, SAME_ALGORITHM,
-                  ["Transfer::named", "Transfer::encode", "Transfer::decode"], note=note)
+        row = Row(f"Transfer {name}", reference, SAME_ALGORITHM, note=note,
+                  kind="self-consistency" if name == "linear" else "colour-science")
         v = np.array(sorted(set(BASE_VALUES + around(*thresholds)
                                 + RNG.uniform(-0.2, 1.5, 40).tolist())) if values is None else values)
-        row.case({"fn": "transfer", "name": name, "values": v.tolist()},
-                 {"encode": encode(v), "decode": decode(v)})
+        row.case(transfer_call(name, v), {"encode": encode(v), "decode": decode(v)})
         for case in extra:
             row.case(*case)
         rows.append(row)
@@ -673,12 +679,11 @@ def transfer_rows(Row):
             [0.0031308, float(m.eotf_inverse_sRGB(0.0031308)), 0.04045], both)
     gamma = Row("Transfer gamma-G (2.2, 1.8, 2.19921875, 2.6, 2.8)",
                 "colour.gamma_function(x, 1/G or G, 'Mirror')", SAME_ALGORITHM,
-                ["Transfer::named", "Transfer::encode", "Transfer::decode"],
                 note="colour's default 'Indeterminate' handling gives NaN for negatives; "
                      "tristimulus mirrors, colour's 'Mirror'")
     v = np.array(BASE_VALUES + RNG.uniform(-0.2, 1.5, 40).tolist())
     for g in [2.2, 1.8, 563 / 256, 2.6, 2.8]:
-        gamma.case({"fn": "transfer", "name": f"gamma-{g!r}", "values": v.tolist()},
+        gamma.case(transfer_call(f"gamma-{g!r}", v),
                    {"encode": colour.gamma_function(v, 1 / g, "Mirror"),
                     "decode": colour.gamma_function(v, g, "Mirror")})
     rows.append(gamma)
@@ -721,21 +726,19 @@ def transfer_rows(Row):
     lum = np.array([0, 1e-4, 0.005, 0.1, 1, 10, 48, 100, 203, 500, 1000, 4000, 10000, 12000,
                     -0.1, -100] + RNG.uniform(0, 10000, 20).tolist())
     sig = np.array(BASE_VALUES[:12] + [-0.1, -0.5, 1.2] + RNG.uniform(0, 1, 20).tolist())
-    extra = [({"fn": "transfer", "name": "st2084", "values": sig.tolist()},
-              {"decode": m.eotf_ST2084(sig)}, lambda a: {"decode": a["decode"]})]
+    extra = [(transfer_call("st2084", sig), {"decode": m.eotf_ST2084(sig)},
+              lambda a: {"decode": a["decode"]})]
     for peak in (1000.0, 4000.0, 100.0):
-        extra.append(({"fn": "transfer", "name": "st2084", "peak": peak,
-                       "values": (lum * peak / 10000).tolist()},
+        extra.append((transfer_call("st2084", lum * peak / 10000, L_p=peak),
                       {"encode": m.eotf_inverse_ST2084(lum * peak / 10000, L_p=peak)},
                       lambda a: {"encode": a["encode"]}))
-        extra.append(({"fn": "transfer", "name": "st2084", "peak": peak, "values": sig.tolist()},
+        extra.append((transfer_call("st2084", sig, L_p=peak),
                       {"decode": m.eotf_ST2084(sig, L_p=peak)}, lambda a: {"decode": a["decode"]}))
     row = Row("Transfer st2084 (PQ; L_p 10000 cd/m², and peaks 1000, 4000, 100)",
               "colour.models.eotf_inverse_ST2084 / eotf_ST2084(L_p)", SAME_ALGORITHM,
-              ["Transfer::named", "Transfer::encode", "Transfer::decode"],
               note="negatives compared: both mirror the encoding and clamp at 0 in the decoding")
-    row.case({"fn": "transfer", "name": "st2084", "values": lum.tolist()},
-             {"encode": m.eotf_inverse_ST2084(lum)}, lambda a: {"encode": a["encode"]})
+    row.case(transfer_call("st2084", lum), {"encode": m.eotf_inverse_ST2084(lum)},
+             lambda a: {"encode": a["encode"]})
     for case in extra:
         row.case(*case)
     rows.append(row)
@@ -748,10 +751,8 @@ def transfer_rows(Row):
 
 def rgb_to_rgb_row(Row):
     """RGB → RGB between spaces, with CAT02, Bradford and none."""
-    row = Row("RgbSpace::convert_to and matrix_to (rgb_to_rgb)",
+    row = Row("RGB_to_RGB and matrix_RGB_to_RGB",
               "colour.RGB_to_RGB / matrix_RGB_to_RGB (gamma cctfs 'Mirror')", SAME_ALGORITHM,
-              ["RgbSpace::matrix_to", "RgbSpace::convert_to", "RgbSpace::decode",
-               "RgbSpace::encode", "adaptation::dst_from_src"],
               note="gamma-law spaces' cctfs with gamma_function 'Mirror' (colour's default "
                    "is NaN for negatives); encoded gamma-law outputs compared after decoding "
                    "both (x^(1/γ)'s slope is unbounded at 0: Adobe RGB's white in NTSC (1953) "
@@ -775,16 +776,19 @@ def rgb_to_rgb_row(Row):
                 def pick(a, cb=cb, linear=linear):
                     out = np.array(a["rgb"])
                     return {"matrix": a["matrix"], "rgb": cb.cctf_decoding(out) if linear else out}
-                row.case({"fn": "rgb_to_rgb", "from": a, "to": b, "rgb": rgb.tolist(), "cat": cat,
-                          "decode": decode, "encode": encode}, want, pick)
+                row.case(lambda a=a, b=b, cat=cat, d=decode, e=encode: {
+                    "matrix": tristimulus.matrix_RGB_to_RGB(a, b, cat),
+                    "rgb": tristimulus.RGB_to_RGB(rgb, a, b, cat, d, e)}, want, pick)
     # Derived matrices on both sides.
     for a, b in [("srgb", "prophoto-rgb"), ("aces2065-1", "adobe-rgb")]:
         ca, cb = MIRRORED[RGB[a][0]].copy(), MIRRORED[RGB[b][0]].copy()
         for cs in (ca, cb):
             cs.use_derived_matrix_RGB_to_XYZ = True
             cs.use_derived_matrix_XYZ_to_RGB = True
-        row.case({"fn": "rgb_to_rgb", "from": a, "to": b, "rgb": rgb.tolist(), "cat": "CAT02",
-                  "decode": True, "encode": True, "derived": True},
+        row.case(lambda a=a, b=b: {
+            "matrix": tristimulus.matrix_RGB_to_RGB(tm.rgb_space(a, True), tm.rgb_space(b, True)),
+            "rgb": tristimulus.RGB_to_RGB(rgb, tm.rgb_space(a, True), tm.rgb_space(b, True),
+                                          apply_cctf_decoding=True, apply_cctf_encoding=True)},
                  {"matrix": colour.matrix_RGB_to_RGB(ca, cb),
                   "rgb": colour.RGB_to_RGB(rgb, ca, cb, apply_cctf_decoding=True,
                                            apply_cctf_encoding=True)})
@@ -807,64 +811,73 @@ def adaptation_rows(Row):
     whites.append((white_xyz("A"), 0.8 * white_xyz("D65"), "A->0.8 D65"))
     xyz = np.concatenate([np.array([w for p in whites for w in p[:2]]),
                           RNG.uniform(0, 1, (20, 3)), [[0, 0, 0], [0.5, -0.1, 0.3]]])
-    cones = Row("Cat::cone_from_xyz (the 12 transforms' matrices)",
-                "colour.CHROMATIC_ADAPTATION_TRANSFORMS", EXACT,
-                ["Cat::cone_from_xyz", "Cat::from_name", "Cat::colour_science_name"])
+    cones = Row("cone_from_xyz (the 12 transforms' matrices)",
+                "colour.CHROMATIC_ADAPTATION_TRANSFORMS", EXACT)
+    n = len(xyz)
     for key, M in CHROMATIC_ADAPTATION_TRANSFORMS.items():
-        row = Row(f"adaptation {key} (dst_from_src, adapt)",
+        row = Row(f"adaptation {key} (matrix_chromatic_adaptation_VonKries, chromatic_adaptation)",
                   f"colour.adaptation.matrix_chromatic_adaptation_VonKries / "
                   f"chromatic_adaptation_VonKries(transform='{key}')", SAME_ALGORITHM,
-                  ["adaptation::dst_from_src", "adaptation::adapt", "Cat::from_name",
-                   "Xyz::from_array", "Xyz::to_array"],
-                  note="; ".join(w[2] for w in whites))
+                  note="; ".join(w[2] for w in whites) + "; each pair with one white for all "
+                       "colours and with the test white repeated per colour (the broadcasting path)")
+        VK = colour.adaptation.chromatic_adaptation_VonKries
         for src, dst, _ in whites:
-            row.case({"fn": "adaptation", "cat": key, "src": src.tolist(), "dst": dst.tolist(),
-                      "xyz": xyz.tolist()},
-                     {"matrix": colour.adaptation.matrix_chromatic_adaptation_VonKries(src, dst, key),
-                      "xyz": colour.adaptation.chromatic_adaptation_VonKries(xyz, src, dst, key)},
-                     lambda a: {"matrix": a["matrix"], "xyz": a["xyz"]})
-        cones.case({"fn": "adaptation", "cat": key, "src": whites[0][0].tolist(),
-                    "dst": whites[0][1].tolist(), "xyz": []}, {"cone": M},
-                   lambda a: {"cone": a["cone"]})
+            row.case(lambda s=src, d=dst, k=key: {
+                "matrix": tristimulus.matrix_chromatic_adaptation_VonKries(s, d, k),
+                "xyz": tristimulus.chromatic_adaptation(xyz, s, d, transform=k)},
+                {"matrix": colour.adaptation.matrix_chromatic_adaptation_VonKries(src, dst, key),
+                 "xyz": VK(xyz, src, dst, key)})
+            per = np.tile(src, (n, 1))
+            row.case(lambda s=per, d=dst, k=key: tristimulus.chromatic_adaptation_VonKries(
+                xyz, s, d, k), VK(xyz, per, dst, key))
+        cones.case(lambda k=key: tm.cone_from_xyz(k), M)
         rows.append(row)
     # tristimulus's CLI names reach the same transforms.
     for cli, key in [("bradford", "Bradford"), ("von-kries", "Von Kries"),
                      ("xyz-scaling", "XYZ Scaling"), ("cat02-brill2008", "CAT02 Brill 2008"),
                      ("bianco-pc2010", "Bianco PC 2010")]:
-        cones.case({"fn": "adaptation", "cat": cli, "src": whites[0][0].tolist(),
-                    "dst": whites[0][1].tolist(), "xyz": []},
-                   {"cone": CHROMATIC_ADAPTATION_TRANSFORMS[key]}, lambda a: {"cone": a["cone"]})
+        cones.case(lambda c=cli: tm.cone_from_xyz(c), CHROMATIC_ADAPTATION_TRANSFORMS[key])
+    cones.case(lambda: tm.cone_from_xyz("bradfrd"), None, error='unknown transform "bradfrd"')
     rows.append(cones)
 
-    row = Row("adaptation::dst_from_src_partial (degree of adaptation D)",
+    row = Row("dst_from_src_partial and chromatic_adaptation(method='Zhai 2018') (degree D)",
               "colour.adaptation.chromatic_adaptation_Zhai2018(XYZ, src, dst, D_b=D, D_d=1, "
               "XYZ_wo=dst, transform)", SAME_ALGORITHM,
-              ["adaptation::dst_from_src_partial", "Cat::defines_degree_of_adaptation"],
               note="the matrix is checked as Zhai2018 applied to the unit vectors; Bradford, "
-                   "D = 1.5 and D = -0.1 must be errors")
+                   "D = 1.5, D = -0.1 and D_d = 0.9 must be errors")
     zhai = colour.adaptation.chromatic_adaptation_Zhai2018
     for key in ["CAT02", "CAT16"]:
         for src, dst, _ in whites:
             for d in [0.0, 0.3, 0.7, 1.0]:
                 kw = dict(D_b=d, D_d=1, XYZ_wo=dst, transform=key)
-                row.case({"fn": "adaptation", "cat": key, "src": src.tolist(), "dst": dst.tolist(),
-                          "xyz": xyz.tolist(), "d": d},
+                row.case(lambda s=src, t=dst, k=key, d=d: {
+                    "matrix": tm.dst_from_src_partial(s, t, k, d),
+                    "xyz": tristimulus.chromatic_adaptation(xyz, s, t, "Zhai 2018", D_b=d, D_d=1,
+                                                            XYZ_wo=t, transform=k)},
                          {"matrix": zhai(np.eye(3), src, dst, **kw).T,
-                          "xyz": zhai(xyz, src, dst, **kw)},
-                         lambda a: {"matrix": a["matrix"], "xyz": a["xyz"]})
-    src, dst = whites[0][0].tolist(), whites[0][1].tolist()
-    for key, d in [("Bradford", 0.5), ("CAT02", 1.5), ("CAT16", -0.1)]:
-        row.case({"fn": "adaptation", "cat": key, "src": src, "dst": dst, "xyz": [], "d": d}, None)
+                          "xyz": zhai(xyz, src, dst, **kw)})
+    src, dst = whites[0][0], whites[0][1]
+    for key, d, says in [("Bradford", 0.5, "Bradford defines no degree of adaptation"),
+                         ("CAT02", 1.5, "D must be in [0, 1], got 1.5"),
+                         ("CAT16", -0.1, "D must be in [0, 1], got -0.1")]:
+        row.case(lambda k=key, d=d: tm.dst_from_src_partial(src, dst, k, d), None, error=says)
+    row.case(lambda: tristimulus.chromatic_adaptation(xyz, src, dst, "Zhai 2018", D_b=0.5,
+                                                      D_d=0.9, XYZ_wo=dst), None,
+             error="only the one-step form D_d = 1")
+    row.case(lambda: tristimulus.chromatic_adaptation(xyz, src, dst, "CMCCAT2000"), None,
+             error="is not available")
     rows.append(row)
 
-    row = Row("adaptation::degree_of_adaptation (CIECAM02 D)",
-              "colour.appearance.ciecam02.degree_of_adaptation", SAME_ALGORITHM,
-              ["adaptation::degree_of_adaptation"])
+    row = Row("degree_of_adaptation (CIECAM02 D)",
+              "colour.appearance.ciecam02.degree_of_adaptation", SAME_ALGORITHM)
     l_a = np.concatenate([[0, 0.1, 1, 4, 10, 20, 1000 / (10 * np.pi), 50, 64, 100, 200,
                            1000 / np.pi, 500, 1000], RNG.uniform(0, 1000, 20)])
     for f in [0.8, 0.9, 1.0]:
-        row.case({"fn": "degree_of_adaptation", "f": [f] * len(l_a), "l_a": l_a.tolist()},
+        row.case(lambda f=f: tm.degree_of_adaptation(f, l_a),
                  colour.appearance.ciecam02.degree_of_adaptation(f, l_a))
+    F = np.array([[0.8], [0.9], [1.0]])
+    row.case(lambda: tm.degree_of_adaptation(F, l_a),
+             colour.appearance.ciecam02.degree_of_adaptation(F, l_a))
     rows.append(row)
     return rows
 
@@ -940,43 +953,48 @@ def delta_e_rows(Row):
     """one row per ΔE method, and Sharma et al.'s CIEDE2000 table."""
     rows = []
     lab1, lab2 = lab_pairs()
-    pairs = np.concatenate([lab1, lab2], axis=1).tolist()
     d = colour.difference
     methods = [
-        ("cie1976", "colour.difference.delta_E_CIE1976", d.delta_E_CIE1976(lab1, lab2),
-         ["cie1976::delta_e_1976"]),
-        ("cie1994", "colour.difference.delta_E_CIE1994(textiles=False)",
-         d.delta_E_CIE1994(lab1, lab2), ["cie1994::delta_e_1994"]),
+        ("cie1976", "colour.difference.delta_E_CIE1976", d.delta_E_CIE1976,
+         "CIE 1976", {}, tristimulus.delta_E_CIE1976),
+        ("cie1994", "colour.difference.delta_E_CIE1994(textiles=False)", d.delta_E_CIE1994,
+         "CIE 1994", {}, tristimulus.delta_E_CIE1994),
         ("cie1994-textiles", "colour.difference.delta_E_CIE1994(textiles=True)",
-         d.delta_E_CIE1994(lab1, lab2, textiles=True), ["cie1994::delta_e_1994"]),
-        ("cmc", "colour.difference.delta_E_CMC(l=2, c=1)", d.delta_E_CMC(lab1, lab2),
-         ["cmc::delta_e_cmc"]),
-        ("cmc-1:1", "colour.difference.delta_E_CMC(l=1, c=1)",
-         d.delta_E_CMC(lab1, lab2, l=1, c=1), ["cmc::delta_e_cmc"]),
+         d.delta_E_CIE1994, "CIE 1994", {"textiles": True}, tristimulus.delta_E_CIE1994),
+        ("cmc", "colour.difference.delta_E_CMC(l=2, c=1)", d.delta_E_CMC, "CMC", {},
+         tristimulus.delta_E_CMC),
+        ("cmc-1:1", "colour.difference.delta_E_CMC(l=1, c=1)", d.delta_E_CMC, "CMC",
+         {"l": 1, "c": 1}, tristimulus.delta_E_CMC),
+        ("ciede2000", "colour.difference.delta_E_CIE2000(textiles=False)", d.delta_E_CIE2000,
+         "CIE 2000", {}, tristimulus.delta_E_CIE2000),
+        ("ciede2000-textiles", "colour.difference.delta_E_CIE2000(textiles=True)",
+         d.delta_E_CIE2000, "CIE 2000", {"textiles": True}, tristimulus.delta_E_CIE2000),
     ]
-    for name, ref, want, covers in methods:
-        row = Row(f"ΔE {name}", ref, SAME_ALGORITHM,
-                  ["difference::delta_e", "Method::named"] + covers,
+    for name, ref, f, method, kw, named in methods:
+        row = Row(f"ΔE {name} (delta_E(method={method!r}), {named.__name__})", ref, SAME_ALGORITHM,
                   note="500 random pairs; identical, greys, zero chroma, L* < 16, "
-                       "hues 164° and 345° ± 1e-6°")
-        row.case({"fn": "delta_e", "method": name, "pairs": pairs}, want)
+                       "hues 164° and 345° ± 1e-6°; equal shapes (the many-pairs kernel) and one "
+                       "reference against all samples (broadcast, per pair)")
+        want = f(lab1, lab2, **kw)
+        row.case(lambda m=method, kw=kw: tristimulus.delta_E(lab1, lab2, m, **kw), want)
+        row.case(lambda g=named, kw=kw: g(lab1, lab2, **kw), want)
+        row.case(lambda m=method, kw=kw: tristimulus.delta_E(lab1[7], lab2, m, **kw),
+                 f(lab1[7], lab2, **kw))
         if name == "cmc":
-            row.case({"fn": "delta_e", "method": "cmc", "pairs": pairs, "k": [1.5, 0.8]},
+            row.case(lambda: tristimulus.delta_E(lab1, lab2, "CMC", l=1.5, c=0.8),
                      d.delta_E_CMC(lab1, lab2, l=1.5, c=0.8))
+        if name in ("cmc-1:1", "cie1994-textiles"):
+            # The library's names for the same parameters.
+            row.case(lambda n=name: tristimulus.delta_E(lab1, lab2, n), want)
         rows.append(row)
 
     row = Row("ΔE ciede2000: Sharma, Wu & Dalal (2005) Table 1, to 4 decimals",
-              "the published values (doi:10.1002/col.20070)", EXACT,
-              ["difference::delta_e", "ciede2000::delta_e_2000"])
-    p = [a + b for _, a, b, _ in SHARMA_2005]
-    q = [b + a for _, a, b, _ in SHARMA_2005]
-    published = [v for *_, v in SHARMA_2005]
-    row.case({"fn": "delta_e", "method": "ciede2000", "pairs": p}, published,
-             lambda a: np.round(a, 4))
-    row.case({"fn": "delta_e", "method": "ciede2000", "pairs": q}, published,
-             lambda a: np.round(a, 4))
+              "the published values (doi:10.1002/col.20070)", EXACT, kind="independent")
     a1 = np.array([x for _, x, _, _ in SHARMA_2005])
     a2 = np.array([x for _, _, x, _ in SHARMA_2005])
+    published = [v for *_, v in SHARMA_2005]
+    row.case(lambda: tristimulus.delta_E(a1, a2), published, lambda a: np.round(a, 4))
+    row.case(lambda: tristimulus.delta_E(a2, a1, "CIE 2000"), published, lambda a: np.round(a, 4))
     cs = np.round(colour.difference.delta_E_CIE2000(a1, a2), 4)
     off = [n for (n, *_), c, v in zip(SHARMA_2005, cs, published) if c != v]
     row.note = ("both orders of each pair; colour.difference.delta_E_CIE2000 rounds to the "
@@ -992,11 +1010,10 @@ def delta_e_rows(Row):
 
 def uv_row(Row):
     """CIE 1960 and 1976 UCS chromaticities."""
-    row = Row("Uv1960 / Uv1976 from xy, from XYZ, back to xy",
+    row = Row("xy_to_UCS_uv, UCS_uv_to_xy, xy_to_Luv_uv, Luv_uv_to_xy, UCS_to_uv, Luv_to_uv",
               "colour.xy_to_UCS_uv, UCS_uv_to_xy, xy_to_Luv_uv, Luv_uv_to_xy, "
               "UCS_to_uv(XYZ_to_UCS), Luv_to_uv(XYZ_to_Luv)", SAME_ALGORITHM,
-              ["Uv1960::from_xy", "Uv1960::to_xy", "Uv1976::from_xy", "Uv1976::to_xy",
-               "Uv1960::from_xyz", "Uv1976::from_xyz", "Xy::to_xyz"])
+              note="the package's chain on its own outputs (xy → XYZ → UVW → uv, xy → uv → xy)")
     locus = colour.XYZ_to_xy(colour.wavelength_to_XYZ(np.arange(400, 701, 20.0)))
     named = np.array([CCS_ILLUMINANTS[OBS2][k] for k in ["D65", "E", "A", "D50", "FL11"]])
     xy = np.concatenate([locus, named, np.column_stack([RNG.uniform(0.05, 0.7, 40),
@@ -1007,48 +1024,71 @@ def uv_row(Row):
             "uv1960_xyz": colour.UCS_to_uv(colour.XYZ_to_UCS(xyz)),
             "uv1976_xyz": colour.models.Luv_to_uv(colour.XYZ_to_Luv(xyz, D65), D65),
             "xy_from_1960": colour.UCS_uv_to_xy(uv60), "xy_from_1976": colour.Luv_uv_to_xy(uv76)}
-    row.case({"fn": "uv", "xy": xy.tolist()}, want,
-             lambda a: {k: [d[k] for d in a] for k in want})
+    T = tristimulus
+
+    def ours():
+        X = T.xy_to_XYZ(xy)
+        u60, u76 = T.xy_to_UCS_uv(xy), T.xy_to_Luv_uv(xy)
+        return {"uv1960": u60, "uv1976": u76, "uv1960_xyz": T.UCS_to_uv(T.XYZ_to_UCS(X)),
+                "uv1976_xyz": T.Luv_to_uv(T.XYZ_to_Luv(X, D65), D65),
+                "xy_from_1960": T.UCS_uv_to_xy(u60), "xy_from_1976": T.Luv_uv_to_xy(u76)}
+    row.case(ours, want)
     rows = [row]
+
+    # Uv1960::to_1976 and back, against colour's relation through xy.
+    row = Row("uv1960_to_uv1976 / uv1976_to_uv1960 (Uv1960::to_1976, Uv1976::to_1960)",
+              "colour.xy_to_Luv_uv(UCS_uv_to_xy(uv)) and colour.xy_to_UCS_uv(Luv_uv_to_xy(uv))",
+              SAME_ALGORITHM,
+              note="locus, named whites and random chromaticities; colour's way through xy "
+                   "rounds twice where u' = u, v' = 1.5 v is exact, so the error is colour's")
+    row.case(lambda: tm.uv1960_to_uv1976(uv60), colour.xy_to_Luv_uv(colour.UCS_uv_to_xy(uv60)))
+    row.case(lambda: tm.uv1976_to_uv1960(uv76), colour.xy_to_UCS_uv(colour.Luv_uv_to_xy(uv76)))
+    row.case(lambda: tm.uv1960_to_uv1976(uv60[:60].reshape(20, 3, 2)),
+             colour.xy_to_Luv_uv(colour.UCS_uv_to_xy(uv60[:60])).reshape(20, 3, 2))
+    rows.append(row)
     return rows
 
 
 def illuminant_row(Row):
     """the illuminant chromaticities of both observers."""
-    row = Row("datasets::illuminant_xy (both observers)", "colour.CCS_ILLUMINANTS", EXACT,
-              ["datasets::illuminant_xy", "datasets::illuminant_names"])
+    row = Row("illuminant_xy / illuminant_names (both observers)", "colour.CCS_ILLUMINANTS",
+              EXACT)
     counts = []
-    for observer, key in [("cie1931-2", OBS2), ("cie1964-10", OBS10)]:
+    for observer, key in [("cie1931-2", OBS2), ("cie1964-10", OBS10), (OBS2, OBS2)]:
         table = CCS_ILLUMINANTS[key]
         names = list(table)
         counts.append(len(names))
-        row.case({"fn": "illuminant_xy", "observer": observer},
+        row.case(lambda o=observer: {n: tm.illuminant_xy(n, o) for n in tm.illuminant_names(o)},
                  {"xy": {n: table[n].tolist() for n in names}, "extra": [0]},
                  lambda a, names=names: {"xy": {n: a.get(n, [np.nan, np.nan]) for n in names},
                                          "extra": [len(set(a) - set(names))]})
-    row.note = f"{counts[0]} and {counts[1]} illuminants; a name missing on either side fails"
+    row.case(lambda: tm.illuminant_xy("D66"), None, error='unknown dataset "D66"')
+    row.note = (f"{counts[0]} and {counts[1]} illuminants (the CLI's and colour's observer names); "
+                "a name missing on either side fails")
     return row
 
 
 def hex_row(Row):
     """hex::parse and hex::format."""
-    row = Row("hex::parse and hex::format", "colour.notation.HEX_to_RGB (6 digits); "
+    row = Row("hex_parse and hex_format", "colour.notation.HEX_to_RGB (6 digits); "
               "numpy round(clip(v, 0, 1) × 255) for writing; CSS for 3 digits (independent)",
-              EXACT, ["hex::parse", "hex::format"])
+              EXACT)
     levels = np.arange(256)
     grey = [f"#{v:02x}{v:02x}{v:02x}" for v in levels]
     rand = RNG.integers(0, 256, (100, 3))
     mixed = [(f"#{r:02X}{g:02x}{b:02X}" if i % 2 else f"{r:02x}{g:02X}{b:02x}")
              for i, (r, g, b) in enumerate(rand)]
     six = grey + mixed
-    row.case({"fn": "hex", "parse": six, "format": []}, colour.notation.HEX_to_RGB(np.array(six)),
-             lambda a: a["parse"])
+    row.case(lambda: tm.hex_parse(six), colour.notation.HEX_to_RGB(np.array(six)))
+    row.case(lambda: tm.hex_parse(six[200]), colour.notation.HEX_to_RGB(six[200]))
     three = ["#fff", "#000", "#a5c", "F0C", "#9aB"]
     css = [[int(c * 2, 16) / 255 for c in s.lstrip("#")] for s in three]
-    row.case({"fn": "hex", "parse": three, "format": []}, css, lambda a: a["parse"])
+    row.case(lambda: tm.hex_parse(three), css)
     bad = ["#ggg", "#12345", "", "#1234567", "12 34 56", "#ff00zz", "##fff"]
-    row.case({"fn": "hex", "parse": bad, "format": []}, [1.0] * len(bad),
-             lambda a: [float(isinstance(x, dict) and "error" in x) for x in a["parse"]])
+    for b in bad:
+        row.case(lambda b=b: tm.hex_parse(b), None, error=f"{b!r} is not #rrggbb or #rgb".replace("'", '"'))
+    row.case(lambda: tm.hex_parse(["#fff", "#ggg"]), None, error="(at index [1])")
+    row.case(lambda: tm.hex_format([0.1, np.nan, 0.3]), None, error="NaN channel")
 
     def byte_round(v):
         t = np.clip(v, 0, 1) * 255
@@ -1057,11 +1097,12 @@ def hex_row(Row):
 
     def ints(a):
         return [[int(s[i:i + 2], 16) for i in (1, 3, 5)] if isinstance(s, str) else [np.nan] * 3
-                for s in a["format"]]
+                for s in a]
     rgb = np.concatenate([np.repeat(levels[:, None] / 255, 3, axis=1),
                           RNG.uniform(-0.2, 1.2, (200, 3)),
                           [[0.999, 0.5, 0.0], [1.5, 0.5, 0.25], [-0.1, 2.0, 0.5]]])
-    row.case({"fn": "hex", "parse": [], "format": rgb.tolist()}, byte_round(rgb), ints)
+    row.case(lambda: tm.hex_format(rgb), byte_round(rgb), ints)
+    row.case(lambda: tm.hex_format(rgb[300]), byte_round(rgb[300:301]), lambda a: ints([a]))
     # colour's RGB_to_HEX truncates (and rescales values above 1).
     inside = rgb[256:-3][np.all((rgb[256:-3] >= 0) & (rgb[256:-3] <= 1), axis=1)]
     cs_hex = colour.notation.RGB_to_HEX(inside)
@@ -1075,27 +1116,27 @@ def hex_row(Row):
 
 
 def yiq_row(Row):
-    row = Row("YiqMatrix (fcc1953, ntsc) and rgb_to_yiq / yiq_to_rgb",
-              "Python colorsys / numpy (independent)", SAME_ALGORITHM,
-              ["YiqMatrix::yiq_from_rgb", "YiqMatrix::rgb_from_yiq", "yiq::rgb_to_yiq",
-               "yiq::yiq_to_rgb"],
+    row = Row("RGB_to_YIQ / YIQ_to_RGB and their matrices (fcc1953, ntsc)",
+              "Python colorsys / numpy (independent)", SAME_ALGORITHM, kind="independent",
               note="no YIQ in colour-science; colorsys.yiq_to_rgb clamps to [0, 1], so it is "
                    "compared on the YIQ of in-gamut colours only")
     inside = np.concatenate([np.eye(3), [[0, 0, 0], [1, 1, 1], [0.5, 0.5, 0.5]],
                              RNG.uniform(0.02, 0.98, (60, 3))])
     M = yiq_matrix("fcc1953")
     yiq = np.array([colorsys.rgb_to_yiq(*p) for p in inside])
-    row.case({"fn": "yiq_matrix", "matrix": "fcc1953", "rgb": inside.tolist()},
-             {"yiq_from_rgb": M, "rgb_from_yiq": np.linalg.inv(M), "yiq": yiq},
-             lambda a: {k: a[k] for k in ("yiq_from_rgb", "rgb_from_yiq", "yiq")})
-    row.case({"fn": "yiq_matrix", "matrix": "fcc1953", "rgb": yiq.tolist()},
-             {"rgb_of_input_as_yiq": np.array([colorsys.yiq_to_rgb(*p) for p in yiq])},
-             lambda a: {"rgb_of_input_as_yiq": a["rgb_of_input_as_yiq"]})
+    row.case(lambda: {"yiq_from_rgb": tm.matrix_RGB_to_YIQ("fcc1953"),
+                      "rgb_from_yiq": tm.matrix_YIQ_to_RGB("fcc1953"), "yiq": tm.RGB_to_YIQ(inside)},
+             {"yiq_from_rgb": M, "rgb_from_yiq": np.linalg.inv(M), "yiq": yiq})
+    row.case(lambda: tm.YIQ_to_RGB(yiq), np.array([colorsys.yiq_to_rgb(*p) for p in yiq]))
     anyrgb = np.concatenate([inside, RNG.uniform(-0.3, 1.3, (30, 3))])
     N = yiq_matrix("ntsc")
-    row.case({"fn": "yiq_matrix", "matrix": "ntsc", "rgb": anyrgb.tolist()},
+    row.case(lambda: {"yiq_from_rgb": tm.matrix_RGB_to_YIQ("ntsc"),
+                      "rgb_from_yiq": tm.matrix_YIQ_to_RGB("ntsc"),
+                      "yiq": tm.RGB_to_YIQ(anyrgb, "ntsc"),
+                      "rgb_of_input_as_yiq": tm.YIQ_to_RGB(anyrgb, "ntsc")},
              {"yiq_from_rgb": N, "rgb_from_yiq": np.linalg.inv(N), "yiq": anyrgb @ N.T,
               "rgb_of_input_as_yiq": anyrgb @ np.linalg.inv(N).T})
+    row.case(lambda: tm.RGB_to_YIQ(inside, "pal"), None, error='unknown YIQ matrix "pal"')
     return row
 
 
@@ -1108,9 +1149,14 @@ def f32(a):
 
 
 def bulk_rows(Row):
-    """the fused slice paths."""
+    """the fused slice paths, through the package's dtype-preserving kernels
+    (tristimulus.models.srgb_to_lab, xyz_to_lab, rgb_transform, rgb_to_hsv)
+    and the colour-named functions that run them for one white."""
     rows = []
-    W65 = colour.xy_to_XYZ(D65)
+    lab_bound = ("f32 Lab: a* = 500 (f_x - f_y) with f ~ 1 held in f32 (ulp 1.2e-7, so 6e-5 in "
+                 "a* per ulp); 4 ulps of matrix sum and cube root is 2.4e-6 of the scale 100")
+    rgb_bound = ("f32 matrix and sums: 5 roundings of 6e-8 at up to 4x the result (1.2e-6 of "
+                 "linear light), times sRGB's largest encoding slope 12.92")
 
     def srgb_lab(rgb, space="sRGB", white=D65):
         return colour.XYZ_to_Lab(colour.RGB_to_XYZ(rgb, space, chromatic_adaptation_transform=None,
@@ -1120,26 +1166,27 @@ def bulk_rows(Row):
                         [255, 255, 0], [0, 255, 255], [255, 0, 255], [128, 128, 128]])
     greys = np.repeat(np.arange(256)[:, None], 3, axis=1)
     rand8 = RNG.integers(0, 256, (3000, 3))
-    row = Row("bulk SrgbToLab::u8_to_f32 (srgb8_lab)",
+    row = Row("bulk SrgbToLab::u8_to_f32 (srgb_to_lab of uint8)",
               "colour.XYZ_to_Lab(colour.RGB_to_XYZ(rgb/255, 'sRGB', apply_cctf_decoding=True), D65)",
-              F32_LAB, ["SrgbToLab::new", "SrgbToLab::u8_to_f32"],
-              note="f32 result: verdict on max err/scale (scale: L* 100 of the white)")
-    row.scaled_only = True
+              F32_LAB, bound=lab_bound, scaled_only=True,
+              note="f32 result: verdict on max err/scale (scale: L* 100 of the white); the "
+                   "result's dtype is float32")
     for px in [greys, corners, rand8]:
-        row.case({"fn": "bulk", "kind": "srgb8_lab", "pixels": px.tolist(), "white": W65.tolist()},
-                 srgb_lab(px / 255))
+        u8 = px.astype(np.uint8)
+        row.case(lambda u8=u8: tm.srgb_to_lab(u8, D65), srgb_lab(px / 255))
+    row.case(lambda: float(tm.srgb_to_lab(corners.astype(np.uint8)).dtype == np.float32), 1.0)
+    row.case(lambda: tm.srgb_to_lab(rand8.astype(np.uint8).reshape(30, 100, 3)),
+             srgb_lab(rand8 / 255).reshape(30, 100, 3))
     rows.append(row)
 
     rgb32 = f32(np.concatenate([[[0, 0, 0], [1, 1, 1], [0.04045, 0.0404499, 0.5],
                                  [-0.04, 0.2, 0.3], [1.1, -0.01, 0.9]],
                                 RNG.uniform(-0.04, 1.1, (2000, 3))]))
-    row = Row("bulk SrgbToLab::f32_to_f32 (srgb_f32_lab)", "colour as above, from the f32 inputs",
-              F32_LAB, ["SrgbToLab::f32_to_f32"],
+    row = Row("bulk SrgbToLab::f32_to_f32 (srgb_to_lab of float32)",
+              "colour as above, from the f32 inputs", F32_LAB, bound=lab_bound, scaled_only=True,
               note="f32 decoding and Lab: verdict on max err/scale; inputs from -0.04 to 1.1 "
                    "(below -0.04045 see the next row)")
-    row.scaled_only = True
-    row.case({"fn": "bulk", "kind": "srgb_f32_lab", "pixels": rgb32.tolist(),
-              "white": W65.tolist()}, srgb_lab(rgb32))
+    row.case(lambda: tm.srgb_to_lab(rgb32.astype(np.float32), D65), srgb_lab(rgb32))
     rows.append(row)
     # Encoded values below -0.04045: colour's eotf_sRGB (and tristimulus's
     # own Transfer::Srgb.decode in f64) keep the linear segment V / 12.92 for
@@ -1150,44 +1197,45 @@ def bulk_rows(Row):
                                                             RNG.uniform(0, 1, (50, 2))])]))
     row = Row("bulk SrgbToLab::f32_to_f32 with encoded values below -0.04045",
               "colour as above (eotf_sRGB: V/12.92 at or below the threshold, negatives "
-              "included)", F32_LAB, ["SrgbToLab::f32_to_f32"],
+              "included)", F32_LAB, bound=lab_bound, scaled_only=True,
               note="decode_f32 (src/models/bulk.rs) mirrors the power law for V < -0.040449936; "
                    "eotf_sRGB and Transfer::Srgb.decode (the f64 paths) divide by 12.92: "
                    "[-0.5, 0.2, 0.3] decodes R to -0.2140 instead of -0.0387")
-    row.scaled_only = True
-    row.case({"fn": "bulk", "kind": "srgb_f32_lab", "pixels": neg.tolist(),
-              "white": W65.tolist()}, srgb_lab(neg))
-    row.case({"fn": "bulk", "kind": "rgb_f64_lab", "space": "srgb", "pixels": neg.tolist(),
-              "white": W65.tolist()}, srgb_lab(neg))
+    row.case(lambda: tm.srgb_to_lab(neg.astype(np.float32), D65), srgb_lab(neg))
+    row.case(lambda: tm.srgb_to_lab(neg, D65, "sRGB"), srgb_lab(neg))
     rows.append(row)
 
     rgb64 = np.concatenate([[[0, 0, 0], [1, 1, 1], [1e-4, 0.5, 0.9]],
                             RNG.uniform(-0.1, 1.2, (2000, 3))])
-    row = Row("bulk SrgbToLab::f64_to_f64 / with_space (rgb_f64_lab)",
+    row = Row("bulk SrgbToLab::f64_to_f64 / with_space (srgb_to_lab of float64)",
               "colour.XYZ_to_Lab(RGB_to_XYZ(rgb, space, no adaptation, cctf decoding), white)",
-              SAME_ALGORITHM, ["SrgbToLab::with_space", "SrgbToLab::f64_to_f64"],
+              SAME_ALGORITHM,
               note="sRGB and Display P3 with the D65 white; Display P3 with D50 as the Lab white "
                    "(no adaptation: the white is taken relative to the space's own)")
-    for space, cs_name, white in [("srgb", "sRGB", D65), ("display-p3", "Display P3", D65),
-                                  ("display-p3", "Display P3", D50)]:
-        row.case({"fn": "bulk", "kind": "rgb_f64_lab", "space": space, "pixels": rgb64.tolist(),
-                  "white": colour.xy_to_XYZ(white).tolist()}, srgb_lab(rgb64, cs_name, white))
+    row.case(lambda: tm.srgb_to_lab(rgb64), srgb_lab(rgb64))
+    for cs_name, white in [("sRGB", D65), ("Display P3", D65), ("Display P3", D50)]:
+        row.case(lambda c=cs_name, w=white: tm.srgb_to_lab(rgb64, w, c),
+                 srgb_lab(rgb64, cs_name, white))
+    row.case(lambda: tm.srgb_to_lab(rgb64, D65, RGB_COLOURSPACES["Display P3"]),
+             srgb_lab(rgb64, "Display P3", D65))
     rows.append(row)
 
+    W65 = colour.xy_to_XYZ(D65)
     xyz = np.concatenate([[[0, 0, 0], W65, 0.005 * W65, 2 * W65, [0.3, -0.01, 0.2]],
                           RNG.uniform(0, 1, (2000, 3))])
-    row = Row("bulk XyzToLab::f64_to_f64 (xyz_lab_f64)", "colour.XYZ_to_Lab", SAME_ALGORITHM,
-              ["XyzToLab::new", "XyzToLab::f64_to_f64"])
+    row = Row("bulk XyzToLab::f64_to_f64 (XYZ_to_Lab and xyz_to_lab, one white)",
+              "colour.XYZ_to_Lab", SAME_ALGORITHM)
     for white in [D65, D50]:
-        row.case({"fn": "bulk", "kind": "xyz_lab_f64", "pixels": xyz.tolist(),
-                  "white": colour.xy_to_XYZ(white).tolist()}, colour.XYZ_to_Lab(xyz, white))
+        row.case(lambda w=white: tristimulus.XYZ_to_Lab(xyz, w), colour.XYZ_to_Lab(xyz, white))
+        row.case(lambda w=white: tm.xyz_to_lab(xyz, w), colour.XYZ_to_Lab(xyz, white))
+    row.case(lambda: tristimulus.XYZ_to_Lab(xyz.reshape(-1, 5, 3)),
+             colour.XYZ_to_Lab(xyz.reshape(-1, 5, 3)))
     rows.append(row)
-    row = Row("bulk XyzToLab::f32_to_f32 (xyz_lab_f32)", "colour.XYZ_to_Lab of the f32 inputs",
-              F32_LAB, ["XyzToLab::f32_to_f32"], note="verdict on max err/scale")
-    row.scaled_only = True
+    row = Row("bulk XyzToLab::f32_to_f32 (xyz_to_lab of float32)",
+              "colour.XYZ_to_Lab of the f32 inputs", F32_LAB, bound=lab_bound, scaled_only=True,
+              note="verdict on max err/scale")
     x32 = f32(xyz)
-    row.case({"fn": "bulk", "kind": "xyz_lab_f32", "pixels": x32.tolist(), "white": W65.tolist()},
-             colour.XYZ_to_Lab(x32, D65))
+    row.case(lambda: tm.xyz_to_lab(x32.astype(np.float32), D65), colour.XYZ_to_Lab(x32, D65))
     rows.append(row)
 
     # RGB transforms: between spaces, to XYZ, from XYZ (XYZ relative to the
@@ -1200,16 +1248,17 @@ def bulk_rows(Row):
                                     ("aces2065-1", "rec2020", None, False, True),
                                     ("rec2020", "srgb", "CAT02", False, False)]:
             ca, cb = MIRRORED[RGB[a][0]], MIRRORED[RGB[b][0]]
-            out.append(({"from": a, "to": b, "cat": cat, "decode": dec, "encode": enc},
+            out.append((dict(source=a, target=b, chromatic_adaptation_transform=cat,
+                             apply_cctf_decoding=dec, apply_cctf_encoding=enc),
                         colour.RGB_to_RGB(px, ca, cb, cat, apply_cctf_decoding=dec,
                                           apply_cctf_encoding=enc)))
         for a, dec in [("srgb", True), ("acescg", False), ("rec2020", True)]:
-            out.append(({"from": a, "decode": dec},
+            out.append((dict(source=a, apply_cctf_decoding=dec),
                         colour.RGB_to_XYZ(px, MIRRORED[RGB[a][0]],
                                           chromatic_adaptation_transform=None,
                                           apply_cctf_decoding=dec)))
         for b, enc in [("display-p3", True), ("srgb", True), ("aces2065-1", False)]:
-            out.append(({"to": b, "encode": enc},
+            out.append((dict(target=b, apply_cctf_encoding=enc),
                         colour.XYZ_to_RGB(px, MIRRORED[RGB[b][0]],
                                           chromatic_adaptation_transform=None,
                                           apply_cctf_encoding=enc)))
@@ -1217,20 +1266,31 @@ def bulk_rows(Row):
 
     px = np.concatenate([np.eye(3), [[0, 0, 0], [1, 1, 1], [1.2, -0.1, 0.5]],
                          RNG.uniform(-0.05, 1.05, (1000, 3))])
-    cov = ["RgbTransform::between", "RgbTransform::to_xyz", "RgbTransform::from_xyz"]
     row = Row("bulk RgbTransform::f64_to_f64 (between, to_xyz, from_xyz)",
               "colour.RGB_to_RGB / RGB_to_XYZ / XYZ_to_RGB (own white, no adaptation)",
-              SAME_ALGORITHM, cov + ["RgbTransform::f64_to_f64"])
-    for fields, want in transforms(px):
-        row.case({"fn": "bulk", "kind": "rgb_transform_f64", "pixels": px.tolist(), **fields}, want)
+              SAME_ALGORITHM,
+              note="through tristimulus.models.rgb_transform, and through RGB_to_RGB, RGB_to_XYZ "
+                   "and XYZ_to_RGB with illuminant=None")
+    for kw, want in transforms(px):
+        row.case(lambda kw=kw: tm.rgb_transform(px, **kw), want)
+        if "source" in kw and "target" in kw:
+            row.case(lambda kw=kw: tristimulus.RGB_to_RGB(
+                px, kw["source"], kw["target"], kw["chromatic_adaptation_transform"],
+                kw["apply_cctf_decoding"], kw["apply_cctf_encoding"]), want)
+        elif "source" in kw:
+            row.case(lambda kw=kw: tristimulus.RGB_to_XYZ(
+                px, kw["source"], apply_cctf_decoding=kw["apply_cctf_decoding"]), want)
+        else:
+            row.case(lambda kw=kw: tristimulus.XYZ_to_RGB(
+                px, kw["target"], apply_cctf_encoding=kw["apply_cctf_encoding"]), want)
+    row.case(lambda: tm.rgb_transform(px), None, error="needs a source or a target")
     rows.append(row)
-    row = Row("bulk RgbTransform::f32_to_f32 (between, to_xyz, from_xyz)",
-              "as above, from the f32 inputs", F32_RGB_TRANSFORM, cov + ["RgbTransform::f32_to_f32"],
-              note="f32 matrix and sums: verdict on max err/scale")
-    row.scaled_only = True
+    row = Row("bulk RgbTransform::f32_to_f32 (rgb_transform of float32)",
+              "as above, from the f32 inputs", F32_RGB_TRANSFORM, bound=rgb_bound,
+              scaled_only=True, note="f32 matrix and sums: verdict on max err/scale")
     p32 = f32(px)
-    for fields, want in transforms(p32):
-        row.case({"fn": "bulk", "kind": "rgb_transform_f32", "pixels": p32.tolist(), **fields}, want)
+    for kw, want in transforms(p32):
+        row.case(lambda kw=kw: tm.rgb_transform(p32.astype(np.float32), **kw), want)
     rows.append(row)
 
     hsv_in = np.concatenate([np.eye(3), [[0, 0, 0], [1, 1, 1], [0.5, 0.5, 0.5], [1, 1, 0],
@@ -1241,22 +1301,312 @@ def bulk_rows(Row):
         h = colour.RGB_to_HSV(rgb)
         h[:, 0] = np.where(h[:, 0] >= 1, 0, h[:, 0]) * 2 * np.pi
         return h
-    row = Row("bulk rgb_to_hsv_f64 (hue in radians)", "colour.RGB_to_HSV, hue × 2π",
-              SAME_ALGORITHM, ["bulk::rgb_to_hsv_f64"],
-              note="a hue of one full turn is 0 in tristimulus (colour can return 1.0)")
-    row.case({"fn": "bulk", "kind": "hsv_f64", "pixels": hsv_in.tolist()}, hsv_radians(hsv_in))
+    row = Row("bulk rgb_to_hsv_f64 (rgb_to_hsv, hue in radians)", "colour.RGB_to_HSV, hue × 2π",
+              SAME_ALGORITHM, note="a hue of one full turn is 0 in tristimulus (colour can return 1.0)")
+    row.case(lambda: tm.rgb_to_hsv(hsv_in), hsv_radians(hsv_in))
     rows.append(row)
-    row = Row("bulk rgb_to_hsv_f32", "colour.RGB_to_HSV of the f32 inputs, hue × 2π",
-              F32_ROUNDING, ["bulk::rgb_to_hsv_f32"],
+    row = Row("bulk rgb_to_hsv_f32 (rgb_to_hsv of float32)",
+              "colour.RGB_to_HSV of the f32 inputs, hue × 2π", F32_ROUNDING,
               note="computed in f64 and rounded once to f32")
     h32 = f32(hsv_in)
-    row.case({"fn": "bulk", "kind": "hsv_f32", "pixels": h32.tolist()}, hsv_radians(h32))
+    row.case(lambda: tm.rgb_to_hsv(h32.astype(np.float32)), hsv_radians(h32))
     rows.append(row)
     return rows
 
 
+# --------------------------------------------------------------------------
+# colour-science's functions, called as colour's users call them
+
+
+def colour_function_rows(Row):
+    """The package's colour-named functions against colour's, on the same
+    arrays: each in several shapes ((3,), (n, 3), (h, w, 3)), with one white
+    for all and a white per colour (the broadcasting path)."""
+    rows = []
+    T, C = tristimulus, colour
+    X = xyz_set(D65)
+    X = X[np.sum(X, axis=1) > 0]  # black's xy is 0/0: compared in its own case below
+    img = X[:60].reshape(3, 20, 3)
+    per_white = np.array([CCS_ILLUMINANTS[OBS2][k] for k in ["D65", "D50", "A", "E", "FL2"]])
+    whites = per_white[np.arange(len(X)) % len(per_white)]
+
+    def group(name, ref, calls, note="", tolerance=SAME_ALGORITHM, bound=None):
+        row = Row(name, ref, tolerance, note=note, bound=bound)
+        for ours, theirs in calls:
+            row.case(ours, theirs())
+        rows.append(row)
+
+    xyY = C.XYZ_to_xyY(X)
+    group("XYZ_to_xyY, xyY_to_XYZ, XYZ_to_xy, xy_to_XYZ",
+          "colour.XYZ_to_xyY, xyY_to_XYZ, XYZ_to_xy, xy_to_XYZ",
+          [(lambda: T.XYZ_to_xyY(X), lambda: C.XYZ_to_xyY(X)),
+           (lambda: T.XYZ_to_xyY(img), lambda: C.XYZ_to_xyY(img)),
+           (lambda: T.XYZ_to_xyY([0.0, 0.0, 0.0]), lambda: C.XYZ_to_xyY(np.zeros(3))),
+           (lambda: T.xyY_to_XYZ(xyY), lambda: C.xyY_to_XYZ(xyY)),
+           (lambda: T.xyY_to_XYZ([0.3, 0.0, 0.5]), lambda: C.xyY_to_XYZ(np.array([0.3, 0, 0.5]))),
+           (lambda: T.XYZ_to_xy(X), lambda: C.XYZ_to_xy(X)),
+           (lambda: T.XYZ_to_xy(X.astype(np.float32)), lambda: C.XYZ_to_xy(X.astype(np.float32))),
+           (lambda: T.xy_to_XYZ(xyY[:, :2]), lambda: C.xy_to_XYZ(xyY[:, :2])),
+           (lambda: T.xy_to_XYZ(xyY[:, :2].tolist()), lambda: C.xy_to_XYZ(xyY[:, :2]))],
+          note="the XYZ set of the convert rows; black gives x = y = 0 in both; lists and "
+               "float32 input")
+    Lab = C.XYZ_to_Lab(X, D50)
+    group("XYZ_to_Lab, Lab_to_XYZ, Lab_to_LCHab, LCHab_to_Lab",
+          "colour.XYZ_to_Lab, Lab_to_XYZ, Lab_to_LCHab, LCHab_to_Lab",
+          [(lambda: T.XYZ_to_Lab(X), lambda: C.XYZ_to_Lab(X)),
+           (lambda: T.XYZ_to_Lab(X[5]), lambda: C.XYZ_to_Lab(X[5])),
+           (lambda: T.XYZ_to_Lab(X, D50), lambda: C.XYZ_to_Lab(X, D50)),
+           (lambda: T.XYZ_to_Lab(X, whites), lambda: C.XYZ_to_Lab(X, whites)),
+           (lambda: T.XYZ_to_Lab(img, D50), lambda: C.XYZ_to_Lab(img, D50)),
+           (lambda: T.Lab_to_XYZ(Lab, D50), lambda: C.Lab_to_XYZ(Lab, D50)),
+           (lambda: T.Lab_to_XYZ(Lab, whites), lambda: C.Lab_to_XYZ(Lab, whites)),
+           (lambda: T.Lab_to_XYZ(Lab), lambda: C.Lab_to_XYZ(Lab)),
+           (lambda: comparable("lch", T.Lab_to_LCHab(Lab)),
+            lambda: comparable("lch", C.Lab_to_LCHab(Lab))),
+           (lambda: T.LCHab_to_Lab(C.Lab_to_LCHab(Lab)), lambda: C.LCHab_to_Lab(C.Lab_to_LCHab(Lab)))],
+          note="D65 (default), D50, a white per colour (D65, D50, A, E, FL2 in turn); LCh "
+               "compared as (L, C cos h, C sin h)")
+    Luv = C.XYZ_to_Luv(X, D50)
+    group("XYZ_to_Luv, Luv_to_XYZ, Luv_to_LCHuv, LCHuv_to_Luv, Luv_to_uv",
+          "colour.XYZ_to_Luv, Luv_to_XYZ, Luv_to_LCHuv, LCHuv_to_Luv, Luv_to_uv",
+          [(lambda: T.XYZ_to_Luv(X), lambda: C.XYZ_to_Luv(X)),
+           (lambda: T.XYZ_to_Luv(X, whites), lambda: C.XYZ_to_Luv(X, whites)),
+           (lambda: T.XYZ_to_Luv(img, D50), lambda: C.XYZ_to_Luv(img, D50)),
+           (lambda: T.Luv_to_XYZ(Luv, D50), lambda: C.Luv_to_XYZ(Luv, D50)),
+           (lambda: T.Luv_to_XYZ(C.XYZ_to_Luv(X, whites), whites),
+            lambda: C.Luv_to_XYZ(C.XYZ_to_Luv(X, whites), whites)),
+           (lambda: comparable("lch", T.Luv_to_LCHuv(Luv)),
+            lambda: comparable("lch", C.Luv_to_LCHuv(Luv))),
+           (lambda: T.LCHuv_to_Luv(C.Luv_to_LCHuv(Luv)), lambda: C.LCHuv_to_Luv(C.Luv_to_LCHuv(Luv))),
+           (lambda: T.Luv_to_uv(Luv, D50), lambda: C.Luv_to_uv(Luv, D50)),
+           (lambda: T.Luv_to_uv(C.XYZ_to_Luv(X)), lambda: C.Luv_to_uv(C.XYZ_to_Luv(X)))],
+          note="D65, D50 and a white per colour; LCh(uv) compared as (L, C cos h, C sin h)")
+    UVW = C.XYZ_to_UCS(X)
+    uv = C.UCS_to_uv(UVW)
+    group("XYZ_to_UCS, UCS_to_XYZ, UCS_to_uv, uv_to_UCS, XYZ_to_CIE1960UCS, CIE1960UCS_to_XYZ, "
+          "XYZ_to_CIE1976UCS, CIE1976UCS_to_XYZ",
+          "colour's functions of the same names",
+          [(lambda: T.XYZ_to_UCS(X), lambda: C.XYZ_to_UCS(X)),
+           (lambda: T.UCS_to_XYZ(UVW), lambda: C.UCS_to_XYZ(UVW)),
+           (lambda: T.UCS_to_uv(UVW), lambda: C.UCS_to_uv(UVW)),
+           (lambda: T.uv_to_UCS(uv), lambda: C.uv_to_UCS(uv)),
+           (lambda: T.uv_to_UCS(uv, X[:, 1]), lambda: C.uv_to_UCS(uv, X[:, 1])),
+           (lambda: T.XYZ_to_CIE1960UCS(X), lambda: C.XYZ_to_CIE1960UCS(X)),
+           (lambda: T.CIE1960UCS_to_XYZ(C.XYZ_to_CIE1960UCS(X)),
+            lambda: C.CIE1960UCS_to_XYZ(C.XYZ_to_CIE1960UCS(X))),
+           (lambda: T.XYZ_to_CIE1976UCS(X, D50), lambda: C.XYZ_to_CIE1976UCS(X, D50)),
+           (lambda: T.XYZ_to_CIE1976UCS(X, whites), lambda: C.XYZ_to_CIE1976UCS(X, whites)),
+           (lambda: T.CIE1976UCS_to_XYZ(C.XYZ_to_CIE1976UCS(X)),
+            lambda: C.CIE1976UCS_to_XYZ(C.XYZ_to_CIE1976UCS(X)))],
+          note="U, V, W is computed in the package (the library has the chromaticities only): "
+               "2X/3, Y, (-X + 3Y + Z)/2")
+
+    # RGB by colour's names, and colour's own colourspace objects.
+    names = ["sRGB", "Display P3", "ITU-R BT.2020", "ACEScg", "ACES2065-1", "ITU-R BT.709",
+             "DCI-P3", "Adobe RGB (1998)", "ProPhoto RGB", "CIE RGB", "NTSC (1953)", "SMPTE C"]
+    calls = []
+    # Random channels from 0.02: the round trips through XYZ return a channel v
+    # with an absolute error of a few ulps of the matrix sums (~1e-16), which is
+    # 1e-16 / v relative (the primaries' zero channels are below significance).
+    rgb = np.concatenate([np.eye(3), [[0, 0, 0], [1, 1, 1], [0.18, 0.18, 0.18]],
+                          RNG.uniform(0.02, 1, (200, 3))])
+    for n in names:
+        cs = MIRRORED[n]
+        linear = n in ("ACEScg", "ACES2065-1")
+        calls.append((lambda n=n: T.RGB_to_XYZ(rgb, n, apply_cctf_decoding=True),
+                      lambda cs=cs: C.RGB_to_XYZ(rgb, cs, apply_cctf_decoding=True)))
+        calls.append((lambda cs=cs: T.RGB_to_XYZ(rgb, cs),
+                      lambda cs=cs: C.RGB_to_XYZ(rgb, cs)))
+        XYZ = C.RGB_to_XYZ(rgb, cs)
+        # Encoded outputs compared in linear light for the gamma laws (see
+        # comparable's notes); the sRGB-like curves as they are.
+        dec = (lambda v, cs=cs: cs.cctf_decoding(v)) if not linear else (lambda v: v)
+        calls.append((lambda n=n, X=XYZ, d=dec: d(T.XYZ_to_RGB(X, n, apply_cctf_encoding=True)),
+                      lambda cs=cs, X=XYZ, d=dec: d(C.XYZ_to_RGB(X, cs, apply_cctf_encoding=True))))
+        calls.append((lambda cs=cs, X=XYZ: T.XYZ_to_RGB(X, cs), lambda cs=cs, X=XYZ: C.XYZ_to_RGB(X, cs)))
+    calls += [(lambda: T.sRGB_to_XYZ(rgb), lambda: C.sRGB_to_XYZ(rgb)),
+              (lambda: T.sRGB_to_XYZ(rgb[:60].reshape(3, 20, 3)),
+               lambda: C.sRGB_to_XYZ(rgb[:60].reshape(3, 20, 3))),
+              (lambda: T.sRGB_to_XYZ(rgb[7].tolist()), lambda: C.sRGB_to_XYZ(rgb[7])),
+              (lambda: T.XYZ_to_sRGB(C.sRGB_to_XYZ(rgb)), lambda: C.XYZ_to_sRGB(C.sRGB_to_XYZ(rgb))),
+              (lambda: T.sRGB_to_XYZ(rgb, D50, "Bradford"), lambda: C.sRGB_to_XYZ(rgb, D50, "Bradford")),
+              (lambda: T.XYZ_to_sRGB(C.sRGB_to_XYZ(rgb, D50), D50),
+               lambda: C.XYZ_to_sRGB(C.sRGB_to_XYZ(rgb, D50), D50)),
+              (lambda: T.sRGB_to_XYZ(rgb, apply_cctf_decoding=False),
+               lambda: C.sRGB_to_XYZ(rgb, apply_cctf_decoding=False))]
+    group("RGB_to_XYZ, XYZ_to_RGB, sRGB_to_XYZ, XYZ_to_sRGB by colour's names and objects",
+          "colour's functions of the same names (gamma cctfs 'Mirror')", calls,
+          note="the 12 spaces by colour's name and as colour's RGB_Colourspace objects (read "
+               "through .name), own white (illuminant=None), with and without the cctfs; gamma "
+               "law encodings compared in linear light")
+    rows.append(under_other_whites_row(Row))
+
+    signal = np.concatenate([np.eye(3), [[0, 0, 0], [1, 1, 1], [0.5, 0.5, 0.5], [1, 1, 0],
+                                         [0, 1, 1], [1, 0, 1], [0.2, 0.4, 0.4]],
+                             RNG.uniform(0, 1, (300, 3))])
+    hsv, hsl = C.RGB_to_HSV(signal), C.RGB_to_HSL(signal)
+    hsv[:, 0] = np.where(hsv[:, 0] >= 1, 0, hsv[:, 0])
+    hsl[:, 0] = np.where(hsl[:, 0] >= 1, 0, hsl[:, 0])
+    cmy = C.RGB_to_CMY(signal)
+    group("RGB_to_HSV, HSV_to_RGB, RGB_to_HSL, HSL_to_RGB, RGB_to_CMY, CMY_to_RGB, CMY_to_CMYK, "
+          "CMYK_to_CMY", "colour's functions of the same names",
+          [(lambda: T.RGB_to_HSV(signal), lambda: hsv),
+           (lambda: T.HSV_to_RGB(hsv), lambda: C.HSV_to_RGB(hsv)),
+           (lambda: T.RGB_to_HSL(signal), lambda: hsl),
+           (lambda: T.HSL_to_RGB(hsl), lambda: C.HSL_to_RGB(hsl)),
+           (lambda: T.RGB_to_CMY(signal), lambda: cmy),
+           (lambda: T.CMY_to_RGB(cmy), lambda: C.CMY_to_RGB(cmy)),
+           (lambda: T.CMY_to_CMYK(cmy), lambda: C.CMY_to_CMYK(cmy)),
+           (lambda: T.CMYK_to_CMY(C.CMY_to_CMYK(cmy)), lambda: C.CMYK_to_CMY(C.CMY_to_CMYK(cmy)))],
+          note="in-gamut signals (HSV/HSL's saturation is noise over noise out of gamut, see the "
+               "convert rows); a hue of one full turn is 0 here (colour can return 1.0, mapped "
+               "to 0 in the reference)")
+    K = WEIGHTS_YCBCR
+    group("RGB_to_YCbCr, YCbCr_to_RGB (K, out_bits/out_legal, in_bits/in_legal)",
+          "colour.RGB_to_YCbCr / YCbCr_to_RGB",
+          [(lambda: T.RGB_to_YCbCr(signal), lambda: C.RGB_to_YCbCr(signal)),
+           (lambda: T.RGB_to_YCbCr(signal, K["ITU-R BT.2020"], out_bits=10),
+            lambda: C.RGB_to_YCbCr(signal, K["ITU-R BT.2020"], out_bits=10)),
+           (lambda: T.RGB_to_YCbCr(signal, K["ITU-R BT.601"], out_legal=False),
+            lambda: C.RGB_to_YCbCr(signal, K["ITU-R BT.601"], out_legal=False)),
+           (lambda: T.RGB_to_YCbCr(signal, "SMPTE-240M", out_bits=12),
+            lambda: C.RGB_to_YCbCr(signal, K["SMPTE-240M"], out_bits=12)),
+           (lambda: T.YCbCr_to_RGB(C.RGB_to_YCbCr(signal)), lambda: C.YCbCr_to_RGB(C.RGB_to_YCbCr(signal))),
+           (lambda: T.YCbCr_to_RGB(C.RGB_to_YCbCr(signal, out_bits=16), in_bits=16),
+            lambda: C.YCbCr_to_RGB(C.RGB_to_YCbCr(signal, out_bits=16), in_bits=16)),
+           (lambda: T.YCbCr_to_RGB(signal - 0.5, K["ITU-R BT.2020"], in_legal=False),
+            lambda: C.YCbCr_to_RGB(signal - 0.5, K["ITU-R BT.2020"], in_legal=False))],
+          note="float code values; integer code values and legal-range RGB raise (errors row)")
+    lin = np.concatenate([[0, 1e-4, 0.0031308, 0.018, 0.0181, 0.18, 0.5, 1], RNG.uniform(0, 1, 40)])
+    lum = np.concatenate([[0, 0.01, 1, 100, 1000, 10000], RNG.uniform(0, 10000, 20)])
+    calls = []
+    for fn, kw, v in [("sRGB", {}, lin), ("ITU-R BT.709", {}, lin), ("ITU-R BT.601", {}, lin),
+                      ("ITU-R BT.2020", {}, lin), ("ITU-R BT.2020", {"is_12_bits_system": True}, lin),
+                      ("ITU-R BT.1886", {}, lin), ("ITU-R BT.1886", {"L_B": 0.01, "L_W": 1}, lin),
+                      ("ST 2084", {}, lum), ("ST 2084", {"L_p": 1000}, lum / 10),
+                      ("ProPhoto RGB", {}, lin), ("ROMM RGB", {}, lin), ("Gamma 2.2", {}, lin),
+                      ("Gamma 2.4", {}, lin), ("Gamma 2.6", {}, lin)]:
+        enc = C.cctf_encoding(v, fn, **kw)
+        calls.append((lambda fn=fn, kw=kw, v=v: T.cctf_encoding(v, fn, **kw),
+                      lambda fn=fn, kw=kw, v=v: C.cctf_encoding(v, fn, **kw)))
+        if fn == "ITU-R BT.2020" and kw:
+            continue  # colour's 12-bit inverse thresholds with the 10-bit alpha (transfer rows)
+        calls.append((lambda fn=fn, kw=kw, e=enc: T.cctf_decoding(e, fn, **kw),
+                      lambda fn=fn, kw=kw, e=enc: C.cctf_decoding(e, fn, **kw)))
+    calls.append((lambda: T.cctf_encoding(0.18), lambda: C.cctf_encoding(0.18)))
+    calls.append((lambda: T.cctf_decoding(lin.reshape(2, -1)), lambda: C.cctf_decoding(lin.reshape(2, -1))))
+    group("cctf_encoding / cctf_decoding under colour's names", "colour.cctf_encoding / cctf_decoding",
+          calls, note="sRGB, ITU-R BT.709/601/2020 (10 and 12-bit encoding), BT.1886 (L_B, L_W), "
+                      "ST 2084 (L_p), ProPhoto/ROMM RGB, Gamma 2.2/2.4/2.6 on non-negative values "
+                      "(colour's gamma gives NaN for negatives)")
+    rows.append(errors_row(Row))
+    return rows
+
+
+def under_other_whites_row(Row):
+    """RgbSpace::xyz_from_rgb_under / rgb_from_xyz_under: RGB_to_XYZ and
+    XYZ_to_RGB with illuminant= another white and a transform."""
+    row = Row("RGB_to_XYZ / XYZ_to_RGB under other whites (xyz_from_rgb_under, rgb_from_xyz_under)",
+              "colour.RGB_to_XYZ / XYZ_to_RGB(illuminant=white, chromatic_adaptation_transform=cat)",
+              SAME_ALGORITHM,
+              note="sRGB, Display P3, ProPhoto RGB (D50), ACES2065-1 (ACES white), DCI-P3; whites "
+                   "D50, A, D65, (0.4, 0.38); CAT02, Bradford, CAT16, Von Kries, None; one white "
+                   "for all colours (the fused kernel) and a white per colour (broadcast)")
+    # Random channels from 0.02 (see colour_function_rows: a round trip's channel
+    # v carries ~1e-16 absolute, 1e-16 / v relative).
+    rgb = np.concatenate([np.eye(3), [[0, 0, 0], [1, 1, 1], [1.2, -0.1, 0.5]],
+                          RNG.uniform(0.02, 1.05, (120, 3))])
+    wl = [D50, np.array(CCS_ILLUMINANTS[OBS2]["A"]), D65, np.array([0.4, 0.38])]
+    per = np.array(wl)[np.arange(len(rgb)) % len(wl)]
+    for name in ["sRGB", "Display P3", "ProPhoto RGB", "ACES2065-1", "DCI-P3"]:
+        cs = MIRRORED[name]
+        for cat in ["CAT02", "Bradford", "CAT16", "Von Kries", None]:
+            for w in wl:
+                row.case(lambda n=name, w=w, c=cat: tristimulus.RGB_to_XYZ(rgb, n, w, c),
+                         colour.RGB_to_XYZ(rgb, cs, w, cat))
+                XYZ = colour.RGB_to_XYZ(rgb, cs, w, cat)
+                row.case(lambda n=name, w=w, c=cat, X=XYZ: tristimulus.XYZ_to_RGB(X, n, w, c),
+                         colour.XYZ_to_RGB(XYZ, cs, w, cat))
+            row.case(lambda n=name, c=cat: tristimulus.RGB_to_XYZ(rgb, n, per, c),
+                     colour.RGB_to_XYZ(rgb, cs, per, cat))
+            XYZ = colour.RGB_to_XYZ(rgb, cs, per, cat)
+            row.case(lambda n=name, c=cat, X=XYZ: tristimulus.XYZ_to_RGB(X, n, per, c),
+                     colour.XYZ_to_RGB(XYZ, cs, per, cat))
+        # With the cctfs (sRGB-like curves: compared as they are).
+        if name in ("sRGB", "Display P3"):
+            row.case(lambda n=name: tristimulus.RGB_to_XYZ(rgb, n, D50, "Bradford", True),
+                     colour.RGB_to_XYZ(rgb, cs, D50, "Bradford", True))
+            row.case(lambda n=name: tristimulus.XYZ_to_RGB(rgb, n, per, "CAT16", True),
+                     colour.XYZ_to_RGB(rgb, cs, per, "CAT16", True))
+    return row
+
+
+def errors_row(Row):
+    """Bad input to the colour-named functions: the message names what."""
+    row = Row("colour-named functions: errors name what is wrong",
+              "ValueError with the argument, the function or the valid names", EXACT,
+              kind="independent",
+              note="wrong last axis, shapes that do not broadcast, unknown colourspace, "
+                   "transform, CCTF, ΔE method and adaptation method, unsupported keywords and "
+                   "Y'CbCr integer or legal-range RGB options")
+    T = tristimulus
+    x = np.ones((4, 3)) * 0.3
+    for call, says in [
+            (lambda: T.XYZ_to_Lab([0.2, 0.3]), "XYZ: expected an array whose last axis has 3 values"),
+            (lambda: T.XYZ_to_Lab(x, np.ones((3, 2)) * 0.3), "do not broadcast"),
+            (lambda: T.xy_to_XYZ(x), "xy: expected an array whose last axis has 2 values"),
+            (lambda: T.RGB_to_XYZ(x, "sRBG"), 'unknown RGB space "sRBG"'),
+            (lambda: T.RGB_to_XYZ(x, 42), "colourspace: expected a colourspace name"),
+            (lambda: T.XYZ_to_RGB(x, "sRGB", D50, "bradfrd"), 'unknown transform "bradfrd"'),
+            (lambda: T.cctf_encoding(x, "S-Log3"), 'unknown transfer function "S-Log3"'),
+            (lambda: T.cctf_encoding(x, "ST 2084", L_p=-1), "L_p: must be positive"),
+            (lambda: T.cctf_decoding(x, "Gamma 2.2", negative_number_handling="Clamp"),
+             "only 'Mirror'"),
+            (lambda: T.cctf_encoding(x, "sRGB", bogus=1), 'unsupported keyword argument "bogus"'),
+            (lambda: T.delta_E(x, x, "DIN99"), 'method "DIN99" is not available'),
+            (lambda: T.delta_E(x, x, "CIE 2001"), 'unknown method "CIE 2001"'),
+            (lambda: T.delta_E(x, x, "CMC", k_L=2), 'unsupported keyword argument "k_L"'),
+            (lambda: T.delta_E(x, x[:3]), "do not broadcast"),
+            (lambda: T.chromatic_adaptation(x, x[0], x[1], "CIE 1994"), "is not available"),
+            (lambda: T.chromatic_adaptation(x, x[0], x[1], transform="CAT03"), 'unknown transform "CAT03"'),
+            (lambda: T.RGB_to_YCbCr(x, in_int=True), "integer code values"),
+            (lambda: T.RGB_to_YCbCr(x, out_int=True), "integer code values"),
+            (lambda: T.RGB_to_YCbCr(x, in_legal=True), "in_legal=True"),
+            (lambda: T.YCbCr_to_RGB(x, out_legal=True), "out_legal=True"),
+            (lambda: T.RGB_to_YCbCr(x, out_bits=7), "legal range needs 8 to 16 bits, got 7"),
+            (lambda: T.RGB_to_YCbCr(x, [0.5, 0.6]), "K: expected [Kr, Kb]"),
+            (lambda: T.normalised_primary_matrix([0.64, 0.33, 0.3, 0.6], D65), "six primaries"),
+            (lambda: T.matrix_RGB_to_RGB("sRGB", "Display P4"), 'unknown RGB space "Display P4"')]:
+        row.case(call, None, error=says)
+    return row
+
+
+def delta_e_many_row(Row):
+    """difference::delta_e_many: arrays of equal shape above the library's
+    parallel threshold (2^15 pairs), every method."""
+    row = Row("difference::delta_e_many (delta_E on 40 000 pairs, every method, both cores)",
+              "colour.difference.delta_E_CIE1976 / CIE1994 / CMC / CIE2000", SAME_ALGORITHM,
+              note="40 000 random pairs (above the 2^15-pair parallel threshold; CIEDE2000 in "
+                   "its 4-lane kernel), flat and as (200, 200, 3) images")
+    n = 40000
+    lab1 = np.column_stack([RNG.uniform(0, 100, n), RNG.uniform(-100, 100, n),
+                            RNG.uniform(-100, 100, n)])
+    lab2 = lab1 + RNG.normal(0, 5, (n, 3))
+    d = colour.difference
+    for method, kw, ref in [("CIE 1976", {}, d.delta_E_CIE1976), ("CIE 1994", {}, d.delta_E_CIE1994),
+                            ("CIE 1994", {"textiles": True}, d.delta_E_CIE1994),
+                            ("CMC", {}, d.delta_E_CMC), ("CMC", {"l": 1, "c": 1}, d.delta_E_CMC),
+                            ("CIE 2000", {}, d.delta_E_CIE2000),
+                            ("CIE 2000", {"textiles": True}, d.delta_E_CIE2000)]:
+        row.case(lambda m=method, kw=kw: tristimulus.delta_E(lab1, lab2, m, **kw),
+                 ref(lab1, lab2, **kw))
+    row.case(lambda: tristimulus.delta_E(lab1.reshape(200, 200, 3), lab2.reshape(200, 200, 3)),
+             d.delta_E_CIE2000(lab1, lab2).reshape(200, 200))
+    return row
+
+
 def model_rows(Row):
-    """Every eval row of the colour-model work, to be run by run_rows."""
+    """Every row of the colour-model work, through the package."""
     rows = []
     rows += space_rows(Row)
     rows.append(pair_row(Row))
@@ -1271,6 +1621,8 @@ def model_rows(Row):
     rows.append(hex_row(Row))
     rows.append(yiq_row(Row))
     rows += bulk_rows(Row)
+    rows += colour_function_rows(Row)
+    rows.append(delta_e_many_row(Row))
     return rows
 
 
@@ -1291,33 +1643,25 @@ def model_cli_rows(Row, binary, significant):
         return [",".join(repr(float(x)) for x in v) for v in values]
 
     def compare(row, proc, want, parse=None):
-        row.cli_cases = getattr(row, "cli_cases", 0) + 1
+        row.cases += 1
+        label = f"case {row.cases}"
         if proc.returncode != 0:
-            row.failures.append(f"exit {proc.returncode}: {proc.stderr.strip()}")
+            row.failures.append(f"{label}: exit {proc.returncode}: {proc.stderr.strip()}")
             return
         lines = proc.stdout.splitlines()
         got = np.array([parse(x) if parse else [float(c) for c in x.split(",")] for x in lines],
                        dtype=float)
         want = np.asarray(want, dtype=float)
         if got.shape != want.shape:
-            row.failures.append(f"shape {got.shape}, expected {want.shape}")
+            row.failures.append(f"{label}: shape {got.shape}, expected {want.shape}")
             return
-        if not np.all(np.isfinite(got)):
-            row.failures.append("non-finite values in the output")
-            return
-        diff = np.abs(got - want)
-        scale = np.max(np.abs(want))
-        sig = np.abs(want) >= significant * scale
-        row.max_abs = max(row.max_abs, float(diff.max()))
-        row.max_scaled = max(row.max_scaled, float(diff.max() / scale))
-        row.max_rel = max(row.max_rel, float(np.max(diff[sig] / np.abs(want[sig]))))
+        row.compare(got, want, label)
 
     def hex_ints(s):
         return [int(s[i:i + 2], 16) for i in (1, 3, 5)]
 
     row = Row("tristim convert (CLI, stdin batch)",
               "the colour-science chains of the convert rows", SAME_ALGORITHM,
-              CONVERTER + ["hex::parse", "hex::format"],
               note="srgb->lab, lab->srgb, hex->lab, xyz->hex (independent rounding), srgb->hsv, "
                    "lch->display-p3 (D50, bradford), cmyk->xyz, xyz->ycbcr (bt2020, legal-10), "
                    "xyz->yiq; hue outputs compared as (C cos h, C sin h)")
@@ -1357,7 +1701,6 @@ def model_cli_rows(Row, binary, significant):
 
     row = Row("tristim delta-e (CLI, stdin pairs, every method)",
               "colour.difference.delta_E_CIE1976 / CIE1994 / CMC / CIE2000", SAME_ALGORITHM,
-              ["difference::delta_e", "Method::named"],
               note="ciede2000 on random pairs (no exactly opposite hues, where tristimulus "
                    "decides without atan2's rounding)")
     lab1 = np.column_stack([RNG.uniform(0, 100, 200), RNG.uniform(-90, 90, 200),
@@ -1376,17 +1719,21 @@ def model_cli_rows(Row, binary, significant):
 
     row = Row("tristim convert / delta-e errors (CLI)",
               "exit status (1 bad data, 2 usage) and the message's words",
-              EXACT, ["Space::named"],
+              EXACT, kind="independent",
               note="a bad field on stdin line 3 names 'line 3' and 'field' and exits 1; an "
                    "unknown space lists the valid ones and exits 2")
 
     def expect_error(proc, words, what, code=1):
-        row.cli_cases = getattr(row, "cli_cases", 0) + 1
+        row.cases += 1
+        ok = True
         if proc.returncode != code:
             row.failures.append(f"{what}: exit {proc.returncode}, expected {code}")
+            ok = False
         missing = [w for w in words if w not in proc.stderr]
         if missing:
             row.failures.append(f"{what}: stderr lacks {missing}: {proc.stderr.strip()}")
+            ok = False
+        row.errors_checked += ok
     good = ["0.1,0.2,0.3", "0.4,0.5,0.6"]
     expect_error(run(["convert", "--from", "srgb", "--to", "lab"], good + ["0.1,abc,0.3"]),
                  ["line 3", "field"], "convert bad field")
