@@ -980,6 +980,7 @@ def delta_e_rows(Row):
         row.case(lambda g=named, kw=kw: g(lab1, lab2, **kw), want)
         row.case(lambda m=method, kw=kw: tristimulus.delta_E(lab1[7], lab2, m, **kw),
                  f(lab1[7], lab2, **kw))
+        row.case(lambda g=named, kw=kw: g(lab1, lab2[3], **kw), f(lab1, lab2[3], **kw))
         if name == "cmc":
             row.case(lambda: tristimulus.delta_E(lab1, lab2, "CMC", l=1.5, c=0.8),
                      d.delta_E_CMC(lab1, lab2, l=1.5, c=0.8))

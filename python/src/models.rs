@@ -16,10 +16,11 @@ use std::f64::consts::TAU;
 
 use numpy::{Element, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyList, PyString, PyTuple};
+use pyo3::types::{PyDict, PyFloat, PyList, PyString, PyTuple};
 use tristimulus::adaptation::{self, Cat};
 use tristimulus::datasets;
-use tristimulus::difference::{self, Method, cie1994::Application};
+use tristimulus::difference::cie1994::{self, Application};
+use tristimulus::difference::{self, Method, cie1976, ciede2000, cmc};
 use tristimulus::models::bulk::{self, RgbTransform, SrgbToLab, XyzToLab};
 use tristimulus::models::convert::{Converter, Options, Space};
 use tristimulus::models::hsv::{self, Hsl, Hsv};
@@ -76,7 +77,11 @@ fn lab_of(a: &[f64]) -> Lab {
 /// of `x` without changing the broadcast shape (its leading axes are all 1
 /// and no more of them than `x` has).
 fn one<'a>(white: &'a Vectors<'_>, x: &Vectors<'_>) -> Option<&'a [f64]> {
-    if white.lead.len() <= x.lead.len() { white.single() } else { None }
+    if white.lead.len() <= x.lead.len() {
+        white.single()
+    } else {
+        None
+    }
 }
 
 /// Out of `f(x)` per element where `white` is single, else `f(x, white)`
@@ -88,19 +93,26 @@ fn with_white<'py>(
     x_name: &str,
     white: Option<&Bound<'py, PyAny>>,
     m: usize,
-    kernel: impl Fn(&[f64], &[f64], &mut [f64]) -> Kernel + Sync,
+    kernel: impl Fn(&[f64], Xyz, &mut [f64]) -> Kernel + Sync,
 ) -> PyResult<Bound<'py, PyAny>> {
     let il = match white {
-        None => return arrays::map1(py, name, x, Some(m), |a, o| kernel(a, &D65_XY, o)),
+        None => {
+            let w = white_of(&D65_XY);
+            return arrays::map1(py, name, x, Some(m), |a, o| kernel(a, w, o));
+        }
         Some(o) => arrays::vectors(o, 2, "illuminant")?,
     };
     if let Some(w) = one(&il, x) {
-        let w = [w[0], w[1]];
-        return arrays::map1(py, name, x, Some(m), |a, o| kernel(a, &w, o));
+        let w = white_of(w);
+        return arrays::map1(py, name, x, Some(m), |a, o| kernel(a, w, o));
     }
-    arrays::map_n(py, name, &[(x, x_name), (&il, "illuminant")], Some(m), |a, o| {
-        kernel(a[0], a[1], o)
-    })
+    arrays::map_n(
+        py,
+        name,
+        &[(x, x_name), (&il, "illuminant")],
+        Some(m),
+        |a, o| kernel(a[0], white_of(a[1]), o),
+    )
 }
 
 /// A 3 × 3 library matrix as a `(3, 3)` float64 array.
@@ -145,17 +157,50 @@ fn space_arg(obj: &Bound<'_, PyAny>, argument: &str, function: &str) -> PyResult
                 )
             })?,
     };
-    RgbSpace::named(&name).or_value_error(function)
+    match COLOUR_SPACES.iter().find(|(n, _)| *n == name) {
+        Some((_, make)) => Ok(make()),
+        None => RgbSpace::named(&name).or_value_error(function),
+    }
 }
+
+/// colour-science's names of the library's RGB spaces, spelt as colour spells
+/// them, with their constructors: the fast path of [`space_arg`] (the
+/// library's `RgbSpace::named` normalises any spelling, in about 0.3–0.8 µs).
+/// A colour-science name and the library's constructor of that space.
+type NamedSpace = (&'static str, fn() -> RgbSpace);
+
+const COLOUR_SPACES: &[NamedSpace] = &[
+    ("sRGB", RgbSpace::srgb),
+    ("Display P3", RgbSpace::display_p3),
+    ("ITU-R BT.2020", RgbSpace::rec2020),
+    ("ITU-R BT.709", RgbSpace::rec709),
+    ("DCI-P3", RgbSpace::dci_p3),
+    ("Adobe RGB (1998)", RgbSpace::adobe_rgb),
+    ("ProPhoto RGB", RgbSpace::prophoto_rgb),
+    ("ACES2065-1", RgbSpace::aces2065_1),
+    ("ACEScg", RgbSpace::acescg),
+    ("CIE RGB", RgbSpace::cie_rgb),
+    ("NTSC (1953)", RgbSpace::ntsc1953),
+    ("SMPTE C", RgbSpace::smpte_c),
+];
 
 /// A chromatic adaptation transform by name (colour-science's "CAT02",
 /// "Bradford", … or the CLI's "cat02"); `None` for no adaptation.
 fn cat_arg(name: Option<&str>, function: &str) -> PyResult<Option<Cat>> {
-    name.map(|n| Cat::from_name(n).or_value_error(function)).transpose()
+    name.map(|n| transform_arg(n, function)).transpose()
 }
 
+/// A transform by colour-science's exact key first (a dozen comparisons),
+/// then by the library's `Cat::from_name`, which accepts any spelling but
+/// builds its candidates' keys each call (about 2.4 µs).
 fn transform_arg(name: &str, function: &str) -> PyResult<Cat> {
-    Cat::from_name(name).or_value_error(function)
+    match Cat::ALL
+        .into_iter()
+        .find(|c| c.colour_science_name() == name)
+    {
+        Some(c) => Ok(c),
+        None => Cat::from_name(name).or_value_error(function),
+    }
 }
 
 /// A float keyword argument, or an error naming it.
@@ -164,7 +209,10 @@ fn kw_f64(value: &Bound<'_, PyAny>, key: &str, function: &str) -> PyResult<f64> 
         .extract()
         .map_err(|_| errors::invalid(function, format!("{key}: expected a number")))?;
     if !v.is_finite() {
-        return Err(errors::invalid(function, format!("{key}: must be finite, got {v}")));
+        return Err(errors::invalid(
+            function,
+            format!("{key}: must be finite, got {v}"),
+        ));
     }
     Ok(v)
 }
@@ -173,6 +221,58 @@ fn kw_bool(value: &Bound<'_, PyAny>, key: &str, function: &str) -> PyResult<bool
     value
         .extract()
         .map_err(|_| errors::invalid(function, format!("{key}: expected True or False")))
+}
+
+/// Below this many colours the RGB functions go colour by colour: the fused
+/// kernels work in blocks of 16 pixels, so one colour costs a whole block's
+/// transfer function (about 0.5 µs for sRGB).
+const SMALL: usize = 16;
+
+/// `m · decode(rgb)` colour by colour.
+fn small_rgb_to_xyz<'py, M>(
+    py: Python<'py>,
+    name: &str,
+    x: &Vectors<'py>,
+    space: &RgbSpace,
+    m: M,
+    decode: bool,
+) -> PyResult<Bound<'py, PyAny>>
+where
+    M: std::ops::Index<(usize, usize), Output = f64>,
+{
+    let m = matrix_rows(&m);
+    arrays::map1(py, name, x, Some(3), |a, o| {
+        let rgb = if decode {
+            space.decode(arr3(a))
+        } else {
+            arr3(a)
+        };
+        apply(&m, &rgb, o);
+        Ok(())
+    })
+}
+
+/// `encode(m · xyz)` colour by colour.
+fn small_xyz_to_rgb<'py, M>(
+    py: Python<'py>,
+    name: &str,
+    x: &Vectors<'py>,
+    space: &RgbSpace,
+    m: M,
+    encode: bool,
+) -> PyResult<Bound<'py, PyAny>>
+where
+    M: std::ops::Index<(usize, usize), Output = f64>,
+{
+    let m = matrix_rows(&m);
+    arrays::map1(py, name, x, Some(3), |a, o| {
+        apply(&m, a, o);
+        if encode {
+            let e = space.encode(arr3(o));
+            o.copy_from_slice(&e);
+        }
+        Ok(())
+    })
 }
 
 /// Apply a library RGB transform to every colour of `x` (one fused pass).
@@ -294,7 +394,7 @@ pub fn XYZ_to_Lab<'py>(
         }
     }
     with_white(py, NAME, &xyz, "XYZ", illuminant, 3, |a, w, o| {
-        let l = lab::xyz_to_lab(xyz_of(a), white_of(w));
+        let l = lab::xyz_to_lab(xyz_of(a), w);
         o.copy_from_slice(&[l.l, l.a, l.b]);
         Ok(())
     })
@@ -316,7 +416,7 @@ pub fn Lab_to_XYZ<'py>(
 ) -> PyResult<Bound<'py, PyAny>> {
     let x = arrays::vectors(Lab, 3, "Lab")?;
     with_white(py, "Lab_to_XYZ", &x, "Lab", illuminant, 3, |a, w, o| {
-        o.copy_from_slice(&lab::lab_to_xyz(lab_of(a), white_of(w)).to_array());
+        o.copy_from_slice(&lab::lab_to_xyz(lab_of(a), w).to_array());
         Ok(())
     })
 }
@@ -347,7 +447,10 @@ pub fn Lab_to_LCHab<'py>(py: Python<'py>, Lab: &Bound<'py, PyAny>) -> PyResult<B
 /// Reference: CIE 015:2018 Colorimetry, §8.2.2.
 #[pyfunction]
 #[pyo3(signature = (LCHab))]
-pub fn LCHab_to_Lab<'py>(py: Python<'py>, LCHab: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+pub fn LCHab_to_Lab<'py>(
+    py: Python<'py>,
+    LCHab: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyAny>> {
     let x = arrays::vectors(LCHab, 3, "LCHab")?;
     arrays::map1(py, "LCHab_to_Lab", &x, Some(3), |a, o| {
         let l = Lch::new(a[0], a[1], a[2].to_radians()).to_lab();
@@ -375,7 +478,7 @@ pub fn XYZ_to_Luv<'py>(
 ) -> PyResult<Bound<'py, PyAny>> {
     let x = arrays::vectors(XYZ, 3, "XYZ")?;
     with_white(py, "XYZ_to_Luv", &x, "XYZ", illuminant, 3, |a, w, o| {
-        let l = luv::xyz_to_luv(xyz_of(a), white_of(w));
+        let l = luv::xyz_to_luv(xyz_of(a), w);
         o.copy_from_slice(&[l.l, l.u, l.v]);
         Ok(())
     })
@@ -396,7 +499,7 @@ pub fn Luv_to_XYZ<'py>(
 ) -> PyResult<Bound<'py, PyAny>> {
     let x = arrays::vectors(Luv, 3, "Luv")?;
     with_white(py, "Luv_to_XYZ", &x, "Luv", illuminant, 3, |a, w, o| {
-        let v = luv::luv_to_xyz(Luv::new(a[0], a[1], a[2]), white_of(w));
+        let v = luv::luv_to_xyz(Luv::new(a[0], a[1], a[2]), w);
         o.copy_from_slice(&v.to_array());
         Ok(())
     })
@@ -425,7 +528,10 @@ pub fn Luv_to_LCHuv<'py>(py: Python<'py>, Luv: &Bound<'py, PyAny>) -> PyResult<B
 /// Reference: CIE 015:2018 Colorimetry, §8.2.3.
 #[pyfunction]
 #[pyo3(signature = (LCHuv))]
-pub fn LCHuv_to_Luv<'py>(py: Python<'py>, LCHuv: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+pub fn LCHuv_to_Luv<'py>(
+    py: Python<'py>,
+    LCHuv: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyAny>> {
     let x = arrays::vectors(LCHuv, 3, "LCHuv")?;
     arrays::map1(py, "LCHuv_to_Luv", &x, Some(3), |a, o| {
         let l = LchUv::new(a[0], a[1], a[2].to_radians()).to_luv();
@@ -449,7 +555,7 @@ pub fn Luv_to_uv<'py>(
 ) -> PyResult<Bound<'py, PyAny>> {
     let x = arrays::vectors(Luv, 3, "Luv")?;
     with_white(py, "Luv_to_uv", &x, "Luv", illuminant, 2, |a, w, o| {
-        let uv = Uv1976::from_xyz(luv::luv_to_xyz(Luv::new(a[0], a[1], a[2]), white_of(w)));
+        let uv = Uv1976::from_xyz(luv::luv_to_xyz(Luv::new(a[0], a[1], a[2]), w));
         o.copy_from_slice(&[uv.u, uv.v]);
         Ok(())
     })
@@ -571,7 +677,9 @@ pub fn uv_to_UCS<'py>(
         None => arrays::map1(py, NAME, &x, Some(3), |a, o| kernel(a, 1.0, o)),
         Some(v) => {
             let v = arrays::scalars(v, "V")?;
-            arrays::map_n(py, NAME, &[(&x, "uv"), (&v, "V")], Some(3), |a, o| kernel(a[0], a[1][0], o))
+            arrays::map_n(py, NAME, &[(&x, "uv"), (&v, "V")], Some(3), |a, o| {
+                kernel(a[0], a[1][0], o)
+            })
         }
     }
 }
@@ -615,7 +723,10 @@ pub fn UCS_uv_to_xy<'py>(py: Python<'py>, uv: &Bound<'py, PyAny>) -> PyResult<Bo
 /// Reference: Wyszecki & Stiles (2000), Color Science, 2nd ed., p. 165.
 #[pyfunction]
 #[pyo3(signature = (XYZ))]
-pub fn XYZ_to_CIE1960UCS<'py>(py: Python<'py>, XYZ: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+pub fn XYZ_to_CIE1960UCS<'py>(
+    py: Python<'py>,
+    XYZ: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyAny>> {
     let x = arrays::vectors(XYZ, 3, "XYZ")?;
     arrays::map1(py, "XYZ_to_CIE1960UCS", &x, Some(3), |a, o| {
         o.copy_from_slice(&ucs::xyz_to_uvy_1960(xyz_of(a)));
@@ -630,7 +741,10 @@ pub fn XYZ_to_CIE1960UCS<'py>(py: Python<'py>, XYZ: &Bound<'py, PyAny>) -> PyRes
 /// Reference: Wyszecki & Stiles (2000), Color Science, 2nd ed., p. 165.
 #[pyfunction]
 #[pyo3(signature = (uvV))]
-pub fn CIE1960UCS_to_XYZ<'py>(py: Python<'py>, uvV: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+pub fn CIE1960UCS_to_XYZ<'py>(
+    py: Python<'py>,
+    uvV: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyAny>> {
     let x = arrays::vectors(uvV, 3, "uvV")?;
     arrays::map1(py, "CIE1960UCS_to_XYZ", &x, Some(3), |a, o| {
         o.copy_from_slice(&ucs::uvy_1960_to_xyz(arr3(a)).to_array());
@@ -652,10 +766,18 @@ pub fn XYZ_to_CIE1976UCS<'py>(
     illuminant: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let x = arrays::vectors(XYZ, 3, "XYZ")?;
-    with_white(py, "XYZ_to_CIE1976UCS", &x, "XYZ", illuminant, 3, |a, w, o| {
-        o.copy_from_slice(&ucs::xyz_to_uvl_1976(xyz_of(a), white_of(w)));
-        Ok(())
-    })
+    with_white(
+        py,
+        "XYZ_to_CIE1976UCS",
+        &x,
+        "XYZ",
+        illuminant,
+        3,
+        |a, w, o| {
+            o.copy_from_slice(&ucs::xyz_to_uvl_1976(xyz_of(a), w));
+            Ok(())
+        },
+    )
 }
 
 /// Converts CIE 1976 UCS (u′, v′, L*) to CIE XYZ.
@@ -672,10 +794,18 @@ pub fn CIE1976UCS_to_XYZ<'py>(
     illuminant: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let x = arrays::vectors(uvL, 3, "uvL")?;
-    with_white(py, "CIE1976UCS_to_XYZ", &x, "uvL", illuminant, 3, |a, w, o| {
-        o.copy_from_slice(&ucs::uvl_1976_to_xyz(arr3(a), white_of(w)).to_array());
-        Ok(())
-    })
+    with_white(
+        py,
+        "CIE1976UCS_to_XYZ",
+        &x,
+        "uvL",
+        illuminant,
+        3,
+        |a, w, o| {
+            o.copy_from_slice(&ucs::uvl_1976_to_xyz(arr3(a), w).to_array());
+            Ok(())
+        },
+    )
 }
 
 // ---------------------------------------------------------------------------
@@ -737,18 +867,40 @@ fn rgb_to_xyz<'py>(
     let x = arrays::vectors(RGB, 3, "RGB")?;
     let cat = cat_arg(cat, name)?;
     let Some(il) = illuminant else {
+        if x.count() < SMALL {
+            return small_rgb_to_xyz(py, name, &x, space, space.xyz_from_rgb(), decode);
+        }
         return run_transform(py, name, &x, RgbTransform::to_xyz(space, decode));
     };
     let il = arrays::vectors(il, 2, "illuminant")?;
     if let Some(w) = one(&il, &x) {
-        return run_transform(py, name, &x, RgbTransform::to_xyz_under(space, xy_of(w), cat, decode));
+        if x.count() < SMALL {
+            let m = space.xyz_from_rgb_under(xy_of(w), cat);
+            return small_rgb_to_xyz(py, name, &x, space, m, decode);
+        }
+        return run_transform(
+            py,
+            name,
+            &x,
+            RgbTransform::to_xyz_under(space, xy_of(w), cat, decode),
+        );
     }
-    arrays::map_n(py, name, &[(&x, "RGB"), (&il, "illuminant")], Some(3), |a, o| {
-        let m = matrix_rows(&space.xyz_from_rgb_under(xy_of(a[1]), cat));
-        let rgb = if decode { space.decode(arr3(a[0])) } else { arr3(a[0]) };
-        apply(&m, &rgb, o);
-        Ok(())
-    })
+    arrays::map_n(
+        py,
+        name,
+        &[(&x, "RGB"), (&il, "illuminant")],
+        Some(3),
+        |a, o| {
+            let m = matrix_rows(&space.xyz_from_rgb_under(xy_of(a[1]), cat));
+            let rgb = if decode {
+                space.decode(arr3(a[0]))
+            } else {
+                arr3(a[0])
+            };
+            apply(&m, &rgb, o);
+            Ok(())
+        },
+    )
 }
 
 /// Converts CIE XYZ tristimulus values to RGB values of a colourspace.
@@ -797,21 +949,39 @@ fn xyz_to_rgb<'py>(
     let x = arrays::vectors(XYZ, 3, "XYZ")?;
     let cat = cat_arg(cat, name)?;
     let Some(il) = illuminant else {
+        if x.count() < SMALL {
+            return small_xyz_to_rgb(py, name, &x, space, space.rgb_from_xyz(), encode);
+        }
         return run_transform(py, name, &x, RgbTransform::from_xyz(space, encode));
     };
     let il = arrays::vectors(il, 2, "illuminant")?;
     if let Some(w) = one(&il, &x) {
-        return run_transform(py, name, &x, RgbTransform::from_xyz_under(space, xy_of(w), cat, encode));
-    }
-    arrays::map_n(py, name, &[(&x, "XYZ"), (&il, "illuminant")], Some(3), |a, o| {
-        let m = matrix_rows(&space.rgb_from_xyz_under(xy_of(a[1]), cat));
-        apply(&m, a[0], o);
-        if encode {
-            let e = space.encode(arr3(o));
-            o.copy_from_slice(&e);
+        if x.count() < SMALL {
+            let m = space.rgb_from_xyz_under(xy_of(w), cat);
+            return small_xyz_to_rgb(py, name, &x, space, m, encode);
         }
-        Ok(())
-    })
+        return run_transform(
+            py,
+            name,
+            &x,
+            RgbTransform::from_xyz_under(space, xy_of(w), cat, encode),
+        );
+    }
+    arrays::map_n(
+        py,
+        name,
+        &[(&x, "XYZ"), (&il, "illuminant")],
+        Some(3),
+        |a, o| {
+            let m = matrix_rows(&space.rgb_from_xyz_under(xy_of(a[1]), cat));
+            apply(&m, a[0], o);
+            if encode {
+                let e = space.encode(arr3(o));
+                o.copy_from_slice(&e);
+            }
+            Ok(())
+        },
+    )
 }
 
 /// Converts sRGB values to CIE XYZ tristimulus values.
@@ -834,10 +1004,23 @@ pub fn sRGB_to_XYZ<'py>(
     const NAME: &str = "sRGB_to_XYZ";
     let space = RgbSpace::srgb();
     match illuminant {
-        Some(_) => rgb_to_xyz(py, NAME, RGB, &space, illuminant, chromatic_adaptation_transform.as_deref(), apply_cctf_decoding),
+        Some(_) => rgb_to_xyz(
+            py,
+            NAME,
+            RGB,
+            &space,
+            illuminant,
+            chromatic_adaptation_transform.as_deref(),
+            apply_cctf_decoding,
+        ),
         None => {
+            // D65 is sRGB's own white: no adaptation, whatever the transform.
             let x = arrays::vectors(RGB, 3, "RGB")?;
             let cat = cat_arg(chromatic_adaptation_transform.as_deref(), NAME)?;
+            if x.count() < SMALL {
+                let m = space.xyz_from_rgb_under(xy_of(&D65_XY), cat);
+                return small_rgb_to_xyz(py, NAME, &x, &space, m, apply_cctf_decoding);
+            }
             let t = RgbTransform::to_xyz_under(&space, xy_of(&D65_XY), cat, apply_cctf_decoding);
             run_transform(py, NAME, &x, t)
         }
@@ -863,10 +1046,22 @@ pub fn XYZ_to_sRGB<'py>(
     const NAME: &str = "XYZ_to_sRGB";
     let space = RgbSpace::srgb();
     match illuminant {
-        Some(_) => xyz_to_rgb(py, NAME, XYZ, &space, illuminant, chromatic_adaptation_transform.as_deref(), apply_cctf_encoding),
+        Some(_) => xyz_to_rgb(
+            py,
+            NAME,
+            XYZ,
+            &space,
+            illuminant,
+            chromatic_adaptation_transform.as_deref(),
+            apply_cctf_encoding,
+        ),
         None => {
             let x = arrays::vectors(XYZ, 3, "XYZ")?;
             let cat = cat_arg(chromatic_adaptation_transform.as_deref(), NAME)?;
+            if x.count() < SMALL {
+                let m = space.rgb_from_xyz_under(xy_of(&D65_XY), cat);
+                return small_xyz_to_rgb(py, NAME, &x, &space, m, apply_cctf_encoding);
+            }
             let t = RgbTransform::from_xyz_under(&space, xy_of(&D65_XY), cat, apply_cctf_encoding);
             run_transform(py, NAME, &x, t)
         }
@@ -942,10 +1137,18 @@ pub fn normalised_primary_matrix<'py>(
     let w = arrays::vectors(whitepoint, 2, "whitepoint")?;
     let (p, w) = match (p.as_slice(), w.single()) {
         (p @ [_, _, _, _, _, _], Some(w)) => (p, w),
-        _ => return Err(errors::invalid(NAME, "expected six primaries values (3, 2) and one whitepoint xy")),
+        _ => {
+            return Err(errors::invalid(
+                NAME,
+                "expected six primaries values (3, 2) and one whitepoint xy",
+            ));
+        }
     };
-    let m = rgb::xyz_from_rgb_primaries([xy_of(&p[0..2]), xy_of(&p[2..4]), xy_of(&p[4..6])], xy_of(w))
-        .or_value_error(NAME)?;
+    let m = rgb::xyz_from_rgb_primaries(
+        [xy_of(&p[0..2]), xy_of(&p[2..4]), xy_of(&p[4..6])],
+        xy_of(w),
+    )
+    .or_value_error(NAME)?;
     matrix_out(py, &m)
 }
 
@@ -980,7 +1183,11 @@ pub fn RGB_to_HSV<'py>(py: Python<'py>, RGB: &Bound<'py, PyAny>) -> PyResult<Bou
 pub fn HSV_to_RGB<'py>(py: Python<'py>, HSV: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     let x = arrays::vectors(HSV, 3, "HSV")?;
     arrays::map1(py, "HSV_to_RGB", &x, Some(3), |a, o| {
-        o.copy_from_slice(&hsv::hsv_to_rgb(Hsv { h: a[0] * TAU, s: a[1], v: a[2] }));
+        o.copy_from_slice(&hsv::hsv_to_rgb(Hsv {
+            h: a[0] * TAU,
+            s: a[1],
+            v: a[2],
+        }));
         Ok(())
     })
 }
@@ -1012,7 +1219,11 @@ pub fn RGB_to_HSL<'py>(py: Python<'py>, RGB: &Bound<'py, PyAny>) -> PyResult<Bou
 pub fn HSL_to_RGB<'py>(py: Python<'py>, HSL: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     let x = arrays::vectors(HSL, 3, "HSL")?;
     arrays::map1(py, "HSL_to_RGB", &x, Some(3), |a, o| {
-        o.copy_from_slice(&hsv::hsl_to_rgb(Hsl { h: a[0] * TAU, s: a[1], l: a[2] }));
+        o.copy_from_slice(&hsv::hsl_to_rgb(Hsl {
+            h: a[0] * TAU,
+            s: a[1],
+            l: a[2],
+        }));
         Ok(())
     })
 }
@@ -1102,13 +1313,20 @@ fn range_of(bits: i64, legal: bool, argument: &str, function: &str) -> PyResult<
     if !legal {
         return Ok(Range::Full);
     }
-    let bits = u32::try_from(bits)
-        .map_err(|_| errors::invalid(function, format!("{argument}: expected a bit depth, got {bits}")))?;
+    let bits = u32::try_from(bits).map_err(|_| {
+        errors::invalid(
+            function,
+            format!("{argument}: expected a bit depth, got {bits}"),
+        )
+    })?;
     Ok(Range::Legal { bits })
 }
 
 fn unsupported(function: &str, what: &str) -> PyErr {
-    errors::invalid(function, format!("{what} is not supported (float code values only)"))
+    errors::invalid(
+        function,
+        format!("{what} is not supported (float code values only)"),
+    )
 }
 
 /// Converts R'G'B' values to Y'CbCr.
@@ -1204,7 +1422,11 @@ pub fn YCbCr_to_RGB<'py>(
 
 /// A CCTF by colour-science's name (or the library's), with colour's
 /// keyword arguments applied.
-fn transfer_arg(function: &str, kwargs: Option<&Bound<'_, PyDict>>, caller: &str) -> PyResult<Transfer> {
+fn transfer_arg(
+    function: &str,
+    kwargs: Option<&Bound<'_, PyDict>>,
+    caller: &str,
+) -> PyResult<Transfer> {
     let key = function.trim().to_ascii_lowercase();
     let mut t = match key.as_str() {
         "srgb" => Transfer::Srgb,
@@ -1237,11 +1459,16 @@ fn transfer_arg(function: &str, kwargs: Option<&Bound<'_, PyDict>>, caller: &str
             ("L_p", Transfer::St2084 { peak }) => {
                 let p = kw_f64(&v, "L_p", caller)?;
                 if p <= 0.0 {
-                    return Err(errors::invalid(caller, format!("L_p: must be positive, got {p}")));
+                    return Err(errors::invalid(
+                        caller,
+                        format!("L_p: must be positive, got {p}"),
+                    ));
                 }
                 *peak = p;
             }
-            ("is_12_bits_system", Transfer::Bt2020 { twelve_bit }) => *twelve_bit = kw_bool(&v, &k, caller)?,
+            ("is_12_bits_system", Transfer::Bt2020 { twelve_bit }) => {
+                *twelve_bit = kw_bool(&v, &k, caller)?
+            }
             ("L_B", Transfer::Bt1886 { l_b, .. }) => *l_b = kw_f64(&v, "L_B", caller)?,
             ("L_W", Transfer::Bt1886 { l_w, .. }) => *l_w = kw_f64(&v, "L_W", caller)?,
             ("negative_number_handling", _) => {
@@ -1257,7 +1484,9 @@ fn transfer_arg(function: &str, kwargs: Option<&Bound<'_, PyDict>>, caller: &str
             _ => {
                 return Err(errors::invalid(
                     caller,
-                    format!("unsupported keyword argument {k:?} (supported: L_p, is_12_bits_system, L_B, L_W)"),
+                    format!(
+                        "unsupported keyword argument {k:?} (supported: L_p, is_12_bits_system, L_B, L_W)"
+                    ),
                 ));
             }
         }
@@ -1292,6 +1521,9 @@ pub fn cctf_encoding<'py>(
     const NAME: &str = "cctf_encoding";
     let t = transfer_arg(&function, kwargs, NAME)?;
     let x = arrays::scalars(value, "value")?;
+    if let (true, [v]) = (x.lead.is_empty(), x.as_slice()) {
+        return Ok(PyFloat::new(py, t.encode(*v)).into_any());
+    }
     arrays::map1(py, NAME, &x, None, |a, o| {
         o[0] = t.encode(a[0]);
         Ok(())
@@ -1315,6 +1547,9 @@ pub fn cctf_decoding<'py>(
     const NAME: &str = "cctf_decoding";
     let t = transfer_arg(&function, kwargs, NAME)?;
     let x = arrays::scalars(value, "value")?;
+    if let (true, [v]) = (x.lead.is_empty(), x.as_slice()) {
+        return Ok(PyFloat::new(py, t.decode(*v)).into_any());
+    }
     arrays::map1(py, NAME, &x, None, |a, o| {
         o[0] = t.decode(a[0]);
         Ok(())
@@ -1344,10 +1579,18 @@ fn von_kries<'py>(
             Ok(())
         });
     }
-    arrays::map_n(py, name, &[(&x, "XYZ"), (&w, "XYZ_w"), (&wr, "XYZ_wr")], Some(3), |a, o| {
-        o.copy_from_slice(&adaptation::adapt(xyz_of(a[0]), xyz_of(a[1]), xyz_of(a[2]), cat).to_array());
-        Ok(())
-    })
+    arrays::map_n(
+        py,
+        name,
+        &[(&x, "XYZ"), (&w, "XYZ_w"), (&wr, "XYZ_wr")],
+        Some(3),
+        |a, o| {
+            o.copy_from_slice(
+                &adaptation::adapt(xyz_of(a[0]), xyz_of(a[1]), xyz_of(a[2]), cat).to_array(),
+            );
+            Ok(())
+        },
+    )
 }
 
 /// Adapts CIE XYZ tristimulus values from a test white to a reference white.
@@ -1385,7 +1628,9 @@ pub fn chromatic_adaptation<'py>(
         _ => {
             return Err(errors::invalid(
                 NAME,
-                format!("method {method:?} is not available; the methods are 'Von Kries' and 'Zhai 2018' (D_d = 1, XYZ_wo = XYZ_wr)"),
+                format!(
+                    "method {method:?} is not available; the methods are 'Von Kries' and 'Zhai 2018' (D_d = 1, XYZ_wo = XYZ_wr)"
+                ),
             ));
         }
     };
@@ -1413,9 +1658,14 @@ pub fn chromatic_adaptation<'py>(
     let x = arrays::vectors(XYZ, 3, "XYZ")?;
     let w = arrays::vectors(XYZ_w, 3, "XYZ_w")?;
     let wr = arrays::vectors(XYZ_wr, 3, "XYZ_wr")?;
-    let wo = wo.map(|o| arrays::vectors(&o, 3, "XYZ_wo").map(|v| v.as_slice().to_vec())).transpose()?;
+    let wo = wo
+        .map(|o| arrays::vectors(&o, 3, "XYZ_wo").map(|v| v.as_slice().to_vec()))
+        .transpose()?;
     let (Some(a), Some(b)) = (w.single(), wr.single()) else {
-        return Err(errors::invalid(NAME, "Zhai 2018: single whites XYZ_w and XYZ_wr only"));
+        return Err(errors::invalid(
+            NAME,
+            "Zhai 2018: single whites XYZ_w and XYZ_wr only",
+        ));
     };
     if d_d != 1.0 || wo.as_deref() != Some(b) {
         return Err(errors::invalid(
@@ -1423,7 +1673,9 @@ pub fn chromatic_adaptation<'py>(
             "Zhai 2018: only the one-step form D_d = 1 with XYZ_wo = XYZ_wr is supported",
         ));
     }
-    let m = matrix_rows(&adaptation::dst_from_src_partial(xyz_of(a), xyz_of(b), cat, d_b).or_value_error(NAME)?);
+    let m = matrix_rows(
+        &adaptation::dst_from_src_partial(xyz_of(a), xyz_of(b), cat, d_b).or_value_error(NAME)?,
+    );
     arrays::map1(py, NAME, &x, Some(3), |v, o| {
         apply(&m, v, o);
         Ok(())
@@ -1473,10 +1725,20 @@ pub fn matrix_chromatic_adaptation_VonKries<'py>(
     let cat = transform_arg(&transform, NAME)?;
     let w = arrays::vectors(XYZ_w, 3, "XYZ_w")?;
     let wr = arrays::vectors(XYZ_wr, 3, "XYZ_wr")?;
-    let flat = arrays::map_n(py, NAME, &[(&w, "XYZ_w"), (&wr, "XYZ_wr")], Some(9), |a, o| {
-        o.copy_from_slice(&matrix_rows(&adaptation::dst_from_src(xyz_of(a[0]), xyz_of(a[1]), cat)));
-        Ok(())
-    })?;
+    let flat = arrays::map_n(
+        py,
+        NAME,
+        &[(&w, "XYZ_w"), (&wr, "XYZ_wr")],
+        Some(9),
+        |a, o| {
+            o.copy_from_slice(&matrix_rows(&adaptation::dst_from_src(
+                xyz_of(a[0]),
+                xyz_of(a[1]),
+                cat,
+            )));
+            Ok(())
+        },
+    )?;
     let mut shape: Vec<usize> = flat.getattr("shape")?.extract()?;
     shape.pop();
     shape.extend([3, 3]);
@@ -1485,6 +1747,33 @@ pub fn matrix_chromatic_adaptation_VonKries<'py>(
 
 // ---------------------------------------------------------------------------
 // Colour difference
+
+/// colour-science's ΔE method names (lowercase), the first four ours.
+const DELTA_E_NAMES: &[&str] = &[
+    "cie 1976",
+    "cie1976",
+    "cie 1994",
+    "cie1994",
+    "cie 2000",
+    "cie2000",
+    "cmc",
+    "itp",
+    "cam02-lcd",
+    "cam02-scd",
+    "cam02-ucs",
+    "cam16-lcd",
+    "cam16-scd",
+    "cam16-ucs",
+    "din99",
+    "hyab",
+    "hych",
+];
+
+/// The entry of `keys` equal to `name` ignoring ASCII case (no allocation).
+fn colour_key(name: &str, keys: &[&'static str]) -> Option<&'static str> {
+    let name = name.trim();
+    keys.iter().copied().find(|k| k.eq_ignore_ascii_case(name))
+}
 
 /// A ΔE method by colour-science's name (or the library's), with colour's
 /// keywords `textiles` (CIE 1994, CIE 2000) and `l`, `c` (CMC).
@@ -1507,32 +1796,45 @@ fn method_arg(method: &str, kwargs: Option<&Bound<'_, PyDict>>, caller: &str) ->
         }
     }
     let textiles = textiles.unwrap_or(false);
-    let m = match method.trim().to_ascii_lowercase().as_str() {
-        "cie 1976" | "cie1976" => Method::Cie1976,
-        "cie 1994" | "cie1994" => Method::Cie1994(if textiles { Application::Textiles } else { Application::GraphicArts }),
-        "cie 2000" | "cie2000" => Method::Ciede2000 {
+    let m = match colour_key(method, DELTA_E_NAMES) {
+        Some("cie 1976" | "cie1976") => Method::Cie1976,
+        Some("cie 1994" | "cie1994") => Method::Cie1994(if textiles {
+            Application::Textiles
+        } else {
+            Application::GraphicArts
+        }),
+        Some("cie 2000" | "cie2000") => Method::Ciede2000 {
             k_l: if textiles { 2.0 } else { 1.0 },
             k_c: 1.0,
             k_h: 1.0,
         },
-        "cmc" => Method::Cmc { l: 2.0, c: 1.0 },
-        "itp" | "cam02-lcd" | "cam02-scd" | "cam02-ucs" | "cam16-lcd" | "cam16-scd" | "cam16-ucs" | "din99"
-        | "hyab" | "hych" => {
+        Some("cmc") => Method::Cmc { l: 2.0, c: 1.0 },
+        Some(_) => {
             return Err(errors::invalid(
                 caller,
-                format!("method {method:?} is not available; the methods are CIE 1976, CIE 1994, CIE 2000, CMC"),
+                format!(
+                    "method {method:?} is not available; the methods are CIE 1976, CIE 1994, CIE 2000, CMC"
+                ),
             ));
         }
         _ => Method::named(method).map_err(|e| {
-            errors::invalid(caller, format!("{e}; colour-science's names: CIE 1976, CIE 1994, CIE 2000, CMC"))
+            errors::invalid(
+                caller,
+                format!("{e}; colour-science's names: CIE 1976, CIE 1994, CIE 2000, CMC"),
+            )
         })?,
     };
     Ok(match m {
-        Method::Cmc { l: l0, c: c0 } => Method::Cmc { l: l.unwrap_or(l0), c: c.unwrap_or(c0) },
+        Method::Cmc { l: l0, c: c0 } => Method::Cmc {
+            l: l.unwrap_or(l0),
+            c: c.unwrap_or(c0),
+        },
         m => m,
     })
 }
 
+/// ΔE of `a` against `b`: the many-pairs kernel for equal shapes, else
+/// `pair` per broadcast element.
 fn delta_e_of<'py>(
     py: Python<'py>,
     name: &str,
@@ -1540,20 +1842,39 @@ fn delta_e_of<'py>(
     b: &Bound<'py, PyAny>,
     names: (&str, &str),
     method: Method,
+    pair: impl Fn(Lab, Lab) -> f64 + Sync,
 ) -> PyResult<Bound<'py, PyAny>> {
     let x = arrays::vectors(a, 3, names.0)?;
     let y = arrays::vectors(b, 3, names.1)?;
-    if x.lead == y.lead && !x.lead.is_empty() {
-        // Pairs of equal shape: the library's many-pairs kernel (vectorised
-        // CIEDE2000, both cores above 2^15 pairs).
+    if x.lead.is_empty() && y.lead.is_empty() {
+        // One pair: a Python float, without an array in between.
+        return Ok(PyFloat::new(py, pair(lab_of(x.as_slice()), lab_of(y.as_slice()))).into_any());
+    }
+    // Pairs of equal shape, or one colour against many: the library's
+    // many-pairs kernel (vectorised CIEDE2000, both cores above 2^15 pairs),
+    // the single colour repeated.
+    let lead = if x.lead == y.lead && !x.lead.is_empty() {
+        Some(&x.lead)
+    } else if one(&x, &y).is_some() {
+        Some(&y.lead)
+    } else if one(&y, &x).is_some() {
+        Some(&x.lead)
+    } else {
+        None
+    };
+    if let Some(lead) = lead {
+        let n: usize = lead.iter().product();
         let (p, q) = (x.as_slice(), y.as_slice());
-        return arrays::new_array(py, &x.lead, None, |out| {
-            let labs = |v: &[f64]| v.chunks_exact(3).map(lab_of).collect::<Vec<Lab>>();
+        return arrays::new_array(py, lead, None, |out| {
+            let labs = |v: &[f64]| match v {
+                [l, a, b] => vec![Lab::new(*l, *a, *b); n],
+                _ => v.chunks_exact(3).map(lab_of).collect::<Vec<Lab>>(),
+            };
             difference::delta_e_many(&labs(p), &labs(q), method, out).or_value_error(name)
         });
     }
     arrays::map_n(py, name, &[(&x, names.0), (&y, names.1)], None, |v, o| {
-        o[0] = difference::delta_e(lab_of(v[0]), lab_of(v[1]), method);
+        o[0] = pair(lab_of(v[0]), lab_of(v[1]));
         Ok(())
     })
 }
@@ -1583,7 +1904,9 @@ pub fn delta_E<'py>(
     kwargs: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let m = method_arg(&method, kwargs, "delta_E")?;
-    delta_e_of(py, "delta_E", a, b, ("a", "b"), m)
+    delta_e_of(py, "delta_E", a, b, ("a", "b"), m, |p, q| {
+        difference::delta_e(p, q, m)
+    })
 }
 
 /// Returns ΔE*ab (CIE 1976) between two CIE L*a*b* arrays.
@@ -1598,7 +1921,15 @@ pub fn delta_E_CIE1976<'py>(
     Lab_1: &Bound<'py, PyAny>,
     Lab_2: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    delta_e_of(py, "delta_E_CIE1976", Lab_1, Lab_2, ("Lab_1", "Lab_2"), Method::Cie1976)
+    delta_e_of(
+        py,
+        "delta_E_CIE1976",
+        Lab_1,
+        Lab_2,
+        ("Lab_1", "Lab_2"),
+        Method::Cie1976,
+        cie1976::delta_e_1976,
+    )
 }
 
 /// Returns ΔE*94 (CIE 1994) between two CIE L*a*b* arrays.
@@ -1615,8 +1946,20 @@ pub fn delta_E_CIE1994<'py>(
     Lab_2: &Bound<'py, PyAny>,
     textiles: bool,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let app = if textiles { Application::Textiles } else { Application::GraphicArts };
-    delta_e_of(py, "delta_E_CIE1994", Lab_1, Lab_2, ("Lab_1", "Lab_2"), Method::Cie1994(app))
+    let app = if textiles {
+        Application::Textiles
+    } else {
+        Application::GraphicArts
+    };
+    delta_e_of(
+        py,
+        "delta_E_CIE1994",
+        Lab_1,
+        Lab_2,
+        ("Lab_1", "Lab_2"),
+        Method::Cie1994(app),
+        |p, q| cie1994::delta_e_1994(p, q, app),
+    )
 }
 
 /// Returns ΔE00 (CIEDE2000) between two CIE L*a*b* arrays.
@@ -1633,8 +1976,31 @@ pub fn delta_E_CIE2000<'py>(
     Lab_2: &Bound<'py, PyAny>,
     textiles: bool,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let m = Method::Ciede2000 { k_l: if textiles { 2.0 } else { 1.0 }, k_c: 1.0, k_h: 1.0 };
-    delta_e_of(py, "delta_E_CIE2000", Lab_1, Lab_2, ("Lab_1", "Lab_2"), m)
+    let m = Method::Ciede2000 {
+        k_l: if textiles { 2.0 } else { 1.0 },
+        k_c: 1.0,
+        k_h: 1.0,
+    };
+    let k = ciede2000::Weights {
+        k_l: if textiles { 2.0 } else { 1.0 },
+        k_c: 1.0,
+        k_h: 1.0,
+    };
+    delta_e_of(
+        py,
+        "delta_E_CIE2000",
+        Lab_1,
+        Lab_2,
+        ("Lab_1", "Lab_2"),
+        m,
+        |p, q| {
+            if textiles {
+                ciede2000::delta_e_2000_weighted(p, q, k)
+            } else {
+                ciede2000::delta_e_2000(p, q)
+            }
+        },
+    )
 }
 
 /// Returns ΔE CMC(l:c) between two CIE L*a*b* arrays.
@@ -1652,7 +2018,15 @@ pub fn delta_E_CMC<'py>(
     l: f64,
     c: f64,
 ) -> PyResult<Bound<'py, PyAny>> {
-    delta_e_of(py, "delta_E_CMC", Lab_1, Lab_2, ("Lab_1", "Lab_2"), Method::Cmc { l, c })
+    delta_e_of(
+        py,
+        "delta_E_CMC",
+        Lab_1,
+        Lab_2,
+        ("Lab_1", "Lab_2"),
+        Method::Cmc { l, c },
+        |p, q| cmc::delta_e_cmc(p, q, l, c),
+    )
 }
 
 // ---------------------------------------------------------------------------
@@ -1754,7 +2128,11 @@ impl PyRgbSpace {
 #[pyo3(signature = (name, derived=false))]
 pub fn rgb_space(name: &Bound<'_, PyAny>, derived: bool) -> PyResult<PyRgbSpace> {
     let s = space_arg(name, "name", "rgb_space")?;
-    let s = if derived { s.with_derived_matrices() } else { s };
+    let s = if derived {
+        s.with_derived_matrices()
+    } else {
+        s
+    };
     let p = s.primaries();
     let w = s.white();
     Ok(PyRgbSpace {
@@ -1770,16 +2148,26 @@ pub fn rgb_space(name: &Bound<'_, PyAny>, derived: bool) -> PyResult<PyRgbSpace>
 }
 
 /// The names of the library's RGB colourspaces (``rgb_space``'s names).
+///
+/// Reference: each space's standard (see ``rgb_space``).
 #[pyfunction]
 pub fn rgb_space_names() -> Vec<&'static str> {
     RgbSpace::names()
 }
 
 fn yiq_arg(name: &str, function: &str) -> PyResult<YiqMatrix> {
-    match name.trim().to_ascii_lowercase().replace([' ', '-', '_'], "").as_str() {
+    match name
+        .trim()
+        .to_ascii_lowercase()
+        .replace([' ', '-', '_'], "")
+        .as_str()
+    {
         "fcc1953" | "fcc" => Ok(YiqMatrix::Fcc1953),
         "ntsc" => Ok(YiqMatrix::Ntsc),
-        _ => Err(errors::invalid(function, format!("unknown YIQ matrix {name:?}; the matrices are fcc1953, ntsc"))),
+        _ => Err(errors::invalid(
+            function,
+            format!("unknown YIQ matrix {name:?}; the matrices are fcc1953, ntsc"),
+        )),
     }
 }
 
@@ -1792,7 +2180,11 @@ fn yiq_arg(name: &str, function: &str) -> PyResult<YiqMatrix> {
 /// Reference: FCC (1953) NTSC colour television standard; Python's colorsys.
 #[pyfunction]
 #[pyo3(signature = (RGB, matrix=String::from("fcc1953")), text_signature = "(RGB, matrix='fcc1953')")]
-pub fn RGB_to_YIQ<'py>(py: Python<'py>, RGB: &Bound<'py, PyAny>, matrix: String) -> PyResult<Bound<'py, PyAny>> {
+pub fn RGB_to_YIQ<'py>(
+    py: Python<'py>,
+    RGB: &Bound<'py, PyAny>,
+    matrix: String,
+) -> PyResult<Bound<'py, PyAny>> {
     const NAME: &str = "RGB_to_YIQ";
     let m = yiq_arg(&matrix, NAME)?;
     let x = arrays::vectors(RGB, 3, "RGB")?;
@@ -1810,7 +2202,11 @@ pub fn RGB_to_YIQ<'py>(py: Python<'py>, RGB: &Bound<'py, PyAny>, matrix: String)
 /// Reference: FCC (1953); Python's colorsys.
 #[pyfunction]
 #[pyo3(signature = (YIQ, matrix=String::from("fcc1953")), text_signature = "(YIQ, matrix='fcc1953')")]
-pub fn YIQ_to_RGB<'py>(py: Python<'py>, YIQ: &Bound<'py, PyAny>, matrix: String) -> PyResult<Bound<'py, PyAny>> {
+pub fn YIQ_to_RGB<'py>(
+    py: Python<'py>,
+    YIQ: &Bound<'py, PyAny>,
+    matrix: String,
+) -> PyResult<Bound<'py, PyAny>> {
     const NAME: &str = "YIQ_to_RGB";
     let m = yiq_arg(&matrix, NAME)?;
     let x = arrays::vectors(YIQ, 3, "YIQ")?;
@@ -1916,7 +2312,10 @@ pub fn convert<'py>(
 #[pyfunction]
 #[pyo3(signature = (transform=String::from("CAT02")), text_signature = "(transform='CAT02')")]
 pub fn cone_from_xyz<'py>(py: Python<'py>, transform: String) -> PyResult<Bound<'py, PyAny>> {
-    matrix_out(py, &transform_arg(&transform, "cone_from_xyz")?.cone_from_xyz())
+    matrix_out(
+        py,
+        &transform_arg(&transform, "cone_from_xyz")?.cone_from_xyz(),
+    )
 }
 
 /// The matrix of incomplete adaptation with degree ``D`` (CIECAM02, CAM16).
@@ -1967,10 +2366,16 @@ pub fn degree_of_adaptation<'py>(
 ) -> PyResult<Bound<'py, PyAny>> {
     let f = arrays::scalars(F, "F")?;
     let l = arrays::scalars(L_A, "L_A")?;
-    arrays::map_n(py, "degree_of_adaptation", &[(&f, "F"), (&l, "L_A")], None, |a, o| {
-        o[0] = adaptation::degree_of_adaptation(a[0][0], a[1][0]);
-        Ok(())
-    })
+    arrays::map_n(
+        py,
+        "degree_of_adaptation",
+        &[(&f, "F"), (&l, "L_A")],
+        None,
+        |a, o| {
+            o[0] = adaptation::degree_of_adaptation(a[0][0], a[1][0]);
+            Ok(())
+        },
+    )
 }
 
 /// The published xy of an illuminant for a standard observer.
@@ -1984,7 +2389,11 @@ pub fn degree_of_adaptation<'py>(
 /// Reference: CIE 015:2018, Tables 9.1 and 9.2.
 #[pyfunction]
 #[pyo3(signature = (name, observer=String::from("CIE 1931 2 Degree Standard Observer")), text_signature = "(name, observer='CIE 1931 2 Degree Standard Observer')")]
-pub fn illuminant_xy<'py>(py: Python<'py>, name: String, observer: String) -> PyResult<Bound<'py, PyAny>> {
+pub fn illuminant_xy<'py>(
+    py: Python<'py>,
+    name: String,
+    observer: String,
+) -> PyResult<Bound<'py, PyAny>> {
     let xy = datasets::illuminant_xy(&name, &observer).or_value_error("illuminant_xy")?;
     arrays::from_vec(py, vec![xy.x, xy.y], &[2])
 }
@@ -2020,7 +2429,8 @@ pub fn hex_parse<'py>(py: Python<'py>, HEX: &Bound<'py, PyAny>) -> PyResult<Boun
         let s: String = item?
             .extract()
             .map_err(|_| errors::invalid(NAME, format!("HEX: item {i} is not a string")))?;
-        let v = hex::parse(&s).map_err(|e| errors::invalid(NAME, format!("{e} (at index [{i}])")))?;
+        let v =
+            hex::parse(&s).map_err(|e| errors::invalid(NAME, format!("{e} (at index [{i}])")))?;
         out.extend(v);
         n += 1;
     }
@@ -2044,7 +2454,9 @@ pub fn hex_format<'py>(py: Python<'py>, RGB: &Bound<'py, PyAny>) -> PyResult<Bou
         .as_slice()
         .chunks_exact(3)
         .enumerate()
-        .map(|(i, c)| hex::format(arr3(c)).map_err(|e| errors::invalid(NAME, format!("{e} (at index [{i}])"))))
+        .map(|(i, c)| {
+            hex::format(arr3(c)).map_err(|e| errors::invalid(NAME, format!("{e} (at index [{i}])")))
+        })
         .collect::<PyResult<Vec<String>>>()?;
     match (x.lead.len(), texts.as_slice()) {
         (0, [one]) => Ok(PyString::new(py, one).into_any()),
@@ -2061,7 +2473,10 @@ pub fn hex_format<'py>(py: Python<'py>, RGB: &Bound<'py, PyAny>) -> PyResult<Bou
 /// Reference: CIE 015:2018, §8.1.
 #[pyfunction]
 #[pyo3(signature = (uv))]
-pub fn uv1960_to_uv1976<'py>(py: Python<'py>, uv: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+pub fn uv1960_to_uv1976<'py>(
+    py: Python<'py>,
+    uv: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyAny>> {
     let x = arrays::vectors(uv, 2, "uv")?;
     arrays::map1(py, "uv1960_to_uv1976", &x, Some(2), |a, o| {
         let p = Uv1960 { u: a[0], v: a[1] }.to_1976();
@@ -2075,7 +2490,10 @@ pub fn uv1960_to_uv1976<'py>(py: Python<'py>, uv: &Bound<'py, PyAny>) -> PyResul
 /// Reference: CIE 015:2018, §8.1.
 #[pyfunction]
 #[pyo3(signature = (uv))]
-pub fn uv1976_to_uv1960<'py>(py: Python<'py>, uv: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+pub fn uv1976_to_uv1960<'py>(
+    py: Python<'py>,
+    uv: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyAny>> {
     let x = arrays::vectors(uv, 2, "uv")?;
     arrays::map1(py, "uv1976_to_uv1960", &x, Some(2), |a, o| {
         let p = Uv1976 { u: a[0], v: a[1] }.to_1960();
@@ -2086,9 +2504,16 @@ pub fn uv1976_to_uv1960<'py>(py: Python<'py>, uv: &Bound<'py, PyAny>) -> PyResul
 
 // -- the dtype-preserving bulk kernels ---------------------------------------
 
+/// Triples of `T` and their leading shape.
+type Typed<T> = (Vec<[T; 3]>, Vec<usize>);
+
 /// A numpy array of `T` whose last axis has 3 values, read contiguously:
 /// `(values, leading shape)`.
-fn typed_triples<T: Element + Copy>(obj: &Bound<'_, PyAny>, name: &str, function: &str) -> PyResult<Option<(Vec<[T; 3]>, Vec<usize>)>> {
+fn typed_triples<T: Element + Copy>(
+    obj: &Bound<'_, PyAny>,
+    name: &str,
+    function: &str,
+) -> PyResult<Option<Typed<T>>> {
     let Ok(a) = obj.cast::<PyArrayDyn<T>>() else {
         return Ok(None);
     };
@@ -2107,7 +2532,11 @@ fn typed_triples<T: Element + Copy>(obj: &Bound<'_, PyAny>, name: &str, function
 }
 
 /// A new array of `T` of shape `lead + [3]` from triples.
-fn typed_out<'py, T: Element + Copy>(py: Python<'py>, values: Vec<[T; 3]>, lead: &[usize]) -> PyResult<Bound<'py, PyAny>> {
+fn typed_out<'py, T: Element + Copy>(
+    py: Python<'py>,
+    values: Vec<[T; 3]>,
+    lead: &[usize],
+) -> PyResult<Bound<'py, PyAny>> {
     let mut shape = lead.to_vec();
     shape.push(3);
     arrays::from_vec(py, values.into_iter().flatten().collect(), &shape)
@@ -2151,17 +2580,25 @@ pub fn srgb_to_lab<'py>(
         }
     };
     let is_srgb = colourspace.is_none();
-    let kernel = || if is_srgb { SrgbToLab::new(white) } else { SrgbToLab::with_space(&space, white) };
+    let kernel = || {
+        if is_srgb {
+            SrgbToLab::new(white)
+        } else {
+            SrgbToLab::with_space(&space, white)
+        }
+    };
     if let Some((src, lead)) = typed_triples::<u8>(RGB, "RGB", NAME)? {
         let k = kernel();
         let mut out = vec![[0f32; 3]; src.len()];
-        py.detach(|| k.u8_to_f32(&src, &mut out)).or_value_error(NAME)?;
+        py.detach(|| k.u8_to_f32(&src, &mut out))
+            .or_value_error(NAME)?;
         return typed_out(py, out, &lead);
     }
     if let Some((src, lead)) = typed_triples::<f32>(RGB, "RGB", NAME)? {
         let k = kernel();
         let mut out = vec![[0f32; 3]; src.len()];
-        py.detach(|| k.f32_to_f32(&src, &mut out)).or_value_error(NAME)?;
+        py.detach(|| k.f32_to_f32(&src, &mut out))
+            .or_value_error(NAME)?;
         return typed_out(py, out, &lead);
     }
     let x = arrays::vectors(RGB, 3, "RGB")?;
@@ -2195,7 +2632,8 @@ pub fn xyz_to_lab<'py>(
     let k = XyzToLab::new(white_of(w));
     if let Some((src, lead)) = typed_triples::<f32>(XYZ, "XYZ", NAME)? {
         let mut out = vec![[0f32; 3]; src.len()];
-        py.detach(|| k.f32_to_f32(&src, &mut out)).or_value_error(NAME)?;
+        py.detach(|| k.f32_to_f32(&src, &mut out))
+            .or_value_error(NAME)?;
         return typed_out(py, out, &lead);
     }
     let x = arrays::vectors(XYZ, 3, "XYZ")?;
@@ -2239,13 +2677,23 @@ pub fn rgb_transform<'py>(
             apply_cctf_decoding,
             apply_cctf_encoding,
         ),
-        (Some(s), None) => RgbTransform::to_xyz(&space_arg(s, "source", NAME)?, apply_cctf_decoding),
-        (None, Some(d)) => RgbTransform::from_xyz(&space_arg(d, "target", NAME)?, apply_cctf_encoding),
-        (None, None) => return Err(errors::invalid(NAME, "needs a source or a target colourspace")),
+        (Some(s), None) => {
+            RgbTransform::to_xyz(&space_arg(s, "source", NAME)?, apply_cctf_decoding)
+        }
+        (None, Some(d)) => {
+            RgbTransform::from_xyz(&space_arg(d, "target", NAME)?, apply_cctf_encoding)
+        }
+        (None, None) => {
+            return Err(errors::invalid(
+                NAME,
+                "needs a source or a target colourspace",
+            ));
+        }
     };
     if let Some((src, lead)) = typed_triples::<f32>(RGB, "RGB", NAME)? {
         let mut out = vec![[0f32; 3]; src.len()];
-        py.detach(|| t.f32_to_f32(&src, &mut out)).or_value_error(NAME)?;
+        py.detach(|| t.f32_to_f32(&src, &mut out))
+            .or_value_error(NAME)?;
         return typed_out(py, out, &lead);
     }
     let x = arrays::vectors(RGB, 3, "RGB")?;
@@ -2265,7 +2713,8 @@ pub fn rgb_to_hsv<'py>(py: Python<'py>, RGB: &Bound<'py, PyAny>) -> PyResult<Bou
     const NAME: &str = "rgb_to_hsv";
     if let Some((src, lead)) = typed_triples::<f32>(RGB, "RGB", NAME)? {
         let mut out = vec![[0f32; 3]; src.len()];
-        py.detach(|| bulk::rgb_to_hsv_f32(&src, &mut out)).or_value_error(NAME)?;
+        py.detach(|| bulk::rgb_to_hsv_f32(&src, &mut out))
+            .or_value_error(NAME)?;
         return typed_out(py, out, &lead);
     }
     let x = arrays::vectors(RGB, 3, "RGB")?;

@@ -2,10 +2,30 @@
 
 from typing import Any, Optional, Sequence, Union
 
+import numpy as np
+import numpy.typing as npt
+
 from ._types import ArrayLike, NDArrayFloat
 
-__all__: list[str]
-LIBRARY_NAMES: list[str]
+#: The dtype-preserving kernels return float32 for float32 (or uint8) input.
+NDArrayFloating = npt.NDArray[np.floating[Any]]
+
+__all__ = ["CIE1960UCS_to_XYZ", "CIE1976UCS_to_XYZ", "CMY_to_CMYK", "CMY_to_RGB",
+    "CMYK_to_CMY", "HSL_to_RGB", "HSV_to_RGB", "LCHab_to_Lab", "LCHuv_to_Luv", "Lab_to_LCHab",
+    "Lab_to_XYZ", "Luv_to_LCHuv", "Luv_to_XYZ", "Luv_to_uv", "Luv_uv_to_xy", "RGB_to_CMY",
+    "RGB_to_HSL", "RGB_to_HSV", "RGB_to_RGB", "RGB_to_XYZ", "RGB_to_YCbCr", "UCS_to_XYZ",
+    "UCS_to_uv", "UCS_uv_to_xy", "XYZ_to_CIE1960UCS", "XYZ_to_CIE1976UCS", "XYZ_to_Lab",
+    "XYZ_to_Luv", "XYZ_to_RGB", "XYZ_to_UCS", "XYZ_to_sRGB", "XYZ_to_xy", "XYZ_to_xyY",
+    "YCbCr_to_RGB", "cctf_decoding", "cctf_encoding", "chromatic_adaptation",
+    "chromatic_adaptation_VonKries", "delta_E", "delta_E_CIE1976", "delta_E_CIE1994",
+    "delta_E_CIE2000", "delta_E_CMC", "matrix_chromatic_adaptation_VonKries",
+    "matrix_RGB_to_RGB", "normalised_primary_matrix", "sRGB_to_XYZ", "uv_to_UCS",
+    "xy_to_Luv_uv", "xy_to_UCS_uv", "xy_to_XYZ", "xyY_to_XYZ"]
+LIBRARY_NAMES = ["RgbSpace", "RGB_to_YIQ", "YIQ_to_RGB", "cone_from_xyz", "convert",
+    "degree_of_adaptation", "dst_from_src_partial", "hex_format", "hex_parse",
+    "illuminant_names", "illuminant_xy", "matrix_RGB_to_YIQ", "matrix_YIQ_to_RGB", "rgb_space",
+    "rgb_space_names", "rgb_to_hsv", "rgb_transform", "srgb_to_lab", "uv1960_to_uv1976",
+    "uv1976_to_uv1960", "xyz_to_lab"]
 
 #: A colourspace: colour's name ("sRGB", "Display P3"…), an RgbSpace, or
 #: any object with a ``.name`` (colour's RGB_Colourspace).
@@ -126,10 +146,10 @@ def hex_format(RGB: ArrayLike) -> Union[str, list[str]]: ...
 def uv1960_to_uv1976(uv: ArrayLike) -> NDArrayFloat: ...
 def uv1976_to_uv1960(uv: ArrayLike) -> NDArrayFloat: ...
 def srgb_to_lab(RGB: ArrayLike, illuminant: Optional[ArrayLike] = ...,
-                colourspace: Optional[ColourspaceLike] = ...) -> NDArrayFloat: ...
-def xyz_to_lab(XYZ: ArrayLike, illuminant: Optional[ArrayLike] = ...) -> NDArrayFloat: ...
+                colourspace: Optional[ColourspaceLike] = ...) -> NDArrayFloating: ...
+def xyz_to_lab(XYZ: ArrayLike, illuminant: Optional[ArrayLike] = ...) -> NDArrayFloating: ...
 def rgb_transform(RGB: ArrayLike, source: Optional[ColourspaceLike] = ...,
                   target: Optional[ColourspaceLike] = ...,
                   chromatic_adaptation_transform: Optional[str] = ...,
-                  apply_cctf_decoding: bool = ..., apply_cctf_encoding: bool = ...) -> NDArrayFloat: ...
-def rgb_to_hsv(RGB: ArrayLike) -> NDArrayFloat: ...
+                  apply_cctf_decoding: bool = ..., apply_cctf_encoding: bool = ...) -> NDArrayFloating: ...
+def rgb_to_hsv(RGB: ArrayLike) -> NDArrayFloating: ...
