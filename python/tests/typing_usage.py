@@ -30,4 +30,6 @@ def spectra() -> npt.NDArray[np.float64]:
 
 
 def temperature() -> npt.NDArray[np.float64]:
-    return tristimulus.uv_to_CCT(np.array([0.1978, 0.3122]), method="Ohno 2013")
+    # [CCT, D_uv] here; methods that return the CCT alone give a float for one point.
+    cct = tristimulus.uv_to_CCT(np.array([0.1978, 0.3122]), method="Ohno 2013")
+    return np.asarray(cct, dtype=np.float64)
