@@ -1259,14 +1259,19 @@ def density_rows():
 
     rows = []
     D = S.WavelengthDensity
+    # The densities are built inside this row's recording, so their
+    # constructors count as reached.
+    row = Row("spectrum.WavelengthDensity.pdf (closed forms)",
+              "1/(b−a); pbrt's 0.0039398042/cosh²(0.0072(λ−538)); the cell averages of f",
+              SAME_ALGORITHM, kind="independent")
 
     def bump(l):
         return float(np.exp(-0.5 * ((l - 550.0) / 40.0) ** 2) + 0.1 * np.exp(-0.5 * ((l - 440.0) / 10.0) ** 2))
 
     densities = {
-        "uniform 380–780": (D.uniform(380, 780), (380.0, 780.0),
+        "uniform 380–780": (row.run(lambda: D.uniform(380, 780)), (380.0, 780.0),
                             lambda l: np.where((l >= 380) & (l <= 780), 1 / 400, 0.0)),
-        "visible (pbrt-v4)": (D.visible(), (360.0, 830.0),
+        "visible (pbrt-v4)": (row.run(D.visible), (360.0, 830.0),
                               lambda l: np.where((l >= 360) & (l <= 830),
                                                  0.0039398042 / np.cosh(0.0072 * (l - 538)) ** 2, 0.0)),
     }
@@ -1282,10 +1287,8 @@ def density_rows():
         i = np.clip(((l - lo) / (hi - lo) * cells).astype(int), 0, cells - 1)
         return np.where((l >= lo) & (l <= hi), table[i], 0.0)
 
-    densities["tabulated (94 cells)"] = (D.tabulated(lo, hi, cells, bump), (lo, hi), tab_pdf)
-    row = Row("spectrum.WavelengthDensity.pdf (closed forms)",
-              "1/(b−a); pbrt's 0.0039398042/cosh²(0.0072(λ−538)); the cell averages of f",
-              SAME_ALGORITHM, kind="independent")
+    densities["tabulated (94 cells)"] = (row.run(lambda: D.tabulated(lo, hi, cells, bump)),
+                                         (lo, hi), tab_pdf)
     for name, (d, (a, b), pdf) in densities.items():
         at = np.concatenate([RNG.uniform(a - 20, b + 20, 200), [a, b]])
         row.case(lambda d=d, at=at: d.pdf(at), pdf(at))
