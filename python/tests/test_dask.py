@@ -34,6 +34,14 @@ def srgb_to_lab(block):
     return tristimulus.XYZ_to_Lab(tristimulus.sRGB_to_XYZ(block))
 
 
+def digest(block):
+    """The first 8 bytes of a block's SHA-256, as an integer."""
+    import hashlib
+
+    return int.from_bytes(hashlib.sha256(np.ascontiguousarray(block).tobytes()).digest()[:8],
+                          "little")
+
+
 def spectra_to_xyz(block):
     return tristimulus.msds_to_XYZ(block, "CIE 1931 2 Degree Standard Observer", "D65",
                                    method="Integration", shape=SHAPE)
@@ -69,18 +77,28 @@ def test_an_image_converts_on_the_cluster_bit_for_bit(client, capsys):
 
     assert remote.shape == (SIZE, SIZE, 3) and remote.dtype == np.float64
     assert np.array_equal(remote, local), "the cluster's Lab differs from the single process's"
+
+    # The same work with only a digest of each block sent back: what the
+    # cluster costs without the 384 MiB trip home.
+    start = time.perf_counter()
+    digests = rgb.map_blocks(lambda b: np.array([[[digest(srgb_to_lab(b))]]], dtype=np.uint64),
+                             dtype=np.uint64, chunks=(1, 1, 1)).compute()
+    digest_only = time.perf_counter() - start
+    want = [digest(local[i:i + ROWS_PER_CHUNK]) for i in range(0, SIZE, ROWS_PER_CHUNK)]
+    assert digests.ravel().tolist() == want
     report(capsys, f"{SIZE}x{SIZE} sRGB -> Lab: one process {one_process:.3f} s; two-worker "
-                   f"cluster {cluster:.3f} s (including generating the chunks on the workers and "
-                   f"gathering {remote.nbytes / 2**20:.0f} MiB)")
+                   f"cluster {cluster:.3f} s (generating the chunks on the workers and gathering "
+                   f"{remote.nbytes / 2**20:.0f} MiB), {digest_only:.3f} s when each block "
+                   "returns only its SHA-256")
 
 
 def test_a_spectral_batch_converts_on_the_cluster_bit_for_bit(client, capsys):
-    wavelengths = np.arange(SHAPE[0], SHAPE[1] + 0.5, SHAPE[2])
-    rng = np.random.default_rng(17)
-    centres = rng.uniform(400, 700, (SPECTRA, 1))
-    widths = rng.uniform(10, 80, (SPECTRA, 1))
-    batch = 0.05 + np.exp(-0.5 * ((wavelengths - centres) / widths) ** 2)
-    chunked = da.from_array(batch, chunks=(SPECTRA // 8, wavelengths.size))
+    n_wavelengths = int(round((SHAPE[1] - SHAPE[0]) / SHAPE[2])) + 1
+    # Reflectances in [0, 1), generated on the workers chunk by chunk (the
+    # same numbers as a local compute, by dask's seeded generator).
+    chunked = da.random.default_rng(17).random((SPECTRA, n_wavelengths),
+                                               chunks=(SPECTRA // 8, n_wavelengths))
+    batch = chunked.compute(scheduler="synchronous")
 
     start = time.perf_counter()
     local = spectra_to_xyz(batch)
@@ -93,6 +111,6 @@ def test_a_spectral_batch_converts_on_the_cluster_bit_for_bit(client, capsys):
 
     assert remote.shape == (SPECTRA, 3)
     assert np.array_equal(remote, local), "the cluster's XYZ differs from the single process's"
-    report(capsys, f"{SPECTRA} spectra x {wavelengths.size} -> XYZ: one process "
+    report(capsys, f"{SPECTRA} spectra x {n_wavelengths} -> XYZ: one process "
                    f"{one_process * 1e3:.1f} ms; two-worker cluster {cluster * 1e3:.1f} ms "
-                   "(dominated by shipping the chunks)")
+                   "(including generating the chunks on the workers)")
