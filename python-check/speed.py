@@ -11,7 +11,9 @@ arrays, per core: tristimulus runs on one rayon thread
 (``RAYON_NUM_THREADS=1``, set before it is imported), colour-science is
 numpy on one thread. colour-science is timed with caching off (as its notes
 advise for timing) and, where its cache changes anything, with caching on,
-each stated. Times are the best of 7 repeats (``timeit``). Machines here are
+each stated. Times are the best of 7 calls (3 for calls over a second);
+colour-science's per-point methods are timed on fewer points (stated) and
+divided per point, since their cost per point does not depend on the count. Machines here are
 noisy: the ratio of the two, measured seconds apart, is the number to read.
 
 ``--library`` adds the older tables, which time the Rust library itself
@@ -82,12 +84,20 @@ def package():
     cmfs = colour.MSDS_CMFS["CIE 1931 2 Degree Standard Observer"]
     d65_sd = colour.SDS_ILLUMINANTS["D65"]
     batch = rng.uniform(0, 1, (10_000, 471))
-    uv = np.column_stack([rng.uniform(0.20, 0.30, n), rng.uniform(0.30, 0.36, n)])
+    # Chromaticities near the Planckian locus (2000–20000 K, |Duv| ≤ 0.02),
+    # inside every method's domain.
+    uv = tristimulus.CCT_to_uv(np.column_stack([rng.uniform(2000, 20000, n),
+                                                rng.uniform(-0.02, 0.02, n)]), method="Ohno 2013")
     xy = colour.UCS_uv_to_xy(uv)
     few = slice(0, 1000)  # colour-science's slow per-point methods are timed on 10^3 and scaled
+    fewer = slice(0, 20)  # its Ohno 2013 without caching rebuilds its table for every point
 
     def per_item(f, count):
-        return best(f, number=1) / count
+        # One call at a time; best of 7, or of 3 for calls over a second.
+        start = timeit.default_timer()
+        f()
+        first = timeit.default_timer() - start
+        return min([first] + timeit.Timer(f).repeat(2 if first > 1 else 6, 1)) / count * 1e9
 
     rows = []
 
@@ -121,16 +131,18 @@ def package():
          colour.msds_to_XYZ(batch, cmfs, d65_sd, method="Integration", shape=shape)))
     one_pass = per_item(lambda: np.add.reduce(batch, axis=None), 10_000)
     rows.append(("  one pass over the same array (np.add.reduce)", None, one_pass, None, "", "the floor"))
-    row("uv_to_CCT Ohno 2013 (caching off)", (1000, n),
-        lambda: colour.uv_to_CCT(uv[few], method="Ohno 2013"),
-        lambda: tristimulus.uv_to_CCT(uv, method="Ohno 2013"),
-        (tristimulus.uv_to_CCT(uv[few], method="Ohno 2013"), colour.uv_to_CCT(uv[few], method="Ohno 2013")),
-        note="colour on 10^3")
+    ten_k = slice(0, 10_000)  # our Ohno 2013 table solution scans its table per point too
+    row("uv_to_CCT Ohno 2013 (caching off)", (20, 10_000),
+        lambda: colour.uv_to_CCT(uv[fewer], method="Ohno 2013"),
+        lambda: tristimulus.uv_to_CCT(uv[ten_k], method="Ohno 2013"),
+        (tristimulus.uv_to_CCT(uv[fewer], method="Ohno 2013"),
+         colour.uv_to_CCT(uv[fewer], method="Ohno 2013")), note="colour on 20 points, ours on 10^4")
     colour.utilities.set_caching_enable(True)
     colour.uv_to_CCT(uv[:2], method="Ohno 2013")  # warm its cached Planckian table
-    row("uv_to_CCT Ohno 2013 (caching on)", (1000, n),
+    row("uv_to_CCT Ohno 2013 (caching on)", (1000, 10_000),
         lambda: colour.uv_to_CCT(uv[few], method="Ohno 2013"),
-        lambda: tristimulus.uv_to_CCT(uv, method="Ohno 2013"), note="colour on 10^3")
+        lambda: tristimulus.uv_to_CCT(uv[ten_k], method="Ohno 2013"),
+        note="colour on 10^3, ours on 10^4")
     colour.utilities.set_caching_enable(False)
     row("dominant_wavelength (CIE 1931 2°)", (1000, n),
         lambda: colour.dominant_wavelength(xy[few], d65, cmfs),
@@ -157,7 +169,7 @@ def call_overhead():
     one = [0.2, 0.3, 0.4]
     one_array = np.array(one)
     white = [0.3127, 0.3290]
-    per = lambda f: best(f, number=200_000)  # noqa: E731
+    per = best
     parts = [
         ("XYZ_to_Lab(list of 3 floats)", per(lambda: tristimulus.XYZ_to_Lab(one))),
         ("XYZ_to_Lab(list, white as list)", per(lambda: tristimulus.XYZ_to_Lab(one, white))),

@@ -223,58 +223,6 @@ fn kw_bool(value: &Bound<'_, PyAny>, key: &str, function: &str) -> PyResult<bool
         .map_err(|_| errors::invalid(function, format!("{key}: expected True or False")))
 }
 
-/// Below this many colours the RGB functions go colour by colour: the fused
-/// kernels work in blocks of 16 pixels, so one colour costs a whole block's
-/// transfer function (about 0.5 µs for sRGB).
-const SMALL: usize = 16;
-
-/// `m · decode(rgb)` colour by colour.
-fn small_rgb_to_xyz<'py, M>(
-    py: Python<'py>,
-    name: &str,
-    x: &Vectors<'py>,
-    space: &RgbSpace,
-    m: M,
-    decode: bool,
-) -> PyResult<Bound<'py, PyAny>>
-where
-    M: std::ops::Index<(usize, usize), Output = f64>,
-{
-    let m = matrix_rows(&m);
-    arrays::map1(py, name, x, Some(3), |a, o| {
-        let rgb = if decode {
-            space.decode(arr3(a))
-        } else {
-            arr3(a)
-        };
-        apply(&m, &rgb, o);
-        Ok(())
-    })
-}
-
-/// `encode(m · xyz)` colour by colour.
-fn small_xyz_to_rgb<'py, M>(
-    py: Python<'py>,
-    name: &str,
-    x: &Vectors<'py>,
-    space: &RgbSpace,
-    m: M,
-    encode: bool,
-) -> PyResult<Bound<'py, PyAny>>
-where
-    M: std::ops::Index<(usize, usize), Output = f64>,
-{
-    let m = matrix_rows(&m);
-    arrays::map1(py, name, x, Some(3), |a, o| {
-        apply(&m, a, o);
-        if encode {
-            let e = space.encode(arr3(o));
-            o.copy_from_slice(&e);
-        }
-        Ok(())
-    })
-}
-
 /// Apply a library RGB transform to every colour of `x` (one fused pass).
 fn run_transform<'py>(
     py: Python<'py>,
@@ -381,17 +329,17 @@ pub fn XYZ_to_Lab<'py>(
 ) -> PyResult<Bound<'py, PyAny>> {
     const NAME: &str = "XYZ_to_Lab";
     let xyz = arrays::vectors(XYZ, 3, "XYZ")?;
-    if xyz.count() > 64 {
-        let il = self::illuminant(py, illuminant)?;
-        if let Some(w) = one(&il, &xyz) {
-            // One white for all: the library's slice kernel.
-            let k = XyzToLab::new(white_of(w));
-            let src = xyz.as_slice();
-            return arrays::new_array(py, &xyz.lead, Some(3), |out| {
-                k.f64_to_f64(arrays::as_triples(src), arrays::as_triples_mut(out))
-                    .or_value_error(NAME)
-            });
-        }
+    // One white for all, at any count: the library's slice kernel (so a
+    // colour's answer does not depend on how many come with it, and Dask's
+    // chunks give the single-process answer bit for bit).
+    let il = self::illuminant(py, illuminant)?;
+    if let Some(w) = one(&il, &xyz) {
+        let k = XyzToLab::new(white_of(w));
+        let src = xyz.as_slice();
+        return arrays::new_array(py, &xyz.lead, Some(3), |out| {
+            k.f64_to_f64(arrays::as_triples(src), arrays::as_triples_mut(out))
+                .or_value_error(NAME)
+        });
     }
     with_white(py, NAME, &xyz, "XYZ", illuminant, 3, |a, w, o| {
         let l = lab::xyz_to_lab(xyz_of(a), w);
@@ -867,17 +815,10 @@ fn rgb_to_xyz<'py>(
     let x = arrays::vectors(RGB, 3, "RGB")?;
     let cat = cat_arg(cat, name)?;
     let Some(il) = illuminant else {
-        if x.count() < SMALL {
-            return small_rgb_to_xyz(py, name, &x, space, space.xyz_from_rgb(), decode);
-        }
         return run_transform(py, name, &x, RgbTransform::to_xyz(space, decode));
     };
     let il = arrays::vectors(il, 2, "illuminant")?;
     if let Some(w) = one(&il, &x) {
-        if x.count() < SMALL {
-            let m = space.xyz_from_rgb_under(xy_of(w), cat);
-            return small_rgb_to_xyz(py, name, &x, space, m, decode);
-        }
         return run_transform(
             py,
             name,
@@ -949,17 +890,10 @@ fn xyz_to_rgb<'py>(
     let x = arrays::vectors(XYZ, 3, "XYZ")?;
     let cat = cat_arg(cat, name)?;
     let Some(il) = illuminant else {
-        if x.count() < SMALL {
-            return small_xyz_to_rgb(py, name, &x, space, space.rgb_from_xyz(), encode);
-        }
         return run_transform(py, name, &x, RgbTransform::from_xyz(space, encode));
     };
     let il = arrays::vectors(il, 2, "illuminant")?;
     if let Some(w) = one(&il, &x) {
-        if x.count() < SMALL {
-            let m = space.rgb_from_xyz_under(xy_of(w), cat);
-            return small_xyz_to_rgb(py, name, &x, space, m, encode);
-        }
         return run_transform(
             py,
             name,
@@ -1017,10 +951,6 @@ pub fn sRGB_to_XYZ<'py>(
             // D65 is sRGB's own white: no adaptation, whatever the transform.
             let x = arrays::vectors(RGB, 3, "RGB")?;
             let cat = cat_arg(chromatic_adaptation_transform.as_deref(), NAME)?;
-            if x.count() < SMALL {
-                let m = space.xyz_from_rgb_under(xy_of(&D65_XY), cat);
-                return small_rgb_to_xyz(py, NAME, &x, &space, m, apply_cctf_decoding);
-            }
             let t = RgbTransform::to_xyz_under(&space, xy_of(&D65_XY), cat, apply_cctf_decoding);
             run_transform(py, NAME, &x, t)
         }
@@ -1058,10 +988,6 @@ pub fn XYZ_to_sRGB<'py>(
         None => {
             let x = arrays::vectors(XYZ, 3, "XYZ")?;
             let cat = cat_arg(chromatic_adaptation_transform.as_deref(), NAME)?;
-            if x.count() < SMALL {
-                let m = space.rgb_from_xyz_under(xy_of(&D65_XY), cat);
-                return small_xyz_to_rgb(py, NAME, &x, &space, m, apply_cctf_encoding);
-            }
             let t = RgbTransform::from_xyz_under(&space, xy_of(&D65_XY), cat, apply_cctf_encoding);
             run_transform(py, NAME, &x, t)
         }

@@ -90,3 +90,31 @@ def test_large_arrays_split_over_threads_give_the_serial_answer():
     assert np.array_equal(tristimulus.XYZ_to_Lab(xyz, whites),
                           np.concatenate([tristimulus.XYZ_to_Lab(xyz[i:i + 1000], whites[i:i + 1000])
                                           for i in range(0, 100_000, 1000)]))
+
+
+CHUNKED = {
+    "XYZ_to_Lab": lambda a: tristimulus.XYZ_to_Lab(a),
+    "Lab_to_XYZ": lambda a: tristimulus.Lab_to_XYZ(a * [100, 50, 50]),
+    "XYZ_to_Luv": lambda a: tristimulus.XYZ_to_Luv(a),
+    "sRGB_to_XYZ": lambda a: tristimulus.sRGB_to_XYZ(a),
+    "XYZ_to_sRGB": lambda a: tristimulus.XYZ_to_sRGB(a),
+    "RGB_to_XYZ P3 under D50": lambda a: tristimulus.RGB_to_XYZ(a, "Display P3", [0.3457, 0.3585]),
+    "XYZ_to_RGB BT.2020": lambda a: tristimulus.XYZ_to_RGB(a, "ITU-R BT.2020"),
+    "RGB_to_HSV": lambda a: tristimulus.RGB_to_HSV(a),
+    "delta_E CIE 2000": lambda a: tristimulus.delta_E(a * [100, 50, 50], a**2 * [100, 60, 40]),
+    "xy_to_CCT": lambda a: tristimulus.xy_to_CCT(0.31 + 0.02 * a[:, :2], method="McCamy 1992"),
+    "dominant_wavelength": lambda a: tristimulus.dominant_wavelength(
+        0.25 + 0.2 * a[:, :2], [0.3127, 0.3290])[0],
+}
+
+
+@pytest.mark.parametrize("name", sorted(CHUNKED))
+def test_an_answer_does_not_depend_on_how_many_colours_come_with_it(name):
+    # Dask's chunks must give the single-process answer bit for bit: the
+    # kernel a colour goes through may not change with the array's size.
+    f = CHUNKED[name]
+    x = np.random.default_rng(8).uniform(0.01, 1, (300, 3))
+    whole = f(x)
+    for size in (1, 7, 100):
+        parts = [np.atleast_1d(f(x[i:i + size])) for i in range(0, 300, size)]
+        assert np.array_equal(np.concatenate(parts), whole), f"{name}, chunks of {size}"
