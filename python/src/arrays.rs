@@ -221,10 +221,11 @@ fn source_index(lead: &[usize], out: &[usize]) -> impl Fn(usize) -> usize + Sync
     }
 }
 
-/// An error at one element, located by its index in the output.
-fn at_element(function: &str, lead: &[usize], flat: usize, e: tristimulus::Error) -> PyErr {
+/// `ValueError("function: message (at index [i, j])")` for a library error
+/// at element `flat` (in C order) of an array of leading shape `lead`.
+pub fn at_element(function: &str, lead: &[usize], flat: usize, e: &tristimulus::Error) -> PyErr {
     if lead.is_empty() {
-        return crate::errors::value_error(function, e);
+        return crate::errors::invalid(function, e);
     }
     let mut index = vec![0; lead.len()];
     let mut rest = flat;
@@ -333,7 +334,7 @@ pub fn map1<'py>(
         run(count, m.unwrap_or(1), out, &|i, o| {
             kernel(&data[i * n..(i + 1) * n], o)
         })
-        .map_err(|(i, e)| at_element(function, &lead, i, e))
+        .map_err(|(i, e)| at_element(function, &lead, i, &e))
     })?;
     finish(array, &a.lead, m)
 }
@@ -385,7 +386,7 @@ pub fn map_n<'py>(
             }
             kernel(&args[..sources.len()], o)
         })
-        .map_err(|(i, e)| at_element(function, &lead, i, e))
+        .map_err(|(i, e)| at_element(function, &lead, i, &e))
     })?;
     finish(array, &lead, m)
 }

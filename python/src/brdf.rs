@@ -76,26 +76,6 @@ impl Brdf for Model {
     }
 }
 
-/// `ValueError("function: message (at index [i, j])")` for element `flat`
-/// of an array of leading shape `lead`.
-fn at_index(function: &str, lead: &[usize], flat: usize, e: &tristimulus::Error) -> PyErr {
-    if lead.is_empty() {
-        return errors::invalid(function, e);
-    }
-    let mut index = vec![0; lead.len()];
-    let mut rest = flat;
-    for axis in (0..lead.len()).rev() {
-        index[axis] = rest % lead[axis];
-        rest /= lead[axis];
-    }
-    let text = index
-        .iter()
-        .map(|i| i.to_string())
-        .collect::<Vec<_>>()
-        .join(", ");
-    errors::invalid(function, format!("{e} (at index [{text}])"))
-}
-
 /// `a[..., lo:hi]` (a copy) or, with `hi` None, `a[..., lo]`; a Python float
 /// when the result has no axes.
 fn take<'py>(a: &Bound<'py, PyAny>, lo: usize, hi: Option<usize>) -> PyResult<Bound<'py, PyAny>> {
@@ -322,7 +302,7 @@ fn albedo_impl<'py>(
                 values.push(e.value);
                 errors_.push(e.error);
             }
-            Err(e) => return Err(at_index(function, &lead, i, &e)),
+            Err(e) => return Err(crate::arrays::at_element(function, &lead, i, &e)),
         }
     }
     PyTuple::new(

@@ -60,25 +60,6 @@ fn space_arg(obj: &Bound<'_, PyAny>, function: &str) -> PyResult<RgbSpace> {
     RgbSpace::named(&name).or_value_error(function)
 }
 
-/// `ValueError("function: message (at index [i, j])")`.
-fn at_index(function: &str, lead: &[usize], flat: usize, e: &tristimulus::Error) -> PyErr {
-    if lead.is_empty() {
-        return errors::invalid(function, e);
-    }
-    let mut index = vec![0; lead.len()];
-    let mut rest = flat;
-    for axis in (0..lead.len()).rev() {
-        index[axis] = rest % lead[axis];
-        rest /= lead[axis];
-    }
-    let text = index
-        .iter()
-        .map(|i| i.to_string())
-        .collect::<Vec<_>>()
-        .join(", ");
-    errors::invalid(function, format!("{e} (at index [{text}])"))
-}
-
 /// Fits of every element, in parallel with the GIL released: `(coefficients
 /// (..., 3), delta_e (...))`.
 fn fits<'py>(
@@ -97,7 +78,7 @@ fn fits<'py>(
     let mut c = Vec::with_capacity(inputs.len());
     let mut de = Vec::with_capacity(results.len());
     for (i, r) in results.into_iter().enumerate() {
-        let f = r.map_err(|e| at_index(function, lead, i, &e))?;
+        let f = r.map_err(|e| crate::arrays::at_element(function, lead, i, &e))?;
         let p = f.coefficients;
         c.extend_from_slice(&[p.c0, p.c1, p.c2]);
         de.push(f.delta_e);
