@@ -134,8 +134,13 @@ def coverage(rows):
     return check, lines, summary
 
 
-README = os.path.join(ROOT, "README.md")
-SUMMARY_START = "<!-- harness-summary: written by `python3 python-check/harness.py --update-readme` -->"
+# The generated summary lives in docs/validation.md, beside the description of
+# the harness; `--update-docs` rewrites it (`--update-readme`, its name when
+# the block lived in README.md, still works).
+VALIDATION = os.path.join(ROOT, "docs", "validation.md")
+VALIDATION_NAME = "docs/validation.md"
+UPDATE_FLAGS = ("--update-docs", "--update-readme")
+SUMMARY_START = "<!-- harness-summary: written by `python3 python-check/harness.py --update-docs` -->"
 SUMMARY_END = "<!-- /harness-summary -->"
 
 
@@ -153,28 +158,33 @@ def summary_text(rows, summary):
             "functions called.")
 
 
-def readme_row(rows, summary, argv, all_families):
-    """A row that fails when README.md's generated summary is not this run's."""
-    row = Row("README.md's harness summary is this run's", "the README block between "
-              "harness-summary markers", 0.0, kind="self-consistency")
+def summary_row(rows, summary, argv, all_families):
+    """A row that fails when docs/validation.md's generated summary is not this run's."""
+    row = Row(f"{VALIDATION_NAME}'s harness summary is this run's", f"the {VALIDATION_NAME} "
+              "block between harness-summary markers", 0.0, kind="self-consistency")
     text = summary_text(rows, summary)
-    readme = open(README, encoding="utf-8").read()
-    if SUMMARY_START not in readme or SUMMARY_END not in readme:
-        row.fail("README.md has no harness-summary block")
+    try:
+        with open(VALIDATION, encoding="utf-8") as f:
+            page = f.read()
+    except OSError as e:
+        row.fail(f"cannot read {VALIDATION_NAME}: {e}")
         return row
-    head, rest = readme.split(SUMMARY_START, 1)
+    if SUMMARY_START not in page or SUMMARY_END not in page:
+        row.fail(f"{VALIDATION_NAME} has no harness-summary block (the line {SUMMARY_START})")
+        return row
+    head, rest = page.split(SUMMARY_START, 1)
     current, tail = rest.split(SUMMARY_END, 1)
     if not all_families:
         row.note = "not checked: only some families ran"
         row.errors_checked = 1
         return row
     if current.strip() != text:
-        if "--update-readme" in argv:
-            with open(README, "w", encoding="utf-8") as f:
+        if any(flag in argv for flag in UPDATE_FLAGS):
+            with open(VALIDATION, "w", encoding="utf-8", newline="\n") as f:
                 f.write(head + SUMMARY_START + "\n" + text + "\n" + SUMMARY_END + tail)
             row.note = "rewritten"
         else:
-            row.fail("stale; run python3 python-check/harness.py --update-readme (this run: "
+            row.fail("stale; run python3 python-check/harness.py --update-docs (this run: "
                      f"{text})")
     row.cases = row.errors_checked = 1
     return row
@@ -183,8 +193,8 @@ def readme_row(rows, summary, argv, all_families):
 def finish(rows, argv, all_families=True):
     """Print the table and coverage; return the exit status."""
     check, coverage_lines, summary = coverage(rows)
-    readme = readme_row(rows, summary, argv, all_families)
-    rows = rows + [check, readme]
+    summary_check = summary_row(rows, summary, argv, all_families)
+    rows = rows + [check, summary_check]
     header = ["function", "reference", "cases", "values", "max abs err", "max rel err",
               "max err/scale", "tolerance", "verdict"]
     failed = 0
