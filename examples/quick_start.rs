@@ -3,7 +3,7 @@
 // Run it with `cargo run --example quick_start`. tests/cli/docs.rs checks that
 // the README's copy is this file and that it prints what the README shows.
 use tristimulus::colorimetry::{Method, Normalisation, Observer, sd_to_xyz};
-use tristimulus::difference::{self, delta_e};
+use tristimulus::difference::ciede2000::delta_e_2000;
 use tristimulus::models::lab::xyz_to_lab;
 use tristimulus::spectrum::{MultiSpectrum, Spectrum};
 
@@ -27,8 +27,8 @@ fn main() -> Result<(), tristimulus::Error> {
     let lab = xyz_to_lab(xyz, white);
     println!("Lab {:.4} {:.4} {:.4}", lab.l, lab.a, lab.b);
 
-    let light_skin = xyz_to_lab(xyz_of(&checker.column_by_label("light skin")?)?, white);
-    let ciede2000 = difference::Method::Ciede2000 { k_l: 1.0, k_c: 1.0, k_h: 1.0 };
-    println!("ΔE00 to light skin {:.4}", delta_e(lab, light_skin, ciede2000));
+    let light_skin = checker.column_by_label("light skin")?;
+    let other = xyz_to_lab(xyz_of(&light_skin)?, white);
+    println!("ΔE00 to light skin {:.4}", delta_e_2000(lab, other));
     Ok(())
 }
