@@ -1,10 +1,12 @@
-//! Chart three: time per albedo estimate against its error for each of the
-//! five hemisphere integrators ([`Integrator::NAMES`]), on seven BRDFs from
+//! Time per albedo estimate against its error for each of the five
+//! hemisphere integrators ([`Integrator::NAMES`]), on seven BRDFs from
 //! broad to narrow, at incidence θo = 60°.
 //!
-//! `cargo run --release --example chart_brdf_integrators` writes
-//! `docs/charts/brdf-integrators.csv` and `docs/charts/brdf-integrators.svg`;
-//! with `--json` it prints the times per estimate only.
+//! `cargo run --release --example chart_brdf_integrators` measures and
+//! writes `docs/charts/brdf-integrators.csv` and
+//! `docs/charts/brdf-integrators.svg` (about 90 s); with `--json` it prints
+//! the times per estimate only; with `--from-csv` it redraws the SVG from
+//! the committed CSV without measuring anything.
 //!
 //! Each integrator gets budgets of 2⁶, 2⁸, …, 2¹⁸ evaluations of the
 //! integrand ([`Integrator::with_budget`]). The error is |estimate −
@@ -53,6 +55,8 @@ use tristimulus::radiometry::hemisphere::{Estimate, direction};
 #[path = "support/mod.rs"]
 mod support;
 use support::best_ns_per_call;
+#[path = "support/svg.rs"]
+mod svg;
 
 /// Evaluation budgets, 2⁶ to 2¹⁸ by factors of 4.
 const BUDGETS: [usize; 7] = [1 << 6, 1 << 8, 1 << 10, 1 << 12, 1 << 14, 1 << 16, 1 << 18];
@@ -167,12 +171,15 @@ impl Case {
     }
 }
 
-fn main() {
-    let json = std::env::args().any(|a| a == "--json");
-    let start = Instant::now();
-    let wo = direction(60f64.to_radians(), 0.0);
+/// The CSV the chart is drawn from.
+const CSV: &str = "docs/charts/brdf-integrators.csv";
+/// The SVG.
+const SVG: &str = "docs/charts/brdf-integrators.svg";
+
+/// The seven BRDFs, their references and points not yet computed.
+fn cases() -> Vec<Case> {
     let hc = Smith::HeightCorrelated;
-    let mut cases = vec![
+    vec![
         Case::new("lambert", "Lambert R = 0.8", Lambert::new(0.8), Some(0.8)),
         Case::new(
             "oren-nayar",
@@ -210,7 +217,94 @@ fn main() {
             AshikhminShirley::new(0.05, 0.8, 10.0, 200.0),
             None,
         ),
-    ];
+    ]
+}
+
+/// The cases with their references and points as [`measure`] wrote them
+/// to `path`.
+fn read_csv(path: &str) -> std::result::Result<Vec<Case>, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| e.to_string())?;
+    let mut cases = cases();
+    for (i, line) in text.lines().enumerate().skip(1) {
+        let at = |what: &str| format!("line {}: {what}", i + 1);
+        if let Some(comment) = line.strip_prefix("# ") {
+            // "# NAME: reference VALUE" gives a case's reference.
+            if let Some((name, value)) = comment.split_once(": reference ") {
+                if let Some(c) = cases.iter_mut().find(|c| c.name == name) {
+                    c.reference = value.parse().map_err(|_| at("reference is not a number"))?;
+                }
+            }
+            continue;
+        }
+        let f: Vec<&str> = line.split(',').collect();
+        if f.len() != 6 {
+            return Err(at(&format!("{} fields, expected 6", f.len())));
+        }
+        let case = cases
+            .iter_mut()
+            .find(|c| c.name == f[0])
+            .ok_or_else(|| at(&format!("unknown BRDF `{}`", f[0])))?;
+        let integrator = *Integrator::NAMES
+            .iter()
+            .find(|n| **n == f[1])
+            .ok_or_else(|| at(&format!("unknown integrator `{}`", f[1])))?;
+        // A case's rows for one integrator come in the order of BUDGETS.
+        let k = case
+            .points
+            .iter()
+            .filter(|p| p.integrator == integrator)
+            .count();
+        let budget = *BUDGETS.get(k).ok_or_else(|| at("more rows than budgets"))?;
+        let num = |k: usize| -> std::result::Result<f64, String> {
+            f[k].parse()
+                .map_err(|_| at(&format!("field {} is not a number", k + 1)))
+        };
+        case.points.push(Point {
+            integrator,
+            method: Integrator::with_budget(integrator, budget).unwrap(),
+            evaluations: num(2)? as usize,
+            ns: num(3)?,
+            rms: num(4)?,
+            reported: num(5)?,
+        });
+    }
+    if let Some(c) = cases
+        .iter()
+        .find(|c| c.reference.is_nan() || c.points.is_empty())
+    {
+        return Err(format!("no reference or no rows for `{}`", c.name));
+    }
+    Ok(cases)
+}
+
+fn main() {
+    match std::env::args().nth(1).as_deref() {
+        None => measure(false),
+        Some("--json") => measure(true),
+        Some("--from-csv") => {
+            let cases = read_csv(CSV).unwrap_or_else(|e| {
+                eprintln!("chart_brdf_integrators: {CSV}: {e}");
+                std::process::exit(1)
+            });
+            let wo = direction(60f64.to_radians(), 0.0);
+            std::fs::write(SVG, svg(&cases, wo)).unwrap();
+            eprintln!("wrote {SVG} from {CSV}");
+        }
+        Some(other) => {
+            eprintln!(
+                "chart_brdf_integrators: unknown argument `{other}`; expected --json, --from-csv or nothing"
+            );
+            std::process::exit(2)
+        }
+    }
+}
+
+/// Measures every case and writes the CSV and the chart (or, with `json`,
+/// prints the times only).
+fn measure(json: bool) {
+    let start = Instant::now();
+    let wo = direction(60f64.to_radians(), 0.0);
+    let mut cases = cases();
     for c in &mut cases {
         if !json {
             c.reference = reference(c.brdf.as_ref(), wo, c.exact, &mut c.notes);
@@ -357,8 +451,8 @@ fn main() {
     }
     writeln!(csv, "# total runtime {total:.1} s").unwrap();
     std::fs::create_dir_all("docs/charts").unwrap();
-    std::fs::write("docs/charts/brdf-integrators.csv", &csv).unwrap();
-    std::fs::write("docs/charts/brdf-integrators.svg", svg(&cases, wo)).unwrap();
+    std::fs::write(CSV, &csv).unwrap();
+    std::fs::write(SVG, svg(&cases, wo)).unwrap();
     print!("{csv}");
 }
 
@@ -505,7 +599,7 @@ fn first_below(c: &Case, target: f64) -> String {
 fn svg(cases: &[Case], wo: Vector3<f64>) -> String {
     let (cols, rows) = (4usize, 2usize);
     let (pw, ph) = (250.0, 200.0);
-    let (gap_x, gap_y) = (88.0, 104.0);
+    let (gap_x, gap_y) = (100.0, 104.0);
     let (left, top) = (80.0, 100.0);
     let w = left + cols as f64 * (pw + gap_x) - gap_x + 24.0;
     let h = top + rows as f64 * (ph + gap_y) - gap_y + 48.0;
@@ -595,8 +689,13 @@ fn svg(cases: &[Case], wo: Vector3<f64>) -> String {
             .unwrap();
             for p in pts {
                 let title = format!(
-                    "{} {}: {} evaluations, {:.0} ns, RMS error {:.3e}, reported {:.3e}",
-                    c.name, name, p.evaluations, p.ns, p.rms, p.reported
+                    "{}, {}: {} evaluations, {:.0} ns, RMS error {:.3e}, reported {:.3e}",
+                    c.label,
+                    svg::integrator_label(name),
+                    p.evaluations,
+                    p.ns,
+                    p.rms,
+                    p.reported
                 );
                 s.push_str(&marker(i, px(p.ns), py(p.rms), colours[i], &title));
             }
@@ -614,7 +713,7 @@ fn svg(cases: &[Case], wo: Vector3<f64>) -> String {
     };
     writeln!(
         s,
-        r##"<text x="{lx}" y="{ly}" font-size="12" fill="#222">integrator (with_budget)</text>"##
+        r##"<text x="{lx}" y="{ly}" font-size="12" fill="#222">integrator</text>"##
     )
     .unwrap();
     for (i, name) in Integrator::NAMES.iter().enumerate() {
@@ -626,10 +725,11 @@ fn svg(cases: &[Case], wo: Vector3<f64>) -> String {
             colours[i]
         )
         .unwrap();
-        s.push_str(&marker(i, lx + 14.0, y, colours[i], name));
+        let label = svg::integrator_label(name);
+        s.push_str(&marker(i, lx + 14.0, y, colours[i], label));
         writeln!(
             s,
-            r##"<text x="{}" y="{}" font-size="12" fill="#222">{name}</text>"##,
+            r##"<text x="{}" y="{}" font-size="12" fill="#222">{label}</text>"##,
             lx + 36.0,
             y + 4.0
         )

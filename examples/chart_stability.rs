@@ -561,7 +561,7 @@ fn ggx_albedo(md: &mut String) {
                 runs(&pts, ALBEDO_LIMIT, |a| format!("{a:.3}"))
             );
             alpha_series.push(Series {
-                name: format!("{name}, θo = {theta_deg}°"),
+                name: format!("{}, θo = {theta_deg}°", svg::integrator_label(name)),
                 colour: PALETTE[i].into(),
                 points: pts,
                 dashed: k == 1,
@@ -592,7 +592,7 @@ fn ggx_albedo(md: &mut String) {
             runs(&pts, ALBEDO_LIMIT, |t| format!("{t:.1}°"))
         );
         theta_series.push(Series {
-            name: name.to_string(),
+            name: svg::integrator_label(name).to_string(),
             colour: PALETTE[i].into(),
             points: pts,
             dashed: false,
