@@ -1,4 +1,4 @@
-//! Chart four: mean CIEDE2000 against render time for 1, 2, 4, 8 and 16
+//! Mean CIEDE2000 against render time for 1, 2, 4, 8 and 16
 //! wavelengths per path (pbrt-v4's and Mitsuba 3's visible density), the
 //! emission density at 4, the adaptive choice ([`Wavelengths::Adaptive`],
 //! the rule in `render::plan`), and RGB rendering ([`Transport::Rgb`]: three
@@ -7,8 +7,10 @@
 //! one (its spectral variant lit by CIE FL11,
 //! `python-check/scenes/cornell-box-spectral.xml`).
 //!
-//! `cargo run --release --example chart_render_spectra` writes
-//! `docs/charts/render-spectra.csv` and `docs/charts/render-spectra.svg`.
+//! `cargo run --release --example chart_render_spectra` renders and writes
+//! `docs/charts/render-spectra.csv` and `docs/charts/render-spectra.svg`
+//! (minutes); `cargo run --release --example chart_render_spectra --
+//! --from-csv` redraws the SVG from the committed CSV without rendering.
 //!
 //! Both scenes render at 128 × 128 (their `resx`/`resy` parameters) at 4 to
 //! 64 samples per pixel. The reference of each is our own render with 16
@@ -91,7 +93,7 @@ fn configs() -> Vec<Config> {
 }
 
 struct Point {
-    scene: &'static str,
+    scene: String,
     label: String,
     spp: u32,
     seconds: f64,
@@ -99,7 +101,89 @@ struct Point {
     plan: String,
 }
 
+/// The CSV the chart is drawn from.
+const CSV: &str = "docs/charts/render-spectra.csv";
+/// The SVG.
+const SVG: &str = "docs/charts/render-spectra.svg";
+
 fn main() -> tristimulus::Result<()> {
+    match std::env::args().nth(1).as_deref() {
+        None => measure(),
+        Some("--from-csv") => {
+            let (points, floors) = read_csv(CSV).unwrap_or_else(|e| {
+                eprintln!("chart_render_spectra: {CSV}: {e}");
+                std::process::exit(1)
+            });
+            write(SVG, &svg(&points, &floors))?;
+            eprintln!("wrote {SVG} from {CSV}");
+            Ok(())
+        }
+        Some(other) => {
+            eprintln!(
+                "chart_render_spectra: unknown argument `{other}`; expected --from-csv or nothing"
+            );
+            std::process::exit(2)
+        }
+    }
+}
+
+fn write(path: &str, text: &str) -> tristimulus::Result<()> {
+    std::fs::write(path, text).map_err(|e| tristimulus::Error::Io {
+        action: "write",
+        path: path.into(),
+        source: e,
+    })
+}
+
+/// The points and each scene's reference floor as [`measure`] wrote them
+/// to `path`.
+#[allow(clippy::type_complexity)]
+fn read_csv(path: &str) -> Result<(Vec<Point>, Vec<(String, f64)>), String> {
+    let text = std::fs::read_to_string(path).map_err(|e| e.to_string())?;
+    let (mut points, mut floors) = (Vec::new(), Vec::new());
+    let mut header_seen = false;
+    for (i, line) in text.lines().enumerate() {
+        let at = |what: &str| format!("line {}: {what}", i + 1);
+        if let Some(comment) = line.strip_prefix("# ") {
+            // "# SCENE: reference N spp; ... differ by mean ΔE00 FLOOR"
+            if let (Some((scene, _)), Some((_, floor))) = (
+                comment.split_once(": reference "),
+                comment.rsplit_once("ΔE00 "),
+            ) {
+                let floor = floor.parse().map_err(|_| at("floor is not a number"))?;
+                floors.push((scene.to_string(), floor));
+            }
+            continue;
+        }
+        if !header_seen {
+            header_seen = true;
+            continue;
+        }
+        let f: Vec<&str> = line.split(',').collect();
+        if f.len() != 6 {
+            return Err(at(&format!("{} fields, expected 6", f.len())));
+        }
+        let num = |k: usize| -> Result<f64, String> {
+            f[k].parse()
+                .map_err(|_| at(&format!("field {} is not a number", k + 1)))
+        };
+        points.push(Point {
+            scene: f[0].to_string(),
+            label: f[1].to_string(),
+            spp: num(2)? as u32,
+            seconds: num(3)?,
+            de: num(4)?,
+            plan: f[5].to_string(),
+        });
+    }
+    if floors.is_empty() || points.is_empty() {
+        return Err("no scenes or no rows".into());
+    }
+    Ok((points, floors))
+}
+
+/// Renders every configuration and writes the CSV and the chart.
+fn measure() -> tristimulus::Result<()> {
     let scenes = [
         (
             "smooth (RGB Cornell box)",
@@ -139,7 +223,7 @@ fn main() -> tristimulus::Result<()> {
             "{name}: references in {:.1} s, their mean ΔE00 {floor:.4}",
             t.elapsed().as_secs_f64()
         );
-        floors.push((name, floor));
+        floors.push((name.to_string(), floor));
         for c in configs() {
             for &spp in &SPPS {
                 let mut best = f64::INFINITY;
@@ -169,7 +253,7 @@ fn main() -> tristimulus::Result<()> {
                     c.label
                 );
                 points.push(Point {
-                    scene: name,
+                    scene: name.to_string(),
                     label: c.label.clone(),
                     spp,
                     seconds: best,
@@ -180,7 +264,7 @@ fn main() -> tristimulus::Result<()> {
         }
     }
     let mut csv = String::from(
-        "# chart four: cargo run --release --example chart_render_spectra\n\
+        "# cargo run --release --example chart_render_spectra\n\
          # mean CIEDE2000 (D65 white, Y = 1) against our own reference of 16 visible wavelengths\n",
     );
     for (name, floor) in &floors {
@@ -200,21 +284,25 @@ fn main() -> tristimulus::Result<()> {
         path: "docs/charts".into(),
         source: e,
     })?;
-    let write = |path: &str, text: &str| {
-        std::fs::write(path, text).map_err(|e| tristimulus::Error::Io {
-            action: "write",
-            path: path.into(),
-            source: e,
-        })
-    };
-    write("docs/charts/render-spectra.csv", &csv)?;
-    write("docs/charts/render-spectra.svg", &svg(&points, &floors))?;
+    write(CSV, &csv)?;
+    write(SVG, &svg(&points, &floors))?;
     Ok(())
 }
 
-fn svg(points: &[Point], floors: &[(&str, f64)]) -> String {
+/// A configuration's name as the legend shows it.
+fn display(label: &str) -> String {
+    match label.split_once(' ') {
+        Some((n, "visible")) => format!("{n} λ, visible density"),
+        Some((n, "emission")) => format!("{n} λ, emission density"),
+        _ if label == "adaptive" => "adaptive plan".into(),
+        _ if label == "RGB" => "RGB transport".into(),
+        _ => label.into(),
+    }
+}
+
+fn svg(points: &[Point], floors: &[(String, f64)]) -> String {
     let (pw, ph, left, top, gap) = (380.0, 300.0, 70.0, 80.0, 90.0);
-    let w = left + 2.0 * pw + gap + 170.0;
+    let w = left + 2.0 * pw + gap + 190.0;
     let h = top + ph + 60.0;
     let x_lo = points
         .iter()
@@ -240,7 +328,7 @@ fn svg(points: &[Point], floors: &[(&str, f64)]) -> String {
     let mut s = String::new();
     writeln!(s, r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" font-family="Helvetica, Arial, sans-serif" font-size="11">"#).unwrap();
     writeln!(s, r##"<rect width="100%" height="100%" fill="#ffffff"/>"##).unwrap();
-    writeln!(s, r##"<text x="{}" y="24" font-size="15" text-anchor="middle" fill="#222">Chart four: mean CIEDE2000 against render time, 128 × 128, 4–64 spp, by wavelengths per path</text>"##, w / 2.0).unwrap();
+    writeln!(s, r##"<text x="{}" y="24" font-size="15" text-anchor="middle" fill="#222">Wavelengths per path: mean CIEDE2000 against render time, 128 × 128, 4–64 spp</text>"##, w / 2.0).unwrap();
     writeln!(s, r##"<text x="{}" y="42" text-anchor="middle" fill="#444">Reference: 16 visible-density wavelengths at {REFERENCE_SPP} spp (dashed: two such references' own difference). Both axes logarithmic.</text>"##, w / 2.0).unwrap();
     for (k, (scene, floor)) in floors.iter().enumerate() {
         let x0 = left + k as f64 * (pw + gap);
@@ -297,14 +385,20 @@ fn svg(points: &[Point], floors: &[(&str, f64)]) -> String {
             )
             .unwrap();
             for p in pts {
-                writeln!(s, r##"<circle cx="{:.1}" cy="{:.1}" r="2.5" fill="{}"><title>{} {} spp: {:.3} s, ΔE00 {:.4} ({})</title></circle>"##, px(p.seconds), py(p.de), colours[i % colours.len()], label, p.spp, p.seconds, p.de, p.plan).unwrap();
+                writeln!(s, r##"<circle cx="{:.1}" cy="{:.1}" r="2.5" fill="{}"><title>{} {} spp: {:.3} s, ΔE00 {:.4} ({})</title></circle>"##, px(p.seconds), py(p.de), colours[i % colours.len()], display(label), p.spp, p.seconds, p.de, p.plan).unwrap();
             }
         }
     }
     let lx = left + 2.0 * pw + gap + 20.0;
     for (i, label) in labels.iter().enumerate() {
         let y = top + 20.0 + 18.0 * i as f64;
-        writeln!(s, r##"<line x1="{lx}" y1="{y}" x2="{}" y2="{y}" stroke="{}" stroke-width="2"/><text x="{}" y="{}" fill="#222">{label}</text>"##, lx + 22.0, colours[i % colours.len()], lx + 28.0, y + 4.0).unwrap();
+        let width = if label == "adaptive" { 2.5 } else { 2.0 };
+        let dash = if label == "RGB" {
+            r#" stroke-dasharray="6,3""#
+        } else {
+            ""
+        };
+        writeln!(s, r##"<line x1="{lx}" y1="{y}" x2="{}" y2="{y}" stroke="{}" stroke-width="{width}"{dash}/><text x="{}" y="{}" fill="#222">{}</text>"##, lx + 22.0, colours[i % colours.len()], lx + 28.0, y + 4.0, display(label)).unwrap();
     }
     s.push_str("</svg>\n");
     s
