@@ -6,6 +6,7 @@ scenes rendered by both, compared in colour against a converged Mitsuba image.
         [--spp 4,8,16,32,64,128] [--reference-spp 1024] [--threads N]
         [--tristim PATH] [--tristim-arg=--wavelengths=8 ...]
     python3 python-check/render_compare.py --features [--feature-spp 128] [--reference-spp 1024]
+    python3 python-check/render_compare.py --from-csv [docs/charts/render-time-to-error.csv]
 
 What is compared, and why. Mitsuba 3.9.1 (pip ``mitsuba``, pinned below; the
 version the issue quotes), variant ``scalar_spectral``, is the reference
@@ -34,12 +35,15 @@ Two modes:
   samples-per-second ratio tristim/Mitsuba at each spp. Written to
   docs/charts/render-time-to-error.csv and .svg (log–log, one line per
   renderer × scene) and printed as a table. The last spp's tristim ΔE00 is
-  the "converged agreement" figure (the issue's target: below 0.5).
+  the "converged agreement" figure (the target: below 0.5).
 - ``--features``: every python-check/scenes/features/*.xml (or those named
   by ``--scenes``) at ``--feature-spp``; mean ΔE00 of tristim and of
   Mitsuba against the reference, and tristim's mean RGB over the
   reference's. A scene tristim cannot render yet is reported with its
   error message; the mode fails only if Mitsuba fails.
+- ``--from-csv [FILE]``: redraws the time-to-error chart (``--svg``) from
+  a CSV this program wrote (default: the committed one), rendering nothing
+  and without loading Mitsuba; seconds.
 
 Timing. Mitsuba is timed around ``mi.render`` alone, in this process, the
 scene loaded beforehand and one untimed 1-spp render done first; tristim
@@ -104,7 +108,7 @@ DEFAULT_SCENES = "cornell-box,cornell-box-spectral"
 # The reference's seed, unlike any --seed a test render is likely to use, so
 # that the reference's noise is independent of the images compared with it.
 REFERENCE_SEED = 1_000_003
-# The issue's target for the converged agreement.
+# The target for the converged agreement (mean ΔE00 per pixel).
 TARGET_DE00 = 0.5
 
 
@@ -121,20 +125,22 @@ def ensure_mitsuba() -> None:
                         "--disable-pip-version-check", MITSUBA], check=True)
 
 
-ensure_mitsuba()
+def load_renderers() -> None:
+    """Install Mitsuba if needed and import it, Dr.Jit, numpy and colour-science
+    (not needed to redraw the chart from its CSV)."""
+    global np, colour, dr, mi, SRGB, D65
+    ensure_mitsuba()
+    import warnings
 
-import warnings  # noqa: E402
+    warnings.filterwarnings("ignore")
+    import numpy as np
+    import colour
+    import drjit as dr
+    import mitsuba as mi
 
-warnings.filterwarnings("ignore")
-import numpy as np  # noqa: E402
-import colour  # noqa: E402
-import drjit as dr  # noqa: E402
-import mitsuba as mi  # noqa: E402
-
-mi.set_variant(VARIANT)
-
-SRGB = colour.RGB_COLOURSPACES["sRGB"]
-D65 = colour.CCS_ILLUMINANTS["CIE 1931 2 Degree Standard Observer"]["D65"]
+    mi.set_variant(VARIANT)
+    SRGB = colour.RGB_COLOURSPACES["sRGB"]
+    D65 = colour.CCS_ILLUMINANTS["CIE 1931 2 Degree Standard Observer"]["D65"]
 
 
 class CompareError(Exception):
@@ -400,11 +406,13 @@ def time_to_error(args, tristim: Tristim, scenes: list[str]) -> int:
                 rows.append(t)
     print()
     summary(rows, spps, args.reference_spp, args.block)
+    threads = args.threads or os.cpu_count()
+    reference_name = f"mitsuba {MITSUBA_VERSION} {VARIANT} {args.reference_spp} spp"
     if args.csv:
-        write_csv(args.csv, rows, args.reference_spp, args.block)
+        write_csv(args.csv, rows, reference_name, args.block, threads, tristim.extra)
         print(f"wrote {shown(args.csv)}")
     if args.svg:
-        write_svg(args.svg, rows, args.reference_spp, tristim.extra)
+        write_svg(args.svg, rows, reference_name, tristim.extra, threads)
         print(f"wrote {shown(args.svg)}")
     return 1 if failed else 0
 
@@ -436,14 +444,15 @@ def summary(rows: list[Row], spps: list[int], reference_spp: int, block: int) ->
               f"{theirs.block_de00:.3f})")
 
 
-def write_csv(path: str, rows: list[Row], reference_spp: int, block: int) -> None:
+def write_csv(path: str, rows: list[Row], reference_name: str, block: int, threads: int,
+              extra: list[str]) -> None:
     os.makedirs(os.path.dirname(path), exist_ok=True)
     with open(path, "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["scene", "renderer", "spp", "seconds", "timed", "mean_de2000",
                     f"mean_de2000_{block}x{block}_blocks",
                     "mean_r", "mean_g", "mean_b", "samples_per_s_ratio_tristim_over_mitsuba",
-                    "reference", "error"])
+                    "reference", "error", "threads", "tristim_args"])
         for r in rows:
             def num(v, spec):
                 return "" if math.isnan(v) else format(v, spec)
@@ -451,7 +460,43 @@ def write_csv(path: str, rows: list[Row], reference_spp: int, block: int) -> Non
                         num(r.mean_de00, ".4f"), num(r.block_de00, ".4f"),
                         *(num(c, ".5f") for c in r.rgb),
                         num(r.samples_per_s_ratio, ".3f"),
-                        f"mitsuba {MITSUBA_VERSION} {VARIANT} {reference_spp} spp", r.error])
+                        reference_name, r.error, threads, " ".join(extra)])
+
+
+def read_csv(path: str) -> tuple[list[Row], str, list[str], int | None]:
+    """The rows a time-to-error run wrote to `path`, with its reference's name,
+    tristim's extra arguments and the thread count (None if not recorded)."""
+    rows, reference_name, extra, threads = [], "", [], None
+    try:
+        with open(path, newline="") as f:
+            records = list(csv.DictReader(f))
+    except OSError as e:
+        raise CompareError(f"--from-csv {path}: {e.strerror}") from None
+
+    def num(v):
+        return float(v) if v not in ("", None) else math.nan
+
+    for i, rec in enumerate(records, start=2):
+        try:
+            rows.append(Row(rec["scene"], rec["renderer"], int(rec["spp"]), num(rec["seconds"]),
+                            rec["timed"], num(rec["mean_de2000"]),
+                            num(next((v for k, v in rec.items()
+                                      if k.startswith("mean_de2000_") and k.endswith("_blocks")),
+                                     "")),
+                            (num(rec["mean_r"]), num(rec["mean_g"]), num(rec["mean_b"])),
+                            num(rec.get("samples_per_s_ratio_tristim_over_mitsuba")),
+                            rec.get("error") or ""))
+        except (KeyError, TypeError, ValueError) as e:
+            raise CompareError(f"--from-csv {path} line {i}: not a time-to-error row "
+                               f"({e})") from None
+        reference_name = rec.get("reference") or reference_name
+        if rec.get("threads"):
+            threads = int(rec["threads"])
+        if rec.get("tristim_args"):
+            extra = rec["tristim_args"].split()
+    if not rows:
+        raise CompareError(f"--from-csv {path}: no rows")
+    return rows, reference_name, extra, threads
 
 
 # ---------------------------------------------------------------------------
@@ -459,8 +504,78 @@ def write_csv(path: str, rows: list[Row], reference_spp: int, block: int) -> Non
 
 COLOURS = ["#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#17becf"]
 
+# The scenes' names in the chart (the files' names elsewhere).
+SCENE_LABELS = {"cornell-box": "RGB Cornell box", "cornell-box-spectral": "FL11 Cornell box"}
 
-def write_svg(path: str, rows: list[Row], reference_spp: int, extra: list[str]) -> None:
+
+def overlap(a, b) -> float:
+    """The area two boxes (x0, y0, x1, y1) share."""
+    w = min(a[2], b[2]) - max(a[0], b[0])
+    h = min(a[3], b[3]) - max(a[1], b[1])
+    return w * h if w > 0 and h > 0 else 0.0
+
+
+def place_labels(labels, avoid, bounds):
+    """Places for point labels, each (x, y, r, text, font size), kept clear of
+    each other, of the boxes in `avoid` and inside `bounds`: each label has
+    eight places around its point (right, left, above or below on either side,
+    centred above or below); the arrangement with the least overlap, found by
+    moving one label at a time to its cheapest place until no move helps, from
+    every label's first place and from 200 seeded random starts. Text width is
+    taken as 0.6 em per character (DejaVu Sans averages about 0.53).
+    Returns (x, baseline y, text-anchor) per label."""
+    import random
+
+    cands = []
+    for x, y, r, text, size in labels:
+        w, h, g = 0.6 * size * len(text), size, r + 2
+        rows = [(y - h / 2, 0), (y - g - h, 4), (y + g, 4)]
+        c = []
+        for top, away in rows:
+            c.append(((x + g, top, x + g + w, top + h), "start", away))
+            c.append(((x - g - w, top, x - g, top + h), "end", away + 1))
+        c.append(((x - w / 2, y - g - h, x + w / 2, y - g), "middle", 8))
+        c.append(((x - w / 2, y + g, x + w / 2, y + g + h), "middle", 8))
+        cands.append(c)
+
+    def cost(i, k, chosen):
+        box, _, away = cands[i][k]
+        pad = (box[0] - 2, box[1] - 2, box[2] + 2, box[3] + 2)
+        total = away + sum(overlap(pad, a) for a in avoid)
+        total += sum(overlap(pad, cands[j][chosen[j]][0]) for j in range(len(chosen)) if j != i)
+        inside = (bounds[0] <= box[0] and box[2] <= bounds[2]
+                  and bounds[1] <= box[1] and box[3] <= bounds[3])
+        if not inside:
+            total += 2 * (box[2] - box[0]) * (box[3] - box[1])
+        return total
+
+    def descend(chosen):
+        for _ in range(50):
+            moved = False
+            for i in range(len(chosen)):
+                best = min(range(len(cands[i])), key=lambda k: (cost(i, k, chosen), k))
+                if cost(i, best, chosen) < cost(i, chosen[i], chosen) - 1e-9:
+                    chosen[i], moved = best, True
+            if not moved:
+                break
+        return chosen, sum(cost(i, chosen[i], chosen) for i in range(len(chosen)))
+
+    rng = random.Random(1)
+    best, best_cost = descend([0] * len(labels))
+    for _ in range(200):
+        chosen, c = descend([rng.randrange(len(cs)) for cs in cands])
+        if c < best_cost - 1e-9:
+            best, best_cost = chosen, c
+    out = []
+    for i, k in enumerate(best):
+        box, anchor, _ = cands[i][k]
+        x = {"start": box[0], "end": box[2]}.get(anchor, (box[0] + box[2]) / 2)
+        out.append((x, box[3] - 0.2 * (box[3] - box[1]), anchor))
+    return out
+
+
+def write_svg(path: str, rows: list[Row], reference_name: str, extra: list[str],
+              threads: int | None) -> None:
     good = [r for r in rows if not r.error and r.seconds > 0 and r.mean_de00 > 0]
     if not good:
         print("no successful renders: chart not written")
@@ -485,8 +600,10 @@ def write_svg(path: str, rows: list[Row], reference_spp: int, extra: list[str]) 
         v = 10.0 ** e
         return (f"{v:g} {unit}" if 1e-3 <= v <= 1e4 else f"1e{e} {unit}").strip()
 
-    title = (f"Renderer time to error: mean CIEDE2000 against Mitsuba {MITSUBA_VERSION} "
-             f"at {reference_spp} spp")
+    # "mitsuba 3.9.1 scalar_spectral 4096 spp"
+    _, version, variant, ref_spp, _ = (reference_name.split() + [""] * 5)[:5]
+    title = (f"Renderer time to error: mean CIEDE2000 against Mitsuba {version} "
+             f"at {ref_spp} spp")
     out = [
         '<svg xmlns="http://www.w3.org/2000/svg" width="1000" height="520" '
         'font-family="Helvetica, Arial, sans-serif" font-size="12">',
@@ -504,49 +621,76 @@ def write_svg(path: str, rows: list[Row], reference_spp: int, extra: list[str]) 
         out.append(f'<line x1="{x0}" y1="{y:.1f}" x2="{x1}" y2="{y:.1f}" stroke="#eee"/>'
                    f'<text x="{x0 - 6}" y="{y + 4:.1f}" text-anchor="end" fill="#444">'
                    f'{label(e, "")}</text>')
+    # The target's label at the left end of its line, where the curves (which
+    # fall with time) do not reach it.
     yt = py(TARGET_DE00)
+    target_text = f"target {TARGET_DE00}"
+    target_box = (x0 + 4, yt - 15, x0 + 8 + 6 * len(target_text), yt - 2)
     out.append(f'<line x1="{x0}" y1="{yt:.1f}" x2="{x1}" y2="{yt:.1f}" stroke="#d62728" '
-               f'stroke-dasharray="4 3"/><text x="{x1 - 70}" y="{yt - 4:.1f}" fill="#d62728" '
-               f'font-size="10">target {TARGET_DE00}</text>')
+               f'stroke-dasharray="4 3"/><text x="{x0 + 6}" y="{yt - 4:.1f}" fill="#d62728" '
+               f'font-size="10">{target_text}</text>')
     out.append(f'<text x="{(x0 + x1) / 2}" y="{y1 + 34}" text-anchor="middle" fill="#222">'
                'wall time (Mitsuba: mi.render alone; tristim: its render alone)</text>')
     out.append(f'<text transform="translate(30,{(y0 + y1) / 2}) rotate(-90)" '
                'text-anchor="middle" fill="#222">mean CIEDE2000 over pixels (D65 white)</text>')
     scenes = list(dict.fromkeys(r.scene for r in good))
     legend_y = y0 + 20
+    # Every line runs through the same sample counts, left to right; only the
+    # top one (the highest error at its last count) names its two ends, where
+    # no other line crowds the labels.
+    lines = {(r.scene, r.renderer) for r in good}
+    top_line = max(lines, key=lambda k: max((r for r in good if (r.scene, r.renderer) == k),
+                                            key=lambda r: r.spp).mean_de00)
+    spp_labels = []  # (x, y, radius, text, font size)
+    points = [target_box]
     for i, name in enumerate(scenes):
         colour_ = COLOURS[i % len(COLOURS)]
+        shown_name = SCENE_LABELS.get(name, name)
         for renderer, dash in (("mitsuba", "6 4"), ("tristim", "")):
             line = sorted((r for r in good if r.scene == name and r.renderer == renderer),
                           key=lambda r: r.spp)
             if not line:
                 continue
-            points = " ".join(f"{px(r.seconds):.1f},{py(r.mean_de00):.1f}" for r in line)
+            xy = [(px(r.seconds), py(r.mean_de00)) for r in line]
+            points += [(x - 4, y - 4, x + 4, y + 4) for x, y in xy]
+            # The segments between the points, as thin boxes, so that a label
+            # does not sit on a line.
+            for (ax, ay), (bx, by) in zip(xy, xy[1:]):
+                steps = max(1, int(math.hypot(bx - ax, by - ay) / 6))
+                for k in range(1, steps):
+                    cx, cy = ax + (bx - ax) * k / steps, ay + (by - ay) * k / steps
+                    points.append((cx - 1, cy - 1, cx + 1, cy + 1))
             dash_attr = f' stroke-dasharray="{dash}"' if dash else ""
-            out.append(f'<polyline points="{points}" fill="none" stroke="{colour_}" '
+            pts = " ".join(f"{x:.1f},{y:.1f}" for x, y in xy)
+            out.append(f'<polyline points="{pts}" fill="none" stroke="{colour_}" '
                        f'stroke-width="1.5"{dash_attr}/>')
-            for r in line:
+            for r, (x, y) in zip(line, xy):
                 fill = colour_ if renderer == "tristim" else "#ffffff"
                 out.append(
-                    f'<circle cx="{px(r.seconds):.1f}" cy="{py(r.mean_de00):.1f}" r="4" '
+                    f'<circle cx="{x:.1f}" cy="{y:.1f}" r="4" '
                     f'fill="{fill}" stroke="{colour_}" stroke-width="1.5"><title>'
-                    f'{esc(name)}, {renderer}, {r.spp} spp: {r.seconds:.2f} s, mean ΔE00 '
+                    f'{esc(shown_name)}, {renderer}, {r.spp} spp: {r.seconds:.2f} s, mean ΔE00 '
                     f'{r.mean_de00:.3f}</title></circle>')
-            for r, anchor, dx in ((line[0], "end", -6), (line[-1], "start", 6)):
-                out.append(f'<text x="{px(r.seconds) + dx:.1f}" y="{py(r.mean_de00) - 7:.1f}" '
-                           f'font-size="9" fill="#666" text-anchor="{anchor}">{r.spp} spp</text>')
+            if (name, renderer) == top_line:
+                for r, (x, y) in ((line[0], xy[0]), (line[-1], xy[-1])):
+                    spp_labels.append((x, y, 4, f"{r.spp} spp", 9))
             out.append(f'<line x1="664" y1="{legend_y - 4}" x2="694" y2="{legend_y - 4}" '
                        f'stroke="{colour_}" stroke-width="1.5"{dash_attr}/>'
                        f'<circle cx="679" cy="{legend_y - 4}" r="4" fill="'
                        f'{colour_ if renderer == "tristim" else "#ffffff"}" stroke="{colour_}" '
                        f'stroke-width="1.5"/><text x="702" y="{legend_y}" fill="#222">'
-                       f'{esc(name)}: {"tristim" if renderer == "tristim" else "Mitsuba"}</text>')
+                       f'{esc(shown_name)}: {"tristim" if renderer == "tristim" else "Mitsuba"}'
+                       '</text>')
             legend_y += 20
+    for (x, y, anchor), (_, _, _, text, size) in zip(
+            place_labels(spp_labels, points, (x0 + 2, y0 + 2, x1 - 2, y1 - 2)), spp_labels):
+        out.append(f'<text x="{x:.1f}" y="{y:.1f}" font-size="{size}" fill="#666" '
+                   f'text-anchor="{anchor}">{text}</text>')
     spps = sorted({r.spp for r in good})
-    notes = [f"spp {', '.join(map(str, spps))}; one point per spp",
-             f"Mitsuba {MITSUBA_VERSION} {VARIANT} (hollow, dashed)",
+    notes = [f"spp {', '.join(map(str, spps))}, left to right on every line",
+             f"Mitsuba {version} {variant} (hollow, dashed)",
              "tristim (filled, solid)" + (f": {' '.join(extra)}" if extra else ""),
-             f"{os.cpu_count()} cores; python-check/render_compare.py"]
+             (f"{threads} threads; " if threads else "") + "python-check/render_compare.py"]
     for note in notes:
         legend_y += 6
         out.append(f'<text x="664" y="{legend_y}" font-size="10" fill="#666">{esc(note)}</text>')
@@ -684,14 +828,26 @@ def main() -> int:
                              "tristim's RGB transport, --tristim-arg=--wavelengths=rgb")
     parser.add_argument("--csv", default=CSV_OUT, help="time-to-error CSV (default: %(default)s)")
     parser.add_argument("--svg", default=SVG_OUT, help="time-to-error chart (default: %(default)s)")
+    parser.add_argument("--from-csv", nargs="?", const=CSV_OUT, default=None, metavar="FILE",
+                        help="redraw the time-to-error chart (--svg) from a CSV this program "
+                             "wrote (default: %(const)s), rendering nothing")
     parser.add_argument("--no-output", action="store_true",
                         help="print only; write neither the CSV nor the chart")
     parser.add_argument("--save-images", metavar="DIR", default=None,
                         help="also keep every test render as EXR in DIR")
     args = parser.parse_args()
     args.define = dict(args.define)
+    if args.from_csv:
+        try:
+            rows, reference_name, extra, threads = read_csv(args.from_csv)
+        except CompareError as e:
+            print(f"render_compare: error: {e}", file=sys.stderr)
+            return 1
+        write_svg(args.svg, rows, reference_name, extra, threads)
+        print(f"wrote {shown(args.svg)} from {shown(args.from_csv)}")
+        return 0
     VARIANT = args.variant
-    mi.set_variant(VARIANT)
+    load_renderers()
     if args.no_output:
         args.csv = args.svg = None
     try:
