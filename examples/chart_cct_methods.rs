@@ -1,4 +1,4 @@
-//! Chart two: time per point against CCT error for every CCT method, over
+//! Time per point against CCT error for every CCT method, over
 //! 1,000–100,000 K with |Duv| ≤ 0.05, against the true CCT (the nearest
 //! point of the Planckian locus of CIE 1931 2° over 360–780 nm, c2 =
 //! 1.4388e-2 m·K, the locus colour-science's Ohno 2013 uses).
