@@ -1,4 +1,4 @@
-//! The spectral renderer (issue 7), built on the library's public API:
+//! The spectral renderer, built on the library's public API:
 //!
 //! - [`scene`]: the native scene description (serde; JSON), with Mitsuba
 //!   3's defaults, and [`mitsuba`], the loader of Mitsuba 3 XML scenes
