@@ -47,14 +47,30 @@ pub enum Method {
 
 impl Method {
     /// `cie1976`, `cie1994` (graphic arts), `cie1994-textiles`, `cmc` (2:1),
-    /// `cmc-1:1`, `ciede2000`; the error lists them.
+    /// `cmc-1:1`, `ciede2000`, ignoring case, spaces, `-` and `_`; also
+    /// colour-science's names (`"CIE 1976"`, `"CIE 1994"`, `"CIE 2000"`,
+    /// `"CMC"`) and the short forms `de76`, `cie76`, `de94`, `cie94`,
+    /// `de2000`, `cmc-2:1`. The error lists the names.
+    ///
+    /// ```
+    /// use tristimulus::difference::Method;
+    /// assert_eq!(Method::named("CIE 2000")?, Method::named("ciede2000")?);
+    /// assert_eq!(Method::named("CMC")?, Method::Cmc { l: 2.0, c: 1.0 });
+    /// # Ok::<(), tristimulus::Error>(())
+    /// ```
     pub fn named(name: &str) -> Result<Method> {
-        Ok(match name.trim().to_ascii_lowercase().as_str() {
+        let key: String = name
+            .trim()
+            .chars()
+            .filter(|c| !matches!(c, ' ' | '-' | '_'))
+            .flat_map(char::to_lowercase)
+            .collect();
+        Ok(match key.as_str() {
             "cie1976" | "de76" | "cie76" => Method::Cie1976,
             "cie1994" | "de94" | "cie94" => Method::Cie1994(cie1994::Application::GraphicArts),
-            "cie1994-textiles" => Method::Cie1994(cie1994::Application::Textiles),
-            "cmc" | "cmc-2:1" => Method::Cmc { l: 2.0, c: 1.0 },
-            "cmc-1:1" => Method::Cmc { l: 1.0, c: 1.0 },
+            "cie1994textiles" => Method::Cie1994(cie1994::Application::Textiles),
+            "cmc" | "cmc2:1" => Method::Cmc { l: 2.0, c: 1.0 },
+            "cmc1:1" => Method::Cmc { l: 1.0, c: 1.0 },
             "ciede2000" | "de2000" | "cie2000" => Method::Ciede2000 {
                 k_l: 1.0,
                 k_c: 1.0,
@@ -129,5 +145,37 @@ pub fn delta_e(reference: Lab, sample: Lab, method: Method) -> f64 {
             sample,
             ciede2000::Weights { k_l, k_c, k_h },
         ),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn colour_science_names_name_the_methods() {
+        let de2000 = Method::named("ciede2000").unwrap();
+        for name in ["CIE 2000", "cie2000", "CIEDE2000", "de2000"] {
+            assert_eq!(Method::named(name).unwrap(), de2000, "{name}");
+        }
+        assert_eq!(Method::named("CIE 1976").unwrap(), Method::Cie1976);
+        assert_eq!(
+            Method::named("CIE 1994").unwrap(),
+            Method::Cie1994(cie1994::Application::GraphicArts)
+        );
+        assert_eq!(
+            Method::named("CIE 1994 textiles").unwrap(),
+            Method::Cie1994(cie1994::Application::Textiles)
+        );
+        assert_eq!(
+            Method::named("CMC").unwrap(),
+            Method::Cmc { l: 2.0, c: 1.0 }
+        );
+        assert_eq!(
+            Method::named("cmc-1:1").unwrap(),
+            Method::Cmc { l: 1.0, c: 1.0 }
+        );
+        let e = Method::named("CIE 2001").unwrap_err().to_string();
+        assert!(e.contains("the methods are cie1976"), "{e}");
     }
 }

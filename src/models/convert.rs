@@ -59,7 +59,8 @@ pub enum Space {
     Luv,
     /// LCh(uv), hue in degrees.
     LchUv,
-    /// CIE 1976 UCS (u′, v′, L*), colour-science's `XYZ_to_CIE1976UCS`.
+    /// CIE 1976 UCS (u′, v′, L*), colour-science's `XYZ_to_CIE1976UCS`:
+    /// `uv1976`, also called `uv`.
     Uv,
     /// CIE 1960 UCS (u, v, Y), colour-science's `XYZ_to_CIE1960UCS`.
     Uv1960,
@@ -103,7 +104,7 @@ pub enum Space {
     Hsl,
 }
 
-/// Every space, with its CLI name.
+/// Every space, with its CLI name (the one [`Space::name`] gives).
 pub const SPACES: &[(&str, Space)] = &[
     ("xyz", Space::Xyz),
     ("xyy", Space::XyY),
@@ -111,7 +112,7 @@ pub const SPACES: &[(&str, Space)] = &[
     ("lch", Space::Lch),
     ("luv", Space::Luv),
     ("lchuv", Space::LchUv),
-    ("uv", Space::Uv),
+    ("uv1976", Space::Uv),
     ("uv1960", Space::Uv1960),
     ("srgb", Space::Srgb),
     ("linear-srgb", Space::LinearSrgb),
@@ -134,23 +135,83 @@ pub const SPACES: &[(&str, Space)] = &[
     ("hsl", Space::Hsl),
 ];
 
+/// Other names [`Space::named`] takes, each spelt as [`space_key`] reduces
+/// it: the older `uv`, colour-science's names (`"CIE Lab"`, `"CIE LCHab"`,
+/// `"CIE 1976 UCS"`, `"Display P3"`, `"ITU-R BT.2020"`, `"Adobe RGB
+/// (1998)"`, ...) and common short forms (`lchab`, `bt2020`, `srgb-linear`).
+/// RGB spaces are also found by [`RgbSpace::named`]'s names.
+const SPACE_ALIASES: &[(&str, Space)] = &[
+    ("uv", Space::Uv),
+    ("ciexyz", Space::Xyz),
+    ("ciexyy", Space::XyY),
+    ("cielab", Space::Lab),
+    ("lchab", Space::Lch),
+    ("cielch", Space::Lch),
+    ("cielchab", Space::Lch),
+    ("cieluv", Space::Luv),
+    ("cielchuv", Space::LchUv),
+    ("cie1976ucs", Space::Uv),
+    ("cie1960ucs", Space::Uv1960),
+    ("srgblinear", Space::LinearSrgb),
+    ("linearrec709srgb", Space::LinearSrgb),
+];
+
+/// The names of [`SPACES`], space-separated.
+pub fn space_names() -> String {
+    SPACES.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(" ")
+}
+
+/// `name` without case, spaces, `-`, `_`, `.`, `(` and `)`: `"ITU-R
+/// BT.2020"` is `iturbt2020`, `"CIE Lab"` is `cielab`.
+fn space_key(name: &str) -> String {
+    name.trim()
+        .chars()
+        .filter(|c| !matches!(c, ' ' | '-' | '_' | '.' | '(' | ')'))
+        .flat_map(char::to_lowercase)
+        .collect()
+}
+
 impl Space {
-    /// The space called `name` (a name of [`SPACES`]); the error lists them.
+    /// The space called `name`: a name of [`SPACES`], or an alias
+    /// (colour-science's names such as `"CIE Lab"`, `"Display P3"`, `"ITU-R
+    /// BT.2020"`, `"Adobe RGB (1998)"`; `uv` for `uv1976`; `lchab`,
+    /// `bt2020`, `srgb-linear`), ignoring case, spaces, `-`, `_`, `.` and
+    /// parentheses. The error lists the names of [`SPACES`].
+    ///
+    /// ```
+    /// use tristimulus::models::convert::Space;
+    /// assert_eq!(Space::named("CIE Lab")?, Space::Lab);
+    /// assert_eq!(Space::named("uv")?, Space::named("uv1976")?);
+    /// assert_eq!(Space::named("ITU-R BT.2020")?, Space::Rec2020);
+    /// # Ok::<(), tristimulus::Error>(())
+    /// ```
     pub fn named(name: &str) -> Result<Space> {
-        let wanted = name.trim().to_ascii_lowercase().replace('_', "-");
-        SPACES
+        let wanted = space_key(name);
+        let found = SPACES
             .iter()
-            .find(|(n, _)| *n == wanted)
+            .chain(SPACE_ALIASES)
+            .find(|(n, _)| space_key(n) == wanted)
             .map(|(_, s)| *s)
-            .ok_or_else(|| {
-                Error::invalid(
-                    "colour space",
-                    format!(
-                        "unknown space {name:?}; the spaces are {}",
-                        SPACES.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(" ")
-                    ),
-                )
-            })
+            .or_else(|| {
+                // An RGB space by any of RgbSpace::named's names (its CLI
+                // name is the one in SPACES).
+                let rgb = RgbSpace::named(name).ok()?;
+                SPACES
+                    .iter()
+                    .find(|(n, _)| *n == rgb.name())
+                    .map(|(_, s)| *s)
+            });
+        found.ok_or_else(|| {
+            Error::invalid(
+                "colour space",
+                format!(
+                    "unknown space {name:?}; the spaces are {} (colour-science's names, \
+                     such as \"CIE Lab\", \"Display P3\" and \"ITU-R BT.2020\", are \
+                     accepted too)",
+                    space_names()
+                ),
+            )
+        })
     }
 
     /// The CLI name.
@@ -514,4 +575,61 @@ fn degrees(h: f64) -> f64 {
 /// degrees modulo 360 (exactly, so a hue of 1e20° is 280°).
 fn radians(d: f64) -> f64 {
     d.rem_euclid(360.0) / 360.0 * std::f64::consts::TAU
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn colour_science_names_and_short_forms_name_the_spaces() {
+        for (name, space) in [
+            ("CIE XYZ", Space::Xyz),
+            ("CIE xyY", Space::XyY),
+            ("CIE Lab", Space::Lab),
+            ("CIE LCHab", Space::Lch),
+            ("lchab", Space::Lch),
+            ("CIE Luv", Space::Luv),
+            ("CIE LCHuv", Space::LchUv),
+            ("CIE 1976 UCS", Space::Uv),
+            ("uv", Space::Uv),
+            ("uv1976", Space::Uv),
+            ("CIE 1960 UCS", Space::Uv1960),
+            ("uv1960", Space::Uv1960),
+            ("sRGB", Space::Srgb),
+            ("srgb-linear", Space::LinearSrgb),
+            ("linear_srgb", Space::LinearSrgb),
+            ("Display P3", Space::DisplayP3),
+            ("ITU-R BT.2020", Space::Rec2020),
+            ("bt2020", Space::Rec2020),
+            ("ITU-R BT.709", Space::Rec709),
+            ("Adobe RGB (1998)", Space::AdobeRgb),
+            ("ProPhoto RGB", Space::ProPhotoRgb),
+            ("ACEScg", Space::AcesCg),
+            ("ACES2065-1", Space::Aces2065_1),
+            ("NTSC (1953)", Space::Ntsc1953),
+            ("SMPTE C", Space::SmpteC),
+        ] {
+            assert_eq!(Space::named(name).ok(), Some(space), "{name}");
+        }
+    }
+
+    #[test]
+    fn every_space_is_found_by_its_own_name_and_uv_is_uv1976() {
+        for (name, space) in SPACES {
+            assert_eq!(Space::named(name).unwrap(), *space);
+            assert_eq!(space.name(), *name);
+        }
+        assert_eq!(Space::Uv.name(), "uv1976");
+    }
+
+    #[test]
+    fn an_unknown_space_is_refused_with_the_names() {
+        let e = Space::named("CIE Lub").unwrap_err().to_string();
+        assert!(e.contains("unknown space \"CIE Lub\""), "{e}");
+        assert!(e.contains("uv1976 uv1960 srgb"), "{e}");
+        assert!(e.contains("\"CIE Lab\""), "{e}");
+        // An RGB space's name is not a non-RGB space's.
+        assert!(Space::named("lab2020").is_err());
+    }
 }
