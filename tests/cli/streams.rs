@@ -381,8 +381,8 @@ fn a_command_group_without_its_subcommand_is_a_usage_error_with_the_groups_help(
 fn numbers_in_forms_not_taken_are_an_error_not_a_header_that_empties_the_output() {
     // Each of these once passed for a header line: exit 0, nothing printed.
     for body in [
+        // (Tab-separated fields are data: see tests/cli/pipes.rs.)
         "0,5;0,2;0,1\n",
-        "0.5\t0.2\t0.1\n",
         "0.5，0.2，0.1\n",
         "\u{660}.\u{665},\u{660}.\u{662},\u{660}.\u{661}\n",
         "0x1p-1,0x1p-2,0x1p-3\n",

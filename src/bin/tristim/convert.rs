@@ -4,39 +4,49 @@
 use std::io::{BufRead, Write};
 
 use clap::Args;
-use tristimulus::adaptation::Cat;
+use tristimulus::adaptation::{Cat, adapt};
 use tristimulus::datasets;
 use tristimulus::difference::{self, Method};
-use tristimulus::models::convert::{Converter, Options, SPACES, Space};
+use tristimulus::models::convert::{Converter, Options, SPACES, Space, space_names};
 use tristimulus::models::hex;
 use tristimulus::models::lab::Lab;
 use tristimulus::models::ycbcr::{LumaWeights, Range, rgb_to_ycbcr};
 use tristimulus::models::yiq::YiqMatrix;
-use tristimulus::xyz::Xy;
+use tristimulus::xyz::{Xy, Xyz};
 
 use crate::CliError;
-use crate::input::{At, for_each_record, numbers};
+use crate::input::{
+    At, InputArgs, OutputArgs, Records, for_each_record, nan_fields, numbers, stdin_not_a_terminal,
+};
 
 /// `tristim convert` arguments.
 #[derive(Debug, Args)]
 #[command(after_help = convert_help())]
 pub struct ConvertArgs {
-    /// Source space (see the list below).
+    /// Source space (see the list below; colour-science's names, such as
+    /// "CIE Lab" or "ITU-R BT.2020", are accepted too).
     #[arg(long)]
     from: String,
     /// Destination space.
     #[arg(long)]
     to: String,
-    /// The working white: Lab/Luv/u'v' reference white and the target of RGB
-    /// spaces' adaptation. An illuminant name (D65, D50, A, ...) or x,y.
-    #[arg(long, default_value = "D65")]
-    illuminant: String,
-    /// The observer whose illuminant chromaticities --illuminant names.
+    #[command(flatten)]
+    white: WhiteArgs,
+    /// The white the source values are relative to, when it is not the
+    /// destination's: the colours are adapted from it to --to-white with
+    /// --adaptation (as `tristim adapt`). [default: --white]
+    #[arg(long, value_name = "NAME|x,y")]
+    from_white: Option<String>,
+    /// The white of the destination values. [default: --white]
+    #[arg(long, value_name = "NAME|x,y")]
+    to_white: Option<String>,
+    /// The observer whose illuminant chromaticities the white names mean.
     #[arg(long, default_value = "cie1931-2")]
     observer: String,
     /// Chromatic adaptation between an RGB space's white and the working
-    /// white: cat02 (default, as colour-science), cat16, bradford,
-    /// von-kries, xyz-scaling, ..., or none.
+    /// white, and from --from-white to --to-white: cat02 (default, as
+    /// colour-science), cat16, bradford, von-kries, xyz-scaling, ..., or
+    /// none.
     #[arg(long, default_value = "cat02")]
     adaptation: String,
     /// The RGB signal under cmy, cmyk, hsv, hsl, yiq and ycbcr: an RGB space
@@ -54,34 +64,117 @@ pub struct ConvertArgs {
     /// values, as colour-science's defaults: legal 8-bit).
     #[arg(long, default_value = "legal-8")]
     ycbcr_range: String,
-    /// One colour: three numbers (four for cmyk), or '#rrggbb' for hex. With
-    /// none, colours are read from stdin, one CSV line each.
-    #[arg(allow_hyphen_values = true)]
+    #[command(flatten)]
+    input: InputArgs,
+    #[command(flatten)]
+    output: OutputArgs,
+    /// One colour: three numbers (four for cmyk), or '#rrggbb' for hex;
+    /// negative numbers are values (write `--` before a first value such as -2,5,3). With none, colours are read from stdin,
+    /// one CSV line each.
+    #[arg(allow_negative_numbers = true)]
     values: Vec<String>,
 }
 
 fn convert_help() -> String {
     format!(
-        "Spaces: {} hex\n\nHue (lch, lchuv, hsv, hsl) is in degrees. XYZ has Y = 1 for the \
-         working white; Lab/Luv L* is 0-100; RGB 0-1.",
+        "Spaces: {} hex\n\
+         Also colour-science's names: \"CIE XYZ\", \"CIE xyY\", \"CIE Lab\", \"CIE LCHab\" \
+         (lchab), \"CIE Luv\", \"CIE LCHuv\", \"CIE 1976 UCS\" (uv1976; uv is another name \
+         for it), \"CIE 1960 UCS\" (uv1960), \"sRGB\", srgb-linear, \"Display P3\", \"ITU-R \
+         BT.2020\" (bt2020), \"ITU-R BT.709\" (bt709), \"Adobe RGB (1998)\", \"ProPhoto \
+         RGB\", \"ACEScg\", Hexadecimal; case, spaces, '-' and '_' do not matter.\n\n\
+         The white (--white, or --illuminant) is the reference white of Lab, Luv, LCh and \
+         u'v', and the white RGB spaces are adapted to (--adaptation). It does not adapt \
+         colours: XYZ to XYZ is the identity under any white. To adapt colours seen under \
+         one white to another, give --from-white and --to-white (or use `tristim adapt`).\n\n\
+         Hue (lch, lchuv, hsv, hsl) is in degrees. XYZ has Y = 1 for the working white; \
+         Lab/Luv L* is 0-100; RGB 0-1. Stdin lines may be separated by commas, tabs or \
+         spaces; a first line of names is a header; blank lines and # comments are \
+         skipped.\n\n\
+         Examples:\n  \
+         tristim convert --from srgb --to lab 1 0 0\n  \
+         printf 'R,G,B\\n1,0,0\\n0,1,0\\n' | tristim convert --from srgb --to \"CIE LCHab\"\n  \
+         tristim convert --from xyz --to xyz --from-white D65 --to-white D50 0.5 0.4 0.3",
         SPACES.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(" ")
     )
+}
+
+/// The column names of a space's values, for `--header`.
+pub fn columns(space: Space, hex: bool) -> &'static [&'static str] {
+    if hex {
+        return &["hex"];
+    }
+    match space {
+        Space::Xyz => &["X", "Y", "Z"],
+        Space::XyY => &["x", "y", "Y"],
+        Space::Lab => &["L", "a", "b"],
+        Space::Lch | Space::LchUv => &["L", "C", "h"],
+        Space::Luv => &["L", "u", "v"],
+        Space::Uv => &["u_prime", "v_prime", "L"],
+        Space::Uv1960 => &["u", "v", "Y"],
+        Space::Cmy => &["C", "M", "Y"],
+        Space::Cmyk => &["C", "M", "Y", "K"],
+        Space::Yiq => &["Y", "I", "Q"],
+        Space::YCbCr => &["Y", "Cb", "Cr"],
+        Space::Hsv => &["H", "S", "V"],
+        Space::Hsl => &["H", "S", "L"],
+        _ => &["R", "G", "B"],
+    }
 }
 
 /// A space argument of `flag`: a library space, or hex (encoded sRGB as a
 /// string).
 fn space(name: &str, flag: &str) -> Result<(Space, bool), CliError> {
-    if name.trim().eq_ignore_ascii_case("hex") {
+    if matches!(
+        name.trim().to_ascii_lowercase().as_str(),
+        "hex" | "hexadecimal"
+    ) {
         return Ok((Space::Srgb, true));
     }
-    Space::named(name)
-        .map(|s| (s, false))
-        .map_err(|e| CliError::Usage(format!("{flag}: {e} hex")))
+    Space::named(name).map(|s| (s, false)).map_err(|_| {
+        CliError::Usage(format!(
+            "{flag} {name:?}: unknown space; the spaces are {} hex (colour-science's \
+             names, such as \"CIE Lab\", \"Display P3\" and \"ITU-R BT.2020\", too: see \
+             `tristim convert --help`)",
+            space_names()
+        ))
+    })
 }
 
-/// The working white from a name or `x,y` (for `--illuminant`).
-pub fn white(illuminant: &str, observer: &str) -> Result<Xy, CliError> {
-    white_from("--illuminant", illuminant, observer)
+/// `--white` and its other name `--illuminant`, as every command with a
+/// white takes them. The error messages name the one given.
+#[derive(Debug, Clone, Args)]
+pub struct WhiteArgs {
+    /// The white: an illuminant name (D65, D50, A, ...) or x,y.
+    /// [default: D65]
+    #[arg(long, value_name = "NAME|x,y")]
+    white: Option<String>,
+    /// Another name for --white (colour-science's word for the white).
+    #[arg(long, value_name = "NAME|x,y", conflicts_with = "white")]
+    illuminant: Option<String>,
+}
+
+impl WhiteArgs {
+    /// The flag given (`--white` when neither was) and its text, D65 by
+    /// default.
+    pub fn given(&self) -> (&'static str, &str) {
+        match (&self.white, &self.illuminant) {
+            (Some(w), _) => ("--white", w),
+            (None, Some(i)) => ("--illuminant", i),
+            (None, None) => ("--white", "D65"),
+        }
+    }
+
+    /// Whether either flag was given.
+    pub fn is_given(&self) -> bool {
+        self.white.is_some() || self.illuminant.is_some()
+    }
+
+    /// The white, its errors naming the flag given.
+    pub fn xy(&self, observer: &str) -> Result<Xy, CliError> {
+        let (flag, text) = self.given();
+        white_from(flag, text, observer)
+    }
 }
 
 /// A white from a name or `x,y`, naming the option `flag` in errors.
@@ -115,7 +208,8 @@ pub fn white_from(flag: &str, text: &str, observer: &str) -> Result<Xy, CliError
         .map_err(|e| CliError::Usage(format!("{flag} {text:?}: {e}")))
 }
 
-fn options(a: &ConvertArgs) -> Result<Options, CliError> {
+/// The conversion's options with the working white `white`.
+fn options(a: &ConvertArgs, white: Xy) -> Result<Options, CliError> {
     let cat = if a.adaptation.trim().eq_ignore_ascii_case("none") {
         None
     } else {
@@ -155,7 +249,7 @@ fn options(a: &ConvertArgs) -> Result<Options, CliError> {
         },
     };
     Ok(Options {
-        white: white(&a.illuminant, &a.observer)?,
+        white,
         cat,
         rgb,
         yiq,
@@ -165,20 +259,9 @@ fn options(a: &ConvertArgs) -> Result<Options, CliError> {
     })
 }
 
-/// Writes `values` as one CSV line in shortest round-trip form.
-fn write_values(out: &mut impl Write, values: &[f64]) -> std::io::Result<()> {
-    for (i, v) in values.iter().enumerate() {
-        if i > 0 {
-            out.write_all(b",")?;
-        }
-        write!(out, "{v}")?;
-    }
-    out.write_all(b"\n")
-}
-
 /// The fields of values given as arguments: each argument split at commas
 /// (`1 0 0` and `1,0,0` alike), empty pieces dropped.
-fn argument_fields(values: &[String]) -> Vec<&str> {
+pub fn argument_fields(values: &[String]) -> Vec<&str> {
     values
         .iter()
         .flat_map(|v| v.split(','))
@@ -235,14 +318,51 @@ pub fn parse_fields(
         .collect()
 }
 
+/// A conversion, with an adaptation from one white to another when
+/// `--from-white` and `--to-white` differ.
+enum Pipeline {
+    /// One converter under one working white.
+    One(Converter),
+    /// Source → XYZ under the source white, adapted to the destination
+    /// white, → destination.
+    Adapted {
+        to_xyz: Converter,
+        src_white: Xyz,
+        dst_white: Xyz,
+        cat: Cat,
+        from_xyz: Converter,
+    },
+}
+
+impl Pipeline {
+    fn convert(&self, values: &[f64]) -> tristimulus::Result<Vec<f64>> {
+        match self {
+            Pipeline::One(c) => c.convert(values),
+            Pipeline::Adapted {
+                to_xyz,
+                src_white,
+                dst_white,
+                cat,
+                from_xyz,
+            } => {
+                let v = to_xyz.convert(values)?;
+                let xyz = adapt(Xyz::new(v[0], v[1], v[2]), *src_white, *dst_white, *cat);
+                from_xyz.convert(&[xyz.x, xyz.y, xyz.z])
+            }
+        }
+    }
+}
+
 fn emit(
     out: &mut impl Write,
-    converter: &Converter,
+    pipeline: &Pipeline,
+    to: Space,
     values: &[f64],
     hex_output: bool,
+    output: &OutputArgs,
     at: At,
 ) -> Result<(), CliError> {
-    let result = converter.convert(values).map_err(|e| at.error(e))?;
+    let result = pipeline.convert(values).map_err(|e| at.error(e))?;
     if hex_output {
         let h = hex::format([result[0], result[1], result[2]]).map_err(|e| at.error(e))?;
         writeln!(out, "{h}")?;
@@ -251,12 +371,34 @@ fn emit(
             return Err(at.error(format!(
                 "the result has a non-finite value ({bad}) in {}; the values are too large \
                  for the conversion",
-                converter.to().name()
+                to.name()
             )));
         }
-        write_values(out, &result)?;
+        output.write_row(out, &result)?;
     }
     Ok(())
+}
+
+/// A converter under `white` (given by `flag` as `text`), its errors about
+/// the white put on that flag.
+fn converter(
+    from: Space,
+    to: Space,
+    a: &ConvertArgs,
+    white: Xy,
+    flag: &str,
+    text: &str,
+) -> Result<Converter, CliError> {
+    let options = options(a, white)?;
+    Converter::new(from, to, &options).map_err(|e| match e {
+        // The white is checked to have positive XYZ where it is parsed; the
+        // library may refuse more.
+        tristimulus::Error::InvalidArgument {
+            what: "white" | "working white",
+            ..
+        } => CliError::Usage(format!("{flag} {text:?}: {e}")),
+        e => CliError::Library(e),
+    })
 }
 
 /// Runs `tristim convert`.
@@ -267,41 +409,105 @@ pub fn run_convert(
 ) -> Result<(), CliError> {
     let (from, hex_input) = space(&a.from, "--from")?;
     let (to, hex_output) = space(&a.to, "--to")?;
-    let options = options(&a)?;
-    let converter = Converter::new(from, to, &options).map_err(|e| match e {
-        // The working white is --illuminant's (it is checked to have
-        // positive XYZ there; the library may refuse more).
-        tristimulus::Error::InvalidArgument {
-            what: "white" | "working white",
-            ..
-        } => CliError::Usage(format!("--illuminant {:?}: {e}", a.illuminant)),
-        e => CliError::Library(e),
-    })?;
+    let (white_flag, white_text) = a.white.given();
+    if a.white.is_given() && a.from_white.is_some() && a.to_white.is_some() {
+        return Err(CliError::Usage(format!(
+            "{white_flag} is the default of --from-white and --to-white; with both given, \
+             leave it out"
+        )));
+    }
+    let side =
+        |flag: &'static str, given: &Option<String>| -> Result<(&str, String, Xy), CliError> {
+            match given {
+                Some(t) => Ok((flag, t.clone(), white_from(flag, t, &a.observer)?)),
+                None => Ok((
+                    white_flag,
+                    white_text.to_string(),
+                    white_from(white_flag, white_text, &a.observer)?,
+                )),
+            }
+        };
+    let (src_flag, src_text, src) = side("--from-white", &a.from_white)?;
+    let (dst_flag, dst_text, dst) = side("--to-white", &a.to_white)?;
+    let pipeline = if src == dst {
+        Pipeline::One(converter(from, to, &a, src, src_flag, &src_text)?)
+    } else {
+        let cat = options(&a, src)?.cat.ok_or_else(|| {
+            CliError::Usage(format!(
+                "--adaptation none: {src_flag} {src_text} and {dst_flag} {dst_text} differ, \
+                 and adapting colours from one to the other needs a transform (cat02, \
+                 bradford, ...)"
+            ))
+        })?;
+        Pipeline::Adapted {
+            to_xyz: converter(from, Space::Xyz, &a, src, src_flag, &src_text)?,
+            src_white: src.to_xyz(),
+            dst_white: dst.to_xyz(),
+            cat,
+            from_xyz: converter(Space::Xyz, to, &a, dst, dst_flag, &dst_text)?,
+        }
+    };
     let n = from.components();
+    if a.values.is_empty() {
+        stdin_not_a_terminal::<ConvertArgs>("convert")?;
+    }
+    a.output.write_header(out, columns(to, hex_output))?;
     if !a.values.is_empty() {
         let fields = argument_fields(&a.values);
         let values = parse_fields(&fields, hex_input, n, At::Arguments)?;
-        return emit(out, &converter, &values, hex_output, At::Arguments);
+        return emit(
+            out,
+            &pipeline,
+            to,
+            &values,
+            hex_output,
+            &a.output,
+            At::Arguments,
+        );
     }
-    for_each_record(input, hex_input, |at, fields| {
+    let nan_line = if hex_output {
+        "NaN".to_string()
+    } else {
+        nan_fields(to.components())
+    };
+    let records = Records {
+        hex_input,
+        on_error: a.input.on_error,
+        nan_line: &nan_line,
+    };
+    for_each_record(input, &records, out, |at, fields, out| {
         let values = parse_fields(fields, hex_input, n, at)?;
-        emit(out, &converter, &values, hex_output, at)
+        emit(out, &pipeline, to, &values, hex_output, &a.output, at)
     })
 }
 
 /// `tristim delta-e` arguments.
 #[derive(Debug, Args)]
+#[command(
+    after_help = "Stdin lines hold six values, L1 a1 b1 L2 a2 b2, separated by commas, \
+tabs or spaces; a first line of names is a header.\n\n\
+Examples:\n  \
+tristim delta-e 50 2.6772 -79.7751 50 0 -82.7485\n  \
+tristim delta-e --method \"CIE 1976\" 50 0 0 55 3 -4\n  \
+printf '50,0,0,51,1,1\\n60,10,10,62,8,12\\n' | tristim delta-e --method cmc --header"
+)]
 pub struct DeltaEArgs {
-    /// cie1976, cie1994, cie1994-textiles, cmc (2:1), cmc-1:1, ciede2000.
+    /// cie1976, cie1994, cie1994-textiles, cmc (2:1), cmc-1:1, ciede2000;
+    /// colour-science's "CIE 1976", "CIE 1994", "CIE 2000" and "CMC" too.
     #[arg(long, default_value = "ciede2000")]
     method: String,
     /// The method's weights: kL,kC,kH for ciede2000 (default 1,1,1), l,c for
     /// cmc (default 2,1); the other methods take none.
-    #[arg(long)]
+    #[arg(long, value_name = "WEIGHTS")]
     k: Option<String>,
+    #[command(flatten)]
+    input: InputArgs,
+    #[command(flatten)]
+    output: OutputArgs,
     /// One pair: L1 a1 b1 L2 a2 b2 (the first is the reference for 1994 and
-    /// CMC). With none, pairs are read from stdin, six values a line.
-    #[arg(allow_hyphen_values = true)]
+    /// CMC); negative numbers are values (write `--` before a first value such as -2,5,3). With none, pairs are read from
+    /// stdin, six values a line.
+    #[arg(allow_negative_numbers = true)]
     values: Vec<String>,
 }
 
@@ -311,7 +517,14 @@ pub fn run_delta_e(
     input: impl BufRead,
     out: &mut impl Write,
 ) -> Result<(), CliError> {
-    let mut method = Method::named(&a.method).map_err(crate::input::flag("--method", &a.method))?;
+    let mut method = Method::named(&a.method).map_err(|_| {
+        CliError::Usage(format!(
+            "--method {:?}: unknown method; the methods are cie1976, cie1994, \
+             cie1994-textiles, cmc, cmc-1:1, ciede2000 (and colour-science's \"CIE 1976\", \
+             \"CIE 1994\", \"CIE 2000\", \"CMC\")",
+            a.method
+        ))
+    })?;
     if let Some(text) = &a.k {
         let k = numbers(text, "--k")?;
         if k.iter().any(|&v| v <= 0.0) {
@@ -338,6 +551,7 @@ pub fn run_delta_e(
             }
         };
     }
+    let output = &a.output;
     let one = |out: &mut dyn Write, v: &[f64], at: At| -> Result<(), CliError> {
         let d = difference::delta_e(
             Lab::new(v[0], v[1], v[2]),
@@ -350,15 +564,24 @@ pub fn run_delta_e(
                  for the formula"
             )));
         }
-        writeln!(out, "{d}")?;
+        writeln!(out, "{}", output.number(d))?;
         Ok(())
     };
+    if a.values.is_empty() {
+        stdin_not_a_terminal::<DeltaEArgs>("delta-e")?;
+    }
+    output.write_header(out, &["delta_E"])?;
     if !a.values.is_empty() {
         let fields = argument_fields(&a.values);
         let v = parse_fields(&fields, false, 6, At::Arguments)?;
         return one(out, &v, At::Arguments);
     }
-    for_each_record(input, false, |at, fields| {
+    let records = Records {
+        hex_input: false,
+        on_error: a.input.on_error,
+        nan_line: "NaN",
+    };
+    for_each_record(input, &records, out, |at, fields, out| {
         let v = parse_fields(fields, false, 6, at)?;
         one(out, &v, at)
     })

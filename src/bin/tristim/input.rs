@@ -1,5 +1,7 @@
-//! Reading input: `NAME|FILE` arguments, small argument forms, and the one
-//! bounded reader of stdin lines every stdin command goes through.
+//! Reading input: `NAME|FILE` arguments, small argument forms, the one
+//! bounded reader of stdin lines every stdin command goes through (with its
+//! `--on-error` policy), and the CSV output options (`--header`,
+//! `--digits`) of the commands that print numbers.
 
 use std::fmt;
 use std::io::{BufRead, Read};
@@ -203,11 +205,13 @@ impl<R: BufRead> Lines<R> {
         Ok(Some((self.line, bytes)))
     }
 
-    /// The next line as text, or `None` at the end of input.
+    /// The next line as text, or `None` at the end of input (the record
+    /// reader takes bytes, to report a line that is not UTF-8 as a bad line).
     ///
     /// # Errors
     /// As [`Lines::next_bytes`], and a data error naming the line and column
     /// of the first byte that is not UTF-8.
+    #[cfg(test)]
     pub fn next_line(&mut self) -> Result<Option<(u64, &str)>, CliError> {
         match self.next_bytes()? {
             None => Ok(None),
@@ -239,38 +243,319 @@ pub fn not_utf8(bytes: &[u8], e: &std::str::Utf8Error) -> String {
     )
 }
 
-/// Calls `f` with the comma-separated fields of each data line of stdin, as
-/// the CLI contract has it: blank lines and `#` comments are skipped, and
-/// the first other line is a header (skipped too) when every field of it is
-/// a name ([`is_header_row`], the rule spectrum files follow).
+/// What a command does with a stdin line it cannot use (`--on-error`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
+pub enum OnError {
+    /// Stop at the first bad line with its error (exit 1).
+    #[default]
+    Stop,
+    /// Leave the line out, say so on stderr, go on, and exit 1 at the end.
+    Skip,
+    /// Print a line of NaN in its place (so output lines stay aligned with
+    /// input lines), say so on stderr, go on, and exit 1 at the end.
+    Nan,
+}
+
+/// The stdin options every command reading CSV lines takes.
+#[derive(Debug, Clone, clap::Args)]
+pub struct InputArgs {
+    /// What to do with a bad stdin line: stop (the default: the error,
+    /// exit 1), skip (leave it out) or nan (print NaN in its place). With
+    /// skip and nan each bad line is reported on stderr and the command
+    /// exits 1 after the last line.
+    #[arg(
+        long,
+        value_enum,
+        default_value_t = OnError::Stop,
+        value_name = "stop|skip|nan",
+        hide_possible_values = true
+    )]
+    pub on_error: OnError,
+}
+
+/// How the stdin lines of one command are read: what a bad line does, and
+/// what stands in for it under `--on-error nan`.
+pub struct Records<'a> {
+    /// `--from hex`: a line `#rrggbb` is a colour, not a comment.
+    pub hex_input: bool,
+    /// `--on-error`.
+    pub on_error: OnError,
+    /// The line printed for a bad line under `--on-error nan`: as many
+    /// fields as a good line's answer (`NaN,NaN,NaN`).
+    pub nan_line: &'a str,
+}
+
+/// `n` fields of NaN, comma-separated.
+pub fn nan_fields(n: usize) -> String {
+    vec!["NaN"; n].join(",")
+}
+
+/// How many bad lines the warnings of `--on-error skip|nan` name one by
+/// one; the final error counts them all.
+const NAMED_BAD_LINES: usize = 20;
+
+/// The fields of one CSV line: split at commas if it has one, else at tabs
+/// if it has one, else at runs of whitespace.
+pub fn split_fields(text: &str) -> Vec<&str> {
+    if text.contains(',') {
+        text.split(',').collect()
+    } else if text.contains('\t') {
+        text.split('\t').collect()
+    } else {
+        text.split_whitespace().collect()
+    }
+}
+
+/// Calls `f` with the fields of each data line of stdin, as the CLI
+/// contract has it: a UTF-8 byte-order mark is dropped, blank lines and `#`
+/// comments are skipped, fields are separated by commas, tabs or whitespace
+/// ([`split_fields`]), and the first other line is a header (skipped too)
+/// when no field of it is a number and every field is a name
+/// ([`is_header_row`], the rule spectrum files follow); a first line with a
+/// number in it is data, and an error if it is not a colour.
 /// A line `#rrggbb` is data, not a comment (nor a header), for every
 /// command: for `--from hex` a colour, for the others an error naming it.
-pub fn for_each_record(
+///
+/// A data error of a line (its text, or what `f` makes of it) ends the run
+/// under [`OnError::Stop`]; under `Skip` and `Nan` it is reported on stderr
+/// (a warning naming the line), the line is left out or `nan_line` printed
+/// in its place, and after the last line a data error counts them. Errors
+/// of the stream itself (a failed read, a line over [`MAX_LINE_BYTES`]) and
+/// of writing always end the run.
+pub fn for_each_record<W: std::io::Write>(
     input: impl BufRead,
-    hex_input: bool,
-    mut f: impl FnMut(At, &[&str]) -> Result<(), CliError>,
+    records: &Records<'_>,
+    out: &mut W,
+    mut f: impl FnMut(At, &[&str], &mut W) -> Result<(), CliError>,
 ) -> Result<(), CliError> {
     let mut lines = Lines::new(input, MAX_LINE_BYTES);
     let mut first = true;
-    while let Some((line, text)) = lines.next_line()? {
-        let trimmed = text.trim();
-        if trimmed.is_empty() || is_comment(trimmed, hex_input) {
-            continue;
+    let mut data_lines = 0u64;
+    let mut bad: Vec<u64> = Vec::new();
+    let mut bad_count = 0u64;
+    while let Some((line, bytes)) = lines.next_bytes()? {
+        let at = At::Stdin(line);
+        let result = match std::str::from_utf8(bytes) {
+            Err(e) => {
+                data_lines += 1;
+                first = false;
+                Err(at.error(not_utf8(bytes, &e)))
+            }
+            Ok(text) => {
+                let trimmed = text.trim();
+                if trimmed.is_empty() || is_comment(trimmed, records.hex_input) {
+                    continue;
+                }
+                let fields = split_fields(text);
+                // A hex colour is never a header field: `#rrggbb` always, and
+                // `rrggbb` or `rgb` for --from hex.
+                let hex_field = |f: &&str| {
+                    hex::parse(f).is_ok() && (records.hex_input || f.trim().starts_with('#'))
+                };
+                if std::mem::take(&mut first)
+                    && is_header_row(fields.iter().copied())
+                    && !fields.iter().any(hex_field)
+                {
+                    continue;
+                }
+                data_lines += 1;
+                f(at, &fields, out)
+            }
+        };
+        match result {
+            Ok(()) => {}
+            Err(CliError::Data(message)) if records.on_error != OnError::Stop => {
+                bad_count += 1;
+                if bad.len() < NAMED_BAD_LINES {
+                    bad.push(line);
+                    let what = match records.on_error {
+                        OnError::Skip => "skipped",
+                        _ => "NaN printed",
+                    };
+                    eprintln!("tristim: warning: {message} ({what})");
+                }
+                if records.on_error == OnError::Nan {
+                    writeln!(out, "{}", records.nan_line)?;
+                }
+            }
+            Err(e) => return Err(e),
         }
-        let fields: Vec<&str> = text.split(',').collect();
-        // A hex colour is never a header field: `#rrggbb` always, and
-        // `rrggbb` or `rgb` for --from hex.
-        let hex_field =
-            |f: &&str| hex::parse(f).is_ok() && (hex_input || f.trim().starts_with('#'));
-        if std::mem::take(&mut first)
-            && is_header_row(fields.iter().copied())
-            && !fields.iter().any(hex_field)
-        {
-            continue;
-        }
-        f(At::Stdin(line), &fields)?;
     }
-    Ok(())
+    if bad_count == 0 {
+        return Ok(());
+    }
+    let mut which = bad
+        .iter()
+        .map(u64::to_string)
+        .collect::<Vec<_>>()
+        .join(", ");
+    if bad_count > bad.len() as u64 {
+        which.push_str(", ...");
+    }
+    let done = match records.on_error {
+        OnError::Skip => "left out",
+        _ => "printed as NaN",
+    };
+    let s = if bad_count == 1 { "" } else { "s" };
+    Err(CliError::Data(format!(
+        "{bad_count} of {data_lines} data lines had errors and were {done} (<stdin> line{s} \
+         {which})"
+    )))
+}
+
+/// Refuses to wait silently for a terminal: when no values were given as
+/// arguments and stdin is a terminal, a usage error with the command's
+/// usage (`command` is its name after `tristim`, `A` its arguments).
+pub fn stdin_not_a_terminal<A: clap::Args>(command: &str) -> Result<(), CliError> {
+    stdin_not_a_terminal_for(command, || A::augment_args(clap::Command::new("tristim")))
+}
+
+/// [`stdin_not_a_terminal`] for the clap command `make` builds.
+pub fn stdin_not_a_terminal_for(
+    command: &str,
+    make: impl FnOnce() -> clap::Command,
+) -> Result<(), CliError> {
+    use std::io::IsTerminal;
+    if !std::io::stdin().is_terminal() {
+        return Ok(());
+    }
+    let mut cmd = make().bin_name(format!("tristim {command}"));
+    Err(CliError::Usage(format!(
+        "no values given and stdin is a terminal: give the values as arguments, or pipe \
+         CSV lines to stdin (`tristim {command} --help` has examples)\n\n{}",
+        cmd.render_usage()
+    )))
+}
+
+/// The command line with every negative number clap would take for an
+/// option rewritten in a form it takes for a value: `-1e-5` and `-.5`
+/// (which clap reads as the short options `-1`, `-e`, ... ) become
+/// `-0.00001` and `-0.5`, the same f64 in Rust's shortest round-trip
+/// decimal form. Other arguments are passed on as they are. Only a whole
+/// argument that parses as a finite number is rewritten, so no option or
+/// file name is touched.
+pub fn arguments() -> Vec<std::ffi::OsString> {
+    std::env::args_os().map(negative_number_as_value).collect()
+}
+
+fn negative_number_as_value(arg: std::ffi::OsString) -> std::ffi::OsString {
+    let Some(text) = arg.to_str() else {
+        return arg;
+    };
+    let Some(rest) = text.strip_prefix('-') else {
+        return arg;
+    };
+    match text.parse::<f64>() {
+        Ok(v) if v.is_finite() && !rest.starts_with('-') && !clap_takes_as_number(rest) => {
+            format!("{v}").into()
+        }
+        _ => arg,
+    }
+}
+
+/// Whether clap (clap_lex's `is_negative_number`) takes `-{rest}` for a
+/// number: digits, at most one `.` after the first, at most one `e`/`E`
+/// after the first and not last, and nothing else.
+fn clap_takes_as_number(rest: &str) -> bool {
+    let mut dot = false;
+    let mut e = None;
+    for (i, c) in rest.bytes().enumerate() {
+        match c {
+            b'0'..=b'9' => {}
+            b'.' if !dot && e.is_none() && i > 0 => dot = true,
+            b'e' | b'E' if e.is_none() && i > 0 => e = Some(i),
+            _ => return false,
+        }
+    }
+    !rest.is_empty() && e != Some(rest.len() - 1)
+}
+
+/// The CSV output options of the commands that print numbers.
+#[derive(Debug, Clone, clap::Args)]
+pub struct OutputArgs {
+    /// Print a first line of column names (such as L,a,b or CCT,Duv).
+    #[arg(long)]
+    pub header: bool,
+    /// Print numbers with N significant digits (as C's %.Ng); the default
+    /// is the shortest form that reads back as the same number.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u8).range(1..=17))]
+    pub digits: Option<u8>,
+    /// Not an output format of tristim: refused with a message saying what
+    /// the output is (hidden from --help).
+    #[arg(long, hide = true)]
+    pub json: bool,
+}
+
+impl OutputArgs {
+    /// Writes the header line `columns` if `--header` was given. Every
+    /// command with these options calls it before its output.
+    ///
+    /// # Errors
+    /// A usage error for `--json`, and write errors.
+    pub fn write_header(
+        &self,
+        out: &mut impl std::io::Write,
+        columns: &[&str],
+    ) -> Result<(), CliError> {
+        if self.json {
+            return Err(CliError::Usage(format!(
+                "--json: there is no JSON output; tristim prints CSV, one line per colour \
+                 ({}), and --header adds that line of column names",
+                columns.join(",")
+            )));
+        }
+        if self.header {
+            writeln!(out, "{}", columns.join(","))?;
+        }
+        Ok(())
+    }
+
+    /// `v` as `--digits` says.
+    pub fn number(&self, v: f64) -> String {
+        match self.digits {
+            None => format!("{v}"),
+            Some(n) => significant(v, usize::from(n)),
+        }
+    }
+
+    /// Writes `values` as one CSV line.
+    pub fn write_row(&self, out: &mut impl std::io::Write, values: &[f64]) -> std::io::Result<()> {
+        let line = values
+            .iter()
+            .map(|&v| self.number(v))
+            .collect::<Vec<_>>()
+            .join(",");
+        writeln!(out, "{line}")
+    }
+}
+
+/// `v` with `digits` significant digits, as C's `%.{digits}g`: fixed
+/// notation when the decimal exponent is in [-5, digits), else exponent
+/// notation, trailing zeros dropped. Zero, NaN and infinities as Rust
+/// prints them.
+pub fn significant(v: f64, digits: usize) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return format!("{v}");
+    }
+    let digits = digits.max(1);
+    let scientific = format!("{:.*e}", digits - 1, v);
+    let (mantissa, exponent) = scientific
+        .split_once('e')
+        .expect("Rust's {:e} has an exponent");
+    let exponent: i32 = exponent.parse().expect("Rust's exponent is an integer");
+    let trim = |t: &str| {
+        if t.contains('.') {
+            t.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            t.to_string()
+        }
+    };
+    if exponent < -5 || exponent >= digits as i32 {
+        format!("{}e{exponent}", trim(mantissa))
+    } else {
+        let decimals = (digits as i32 - 1 - exponent).max(0) as usize;
+        trim(&format!("{v:.decimals$}"))
+    }
 }
 
 /// A `#` comment: for `--from hex` a line of `#` then a space, `#` or
@@ -347,13 +632,114 @@ mod tests {
 
     fn records(input: &str, hex_input: bool) -> Vec<(u64, Vec<String>)> {
         let mut got = Vec::new();
-        for_each_record(input.as_bytes(), hex_input, |at, fields| {
-            let At::Stdin(line) = at else { unreachable!() };
-            got.push((line, fields.iter().map(|f| f.to_string()).collect()));
-            Ok(())
-        })
+        let records = Records {
+            hex_input,
+            on_error: OnError::Stop,
+            nan_line: "NaN",
+        };
+        for_each_record(
+            input.as_bytes(),
+            &records,
+            &mut Vec::new(),
+            |at, fields, _| {
+                let At::Stdin(line) = at else { unreachable!() };
+                got.push((line, fields.iter().map(|f| f.trim().to_string()).collect()));
+                Ok(())
+            },
+        )
         .unwrap();
         got
+    }
+
+    #[test]
+    fn fields_are_separated_by_commas_tabs_or_whitespace() {
+        let got = records("1,2, 3\n4\t5\t6\n 7  8 9 \n", false);
+        let fields: Vec<Vec<String>> = got.into_iter().map(|(_, f)| f).collect();
+        assert_eq!(fields, [["1", "2", "3"], ["4", "5", "6"], ["7", "8", "9"]]);
+        // A header in any of the three forms is skipped.
+        for header in ["L,a,b", "L\ta\tb", "L a b"] {
+            assert_eq!(records(&format!("{header}\n1,2,3\n"), false).len(), 1);
+        }
+    }
+
+    /// Runs the reader over `input` under `on_error`, `f` refusing lines
+    /// whose first field is `bad`; returns what it wrote and its result.
+    fn with_policy(input: &[u8], on_error: OnError) -> (String, Result<(), String>) {
+        let records = Records {
+            hex_input: false,
+            on_error,
+            nan_line: "NaN,NaN",
+        };
+        let mut out = Vec::new();
+        let result = for_each_record(input, &records, &mut out, |at, fields, out| {
+            if fields[0].trim() == "bad" {
+                return Err(at.error("bad line"));
+            }
+            writeln!(out, "{}", fields.join(","))?;
+            Ok(())
+        });
+        (
+            String::from_utf8(out).unwrap(),
+            result.map_err(|e| e.to_string()),
+        )
+    }
+
+    #[test]
+    fn on_error_stop_skip_and_nan() {
+        let input = b"x,y\n1,2\nbad,0\n3,4\nbad,1\n";
+        let (out, result) = with_policy(input, OnError::Stop);
+        assert_eq!(out, "1,2\n");
+        assert_eq!(result, Err("<stdin> line 3: bad line".to_string()));
+        let (out, result) = with_policy(input, OnError::Skip);
+        assert_eq!(out, "1,2\n3,4\n");
+        assert_eq!(
+            result,
+            Err("2 of 4 data lines had errors and were left out (<stdin> lines 3, 5)".to_string())
+        );
+        let (out, result) = with_policy(input, OnError::Nan);
+        assert_eq!(out, "1,2\nNaN,NaN\n3,4\nNaN,NaN\n");
+        assert!(result.unwrap_err().contains("printed as NaN"));
+        // A line that is not UTF-8 is a bad line like any other.
+        let (out, result) = with_policy(b"1,2\n\xff\n", OnError::Skip);
+        assert_eq!(out, "1,2\n");
+        assert_eq!(
+            result,
+            Err("1 of 2 data lines had errors and were left out (<stdin> line 2)".to_string())
+        );
+    }
+
+    #[test]
+    fn negative_numbers_clap_would_take_for_options_are_rewritten_exactly() {
+        let rewrite = |a: &str| negative_number_as_value(a.into()).into_string().unwrap();
+        for (arg, want) in [("-1e-5", "-0.00001"), ("-.5", "-0.5"), ("-2E+3", "-2000")] {
+            assert_eq!(rewrite(arg), want);
+            assert_eq!(
+                want.parse::<f64>().unwrap().to_bits(),
+                arg.parse::<f64>().unwrap().to_bits()
+            );
+        }
+        for arg in [
+            "-20", "-0.5", "-1e5", "--white", "-o", "-", "--", "-inf", "-nan", "1e-5",
+        ] {
+            assert_eq!(rewrite(arg), arg);
+        }
+    }
+
+    #[test]
+    fn significant_digits_follow_printf_g() {
+        for (v, n, want) in [
+            (6504.38, 4, "6504"),
+            (6504.38, 2, "6.5e3"),
+            (0.5, 3, "0.5"),
+            (0.000012345, 3, "1.23e-5"),
+            (0.00012345, 3, "0.000123"),
+            (-53.2408, 4, "-53.24"),
+            (0.0, 3, "0"),
+            (f64::NAN, 3, "NaN"),
+            (99.96, 3, "100"),
+        ] {
+            assert_eq!(significant(v, n), want, "{v} to {n} digits");
+        }
     }
 
     #[test]

@@ -7,6 +7,7 @@
 //! content of a file or of stdin, or a failed read or write). A closed pipe on
 //! stdout (as in `tristim ... | head`) ends the program quietly with success.
 
+mod adapt;
 mod brdf;
 mod chromaticity;
 mod convert;
@@ -45,11 +46,16 @@ enum Command {
     /// Diagrams: `tristim plot chromaticity -o FILE.svg|png`.
     #[command(subcommand)]
     Plot(plot::PlotCommand),
-    /// Dominant (or complementary) wavelength of stdin lines `x,y`:
-    /// prints `wavelength,x,y` (negative wavelength: complementary).
+    /// Dominant (or complementary) wavelength of colours x,y (arguments or
+    /// stdin lines): prints `wavelength,x,y` (negative wavelength:
+    /// complementary).
     DominantWavelength(chromaticity::DominantArgs),
-    /// Correlated colour temperature of stdin lines `x,y`: prints `CCT,Duv`.
+    /// Correlated colour temperature of colours x,y (arguments or stdin
+    /// lines): prints `CCT,Duv`.
     Cct(chromaticity::CctArgs),
+    /// Chromatic adaptation of XYZ from one white to another:
+    /// `tristim adapt --from-white D65 --to-white D50 X Y Z`.
+    Adapt(adapt::AdaptArgs),
     /// Colour difference of Lab pairs: one from the arguments, or six values
     /// per stdin line.
     DeltaE(convert::DeltaEArgs),
@@ -151,7 +157,7 @@ impl From<io::Error> for CliError {
 }
 
 fn main() -> ExitCode {
-    let cli = match Cli::try_parse() {
+    let cli = match Cli::try_parse_from(input::arguments()) {
         Ok(cli) => cli,
         Err(e) => return clap_exit(e),
     };
@@ -160,6 +166,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Spectrum(command) => spectrum::run(command, &mut out),
         Command::Convert(args) => convert::run_convert(args, io::stdin().lock(), &mut out),
+        Command::Adapt(args) => adapt::run(args, io::stdin().lock(), &mut out),
         Command::DeltaE(args) => convert::run_delta_e(args, io::stdin().lock(), &mut out),
         Command::DominantWavelength(args) => {
             chromaticity::run_dominant(args, io::stdin().lock(), &mut out)

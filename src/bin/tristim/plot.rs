@@ -19,8 +19,9 @@ use tristimulus::models::rgb::RgbSpace;
 use tristimulus::xyz::{Xy, XyY};
 
 use crate::CliError;
-use crate::convert::white_from;
-use crate::input::numbers;
+use crate::chromaticity::{PointArgs, for_each_point};
+use crate::convert::WhiteArgs;
+use crate::input::{InputArgs, OutputArgs, numbers};
 use crate::output::{Output, has_extension};
 
 /// `tristim plot` subcommands.
@@ -32,21 +33,24 @@ pub enum PlotCommand {
 
 /// `tristim plot chromaticity` arguments.
 #[derive(Debug, Args)]
+#[command(after_help = "Examples:\n  \
+tristim plot chromaticity -o diagram.svg\n  \
+tristim plot chromaticity --gamut srgb,display-p3,rec2020 -o gamuts.png\n  \
+tristim plot chromaticity --point 0.45,0.2 --point 0.2,0.6 --white D50 -o points.svg")]
 pub struct ChromaticityArgs {
     /// The observer whose spectral locus is drawn.
     #[arg(long, default_value = "cie1931-2")]
     observer: String,
     /// Gamut triangles to draw, comma-separated RGB space names
-    /// (srgb,display-p3,rec2020,...).
+    /// (srgb,display-p3,rec2020,...; colour-science's names too).
     #[arg(long, value_delimiter = ',')]
     gamut: Vec<String>,
     /// A point x,y to mark with its dominant-wavelength construction
     /// (repeatable).
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, allow_hyphen_values = true, value_name = "x,y")]
     point: Vec<String>,
-    /// The white of the constructions: an illuminant name or x,y.
-    #[arg(long, default_value = "D65")]
-    white: String,
+    #[command(flatten)]
+    white: WhiteArgs,
     /// Output file, FILE.svg or FILE.png (the extension picks the format); a
     /// link is written through to its target, a FIFO or character device
     /// written through.
@@ -103,15 +107,19 @@ fn display_colour(xy: Xy) -> String {
 }
 
 fn chromaticity(a: ChromaticityArgs) -> Result<(), CliError> {
-    let observer = Observer::named(&a.observer)?;
+    let observer =
+        Observer::named(&a.observer).map_err(crate::input::flag("--observer", &a.observer))?;
     let locus = SpectralLocus::new(&observer)?;
-    let w = white_from("--white", &a.white, &a.observer)?;
-    let against = locus.against(w)?;
+    let w = a.white.xy(&a.observer)?;
+    let (flag, text) = a.white.given();
+    let against = locus
+        .against(w)
+        .map_err(|e| CliError::Usage(format!("{flag} {text:?}: {e}")))?;
     let gamuts = a
         .gamut
         .iter()
         .filter(|g| !g.trim().is_empty())
-        .map(|g| RgbSpace::named(g))
+        .map(|g| RgbSpace::named(g).map_err(crate::input::flag("--gamut", g)))
         .collect::<Result<Vec<_>, _>>()?;
     let points = a
         .point
@@ -471,42 +479,93 @@ fn escape(text: &str) -> String {
 #[derive(Debug, Subcommand)]
 pub enum GamutCommand {
     /// Area in xy and in u′v′ of each named gamut: prints `name,area_xy,area_uv`.
+    #[command(after_help = "Examples:\n  \
+    tristim gamut area srgb display-p3 rec2020\n  \
+    tristim gamut area --header \"ITU-R BT.2020\" visible")]
     Area {
-        /// RGB space names, or `visible` for the spectral locus.
+        /// RGB space names (colour-science's names too), or `visible` for
+        /// the spectral locus.
+        #[arg(required = true)]
         names: Vec<String>,
+        #[command(flatten)]
+        output: OutputArgs,
     },
     /// The fraction of gamut A's area (in xy) inside gamut B: prints one number.
+    #[command(after_help = "Examples:\n  \
+    tristim gamut coverage srgb rec2020\n  \
+    tristim gamut coverage visible display-p3 --digits 3")]
     Coverage {
-        /// The covered gamut.
+        /// The covered gamut: an RGB space name or `visible`.
         a: String,
         /// The covering gamut (must be convex: an RGB triangle).
         b: String,
+        #[command(flatten)]
+        output: OutputArgs,
     },
-    /// For stdin lines `x,y`: `inside`, `boundary` or `outside` the gamut.
+    /// Whether each colour is `inside`, on the `boundary` of or `outside`
+    /// the gamut: one colour from the arguments, or stdin lines.
+    #[command(after_help = "Examples:\n  \
+    tristim gamut inside srgb 0.3 0.6\n  \
+    tristim gamut inside visible --input uv1976 0.1 0.1\n  \
+    printf 'x,y\\n0.3127,0.329\\n0.7,0.3\\n' | tristim gamut inside rec2020 --header")]
     Inside {
         /// An RGB space name, or `visible`.
         name: String,
+        #[command(flatten)]
+        point: PointArgs,
+        #[command(flatten)]
+        input: InputArgs,
+        #[command(flatten)]
+        output: OutputArgs,
+        /// One colour (x y, or as --input says); negative numbers are
+        /// values (write `--` before a first value such as -2,5,3). With none, colours are read from stdin.
+        #[arg(allow_negative_numbers = true)]
+        values: Vec<String>,
     },
-    /// For stdin lines `x,y`: the point, or where the line to the white
-    /// leaves the gamut (`x,y`).
+    /// Each colour, or where the line from it to the white leaves the
+    /// gamut (`x,y`): one colour from the arguments, or stdin lines.
+    #[command(after_help = "Examples:\n  \
+    tristim gamut clip srgb 0.7 0.3\n  \
+    tristim gamut clip visible --white D50 0.05 0.9\n  \
+    printf '0.7,0.3\\n0.1,0.8\\n' | tristim gamut clip display-p3 --header")]
     Clip {
-        /// An RGB space name.
+        /// An RGB space name, or `visible`.
         name: String,
-        /// The white: an illuminant name or x,y.
-        #[arg(long, default_value = "D65")]
-        white: String,
+        #[command(flatten)]
+        white: WhiteArgs,
+        #[command(flatten)]
+        point: PointArgs,
+        #[command(flatten)]
+        input: InputArgs,
+        #[command(flatten)]
+        output: OutputArgs,
+        /// One colour (x y, or as --input says); negative numbers are
+        /// values (write `--` before a first value such as -2,5,3). With none, colours are read from stdin.
+        #[arg(allow_negative_numbers = true)]
+        values: Vec<String>,
     },
 }
 
 fn gamut_polygon(name: &str) -> Result<tristimulus::chromaticity::Polygon, CliError> {
-    if name.eq_ignore_ascii_case("visible") {
+    if name.trim().eq_ignore_ascii_case("visible") {
         return Ok(SpectralLocus::new(&Observer::cie1931_2())?
             .polygon()
             .clone());
     }
-    let space = RgbSpace::named(name)?;
+    let space = RgbSpace::named(name).map_err(|e| {
+        CliError::Usage(format!(
+            "gamut {name:?}: {e}, or visible (the spectral locus)"
+        ))
+    })?;
     tristimulus::chromaticity::Polygon::new(space.primaries().to_vec())
         .ok_or_else(|| CliError::Usage(format!("{name}: no gamut")))
+}
+
+/// The gamut subcommands as a command of their own, for their usage line.
+#[derive(Debug, clap::Parser)]
+struct GamutUsage {
+    #[command(subcommand)]
+    command: GamutCommand,
 }
 
 /// Runs `tristim gamut`.
@@ -518,7 +577,8 @@ pub fn run_gamut(
     use tristimulus::chromaticity::{Containment, Polygon, clip_to_gamut};
     use tristimulus::models::ucs::Uv1976;
     match command {
-        GamutCommand::Area { names } => {
+        GamutCommand::Area { names, output } => {
+            output.write_header(out, &["name", "area_xy", "area_uv"])?;
             for name in names {
                 let p = gamut_polygon(&name)?;
                 let uv: Vec<Xy> = p
@@ -530,48 +590,101 @@ pub fn run_gamut(
                     })
                     .collect();
                 let uv_area = Polygon::new(uv).map_or(0.0, |q| q.area());
-                writeln!(out, "{name},{},{uv_area}", p.area())?;
+                writeln!(
+                    out,
+                    "{name},{},{}",
+                    output.number(p.area()),
+                    output.number(uv_area)
+                )?;
             }
             Ok(())
         }
-        GamutCommand::Coverage { a, b } => {
+        GamutCommand::Coverage { a, b, output } => {
             let (pa, pb) = (gamut_polygon(&a)?, gamut_polygon(&b)?);
             let c = pa.coverage_by(&pb).ok_or_else(|| {
                 CliError::Usage(format!("coverage: neither {a} nor {b} is convex"))
             })?;
-            writeln!(out, "{c}")?;
+            output.write_header(out, &["coverage"])?;
+            writeln!(out, "{}", output.number(c))?;
             Ok(())
         }
-        GamutCommand::Inside { name } => {
+        GamutCommand::Inside {
+            name,
+            point,
+            input: input_args,
+            output,
+            values,
+        } => {
             let p = gamut_polygon(&name)?;
-            crate::input::for_each_record(input, false, |at, fields| {
-                let v = crate::convert::parse_fields(fields, false, 2, at)?;
-                let word = match p.contains(Xy::new(v[0], v[1])) {
-                    Containment::Inside => "inside",
-                    Containment::OnBoundary => "boundary",
-                    Containment::Outside => "outside",
-                };
-                writeln!(out, "{word}")?;
-                Ok(())
-            })
+            not_on_a_terminal_gamut("inside", &values)?;
+            output.write_header(out, &["position"])?;
+            for_each_point(
+                &values,
+                point.input,
+                input_args.on_error,
+                1,
+                input,
+                out,
+                |q, _, out| {
+                    let word = match p.contains(q.xy) {
+                        Containment::Inside => "inside",
+                        Containment::OnBoundary => "boundary",
+                        Containment::Outside => "outside",
+                    };
+                    writeln!(out, "{word}")?;
+                    Ok(())
+                },
+            )
         }
-        GamutCommand::Clip { name, white: w } => {
+        GamutCommand::Clip {
+            name,
+            white: w,
+            point,
+            input: input_args,
+            output,
+            values,
+        } => {
             let p = gamut_polygon(&name)?;
-            let white_xy = white_from("--white", &w, "cie1931-2")?;
+            let white_xy = w.xy("cie1931-2")?;
+            let (flag, text) = w.given();
             if p.contains(white_xy) != Containment::Inside {
                 return Err(CliError::Usage(format!(
-                    "--white {w:?}: ({}, {}) is not inside the {name} gamut; clipping \
+                    "{flag} {text:?}: ({}, {}) is not inside the {name} gamut; clipping \
                      moves colours toward a white inside it",
                     white_xy.x, white_xy.y
                 )));
             }
-            crate::input::for_each_record(input, false, |at, fields| {
-                let xy = crate::chromaticity::chromaticity(fields, at)?;
-                let c = clip_to_gamut(xy, white_xy, &p)
-                    .map_err(|e| at.error(format!("{}: {e}", crate::chromaticity::point(xy))))?;
-                writeln!(out, "{},{}", c.x, c.y)?;
-                Ok(())
-            })
+            not_on_a_terminal_gamut("clip", &values)?;
+            output.write_header(out, &["x", "y"])?;
+            for_each_point(
+                &values,
+                point.input,
+                input_args.on_error,
+                2,
+                input,
+                out,
+                |q, at, out| {
+                    let c = clip_to_gamut(q.xy, white_xy, &p).map_err(|e| {
+                        at.error(format!("{}: {e}", crate::chromaticity::point(q.xy)))
+                    })?;
+                    output.write_row(out, &[c.x, c.y])?;
+                    Ok(())
+                },
+            )
         }
     }
+}
+
+/// The usage error of `tristim gamut SUB` given no values on a terminal.
+fn not_on_a_terminal_gamut(sub: &str, values: &[String]) -> Result<(), CliError> {
+    if !values.is_empty() {
+        return Ok(());
+    }
+    crate::input::stdin_not_a_terminal_for(&format!("gamut {sub}"), || {
+        use clap::CommandFactory;
+        GamutUsage::command()
+            .find_subcommand(sub)
+            .cloned()
+            .unwrap_or_else(|| clap::Command::new("tristim"))
+    })
 }
