@@ -1370,7 +1370,9 @@ fn render_in_rgb_transport_writes_the_box_and_says_so() {
 
 // Hostile input, by class (issue 15). Each module uses the helpers above.
 mod brdf_albedo;
+mod conventions;
 mod domains;
 mod outputs;
+mod pipes;
 mod render_limits;
 mod streams;
