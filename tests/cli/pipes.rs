@@ -274,7 +274,7 @@ fn digits_sets_significant_digits_and_the_default_round_trips() {
             let e = v.abs().log10().floor() as i32;
             let scale = 10f64.powi(3 - e);
             let r = (v * scale).round() / scale;
-            if (-5..4).contains(&e) {
+            if (-4..4).contains(&e) {
                 format!("{r}")
             } else {
                 let m = r / 10f64.powi(e);

@@ -322,15 +322,15 @@ pub fn parse_fields(
 /// `--from-white` and `--to-white` differ.
 enum Pipeline {
     /// One converter under one working white.
-    One(Converter),
+    One(Box<Converter>),
     /// Source → XYZ under the source white, adapted to the destination
     /// white, → destination.
     Adapted {
-        to_xyz: Converter,
+        to_xyz: Box<Converter>,
         src_white: Xyz,
         dst_white: Xyz,
         cat: Cat,
-        from_xyz: Converter,
+        from_xyz: Box<Converter>,
     },
 }
 
@@ -430,7 +430,7 @@ pub fn run_convert(
     let (src_flag, src_text, src) = side("--from-white", &a.from_white)?;
     let (dst_flag, dst_text, dst) = side("--to-white", &a.to_white)?;
     let pipeline = if src == dst {
-        Pipeline::One(converter(from, to, &a, src, src_flag, &src_text)?)
+        Pipeline::One(Box::new(converter(from, to, &a, src, src_flag, &src_text)?))
     } else {
         let cat = options(&a, src)?.cat.ok_or_else(|| {
             CliError::Usage(format!(
@@ -440,11 +440,11 @@ pub fn run_convert(
             ))
         })?;
         Pipeline::Adapted {
-            to_xyz: converter(from, Space::Xyz, &a, src, src_flag, &src_text)?,
+            to_xyz: Box::new(converter(from, Space::Xyz, &a, src, src_flag, &src_text)?),
             src_white: src.to_xyz(),
             dst_white: dst.to_xyz(),
             cat,
-            from_xyz: converter(Space::Xyz, to, &a, dst, dst_flag, &dst_text)?,
+            from_xyz: Box::new(converter(Space::Xyz, to, &a, dst, dst_flag, &dst_text)?),
         }
     };
     let n = from.components();

@@ -530,7 +530,7 @@ impl OutputArgs {
 }
 
 /// `v` with `digits` significant digits, as C's `%.{digits}g`: fixed
-/// notation when the decimal exponent is in [-5, digits), else exponent
+/// notation when the decimal exponent is in [-4, digits), else exponent
 /// notation, trailing zeros dropped. Zero, NaN and infinities as Rust
 /// prints them.
 pub fn significant(v: f64, digits: usize) -> String {
@@ -550,7 +550,7 @@ pub fn significant(v: f64, digits: usize) -> String {
             t.to_string()
         }
     };
-    if exponent < -5 || exponent >= digits as i32 {
+    if exponent < -4 || exponent >= digits as i32 {
         format!("{}e{exponent}", trim(mantissa))
     } else {
         let decimals = (digits as i32 - 1 - exponent).max(0) as usize;
@@ -579,6 +579,7 @@ fn is_comment(trimmed: &str, hex_input: bool) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::io::Write;
 
     fn lines_of(input: &[u8], max: usize) -> Vec<Result<(u64, String), String>> {
         let mut lines = Lines::new(input, max);
