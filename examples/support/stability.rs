@@ -263,6 +263,9 @@ pub fn cases() -> Vec<Case> {
         if *name == "xyz" || signals.contains(name) {
             continue;
         }
+        // The map names u′v′L* by its other name, `uv`, as its committed
+        // cases and colour-science's recorded answers do.
+        let name = if *name == "uv1976" { &"uv" } else { name };
         let function = format!("convert/xyz>{name}");
         for (class, v) in &xyz_inputs {
             add(MOD, &function, class, list(v));
