@@ -265,29 +265,24 @@ fn output_with_a_header_pipes_into_the_next_command() {
 fn digits_sets_significant_digits_and_the_default_round_trips() {
     let full = assert_success(&run(&["cct", "0.4", "0.38"]));
     let short = assert_success(&run(&["cct", "--digits", "4", "0.4", "0.38"]));
+    // Each value rounded to 4 significant digits in decimal, then printed
+    // in the shortest form that reads back (the library's format_f64).
     let want: Vec<String> = full
         .trim()
         .split(',')
         .map(|f| {
             let v: f64 = f.parse().unwrap();
-            // %.4g of the full value, rounded here independently.
-            let e = v.abs().log10().floor() as i32;
-            let scale = 10f64.powi(3 - e);
-            let r = (v * scale).round() / scale;
-            if (-4..4).contains(&e) {
-                format!("{r}")
-            } else {
-                let m = r / 10f64.powi(e);
-                format!("{m}e{e}")
-            }
+            let rounded: f64 = format!("{v:.3e}").parse().unwrap();
+            tristimulus::spectrum::io::format_f64(rounded)
         })
         .collect();
     assert_eq!(short.trim(), want.join(","), "from {full}");
-    // The default is Rust's shortest round-trip form: it parses back to the
+    assert!(short.trim().len() < full.trim().len(), "{short} {full}");
+    // The default is the shortest round-trip form: it parses back to the
     // library's number exactly (tests/cli/main.rs checks the values).
     for f in full.trim().split(',') {
         let v: f64 = f.parse().unwrap();
-        assert_eq!(format!("{v}"), f);
+        assert_eq!(tristimulus::spectrum::io::format_f64(v), f);
     }
     for bad in ["0", "18", "x"] {
         let err = assert_usage_error(&run(&["cct", "--digits", bad, "0.4", "0.38"]));

@@ -7,7 +7,7 @@ use std::fmt;
 use std::io::{BufRead, Read};
 
 use tristimulus::models::hex;
-use tristimulus::spectrum::io::{is_header_row, read_csv};
+use tristimulus::spectrum::io::{format_f64, is_header_row, read_csv};
 use tristimulus::spectrum::{MultiSpectrum, SpectralShape};
 
 use crate::CliError;
@@ -476,8 +476,8 @@ pub struct OutputArgs {
     /// Print a first line of column names (such as L,a,b or CCT,Duv).
     #[arg(long)]
     pub header: bool,
-    /// Print numbers with N significant digits (as C's %.Ng); the default
-    /// is the shortest form that reads back as the same number.
+    /// Round numbers to N significant digits (1 to 17) [default: the
+    /// shortest form that reads back as the same number].
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u8).range(1..=17))]
     pub digits: Option<u8>,
     /// Not an output format of tristim: refused with a message saying what
@@ -510,10 +510,12 @@ impl OutputArgs {
         Ok(())
     }
 
-    /// `v` as `--digits` says.
+    /// `v` as `--digits` says: by default in the shortest form that
+    /// parses back to the same f64 ([`format_f64`]: exponent notation below
+    /// 1e-5 and from 1e16).
     pub fn number(&self, v: f64) -> String {
         match self.digits {
-            None => format!("{v}"),
+            None => format_f64(v),
             Some(n) => significant(v, usize::from(n)),
         }
     }
@@ -529,33 +531,15 @@ impl OutputArgs {
     }
 }
 
-/// `v` with `digits` significant digits, as C's `%.{digits}g`: fixed
-/// notation when the decimal exponent is in [-4, digits), else exponent
-/// notation, trailing zeros dropped. Zero, NaN and infinities as Rust
-/// prints them.
+/// `v` rounded to `digits` significant digits (in decimal), then printed
+/// in its shortest round-trip form ([`format_f64`]): 0.5 to 3 digits is
+/// `0.5`, 123456 to 2 is `120000`. Zero, NaN and infinities as they are.
 pub fn significant(v: f64, digits: usize) -> String {
     if v == 0.0 || !v.is_finite() {
-        return format!("{v}");
+        return format_f64(v);
     }
-    let digits = digits.max(1);
-    let scientific = format!("{:.*e}", digits - 1, v);
-    let (mantissa, exponent) = scientific
-        .split_once('e')
-        .expect("Rust's {:e} has an exponent");
-    let exponent: i32 = exponent.parse().expect("Rust's exponent is an integer");
-    let trim = |t: &str| {
-        if t.contains('.') {
-            t.trim_end_matches('0').trim_end_matches('.').to_string()
-        } else {
-            t.to_string()
-        }
-    };
-    if exponent < -4 || exponent >= digits as i32 {
-        format!("{}e{exponent}", trim(mantissa))
-    } else {
-        let decimals = (digits as i32 - 1 - exponent).max(0) as usize;
-        trim(&format!("{v:.decimals$}"))
-    }
+    let rounded: f64 = format!("{:.*e}", digits.max(1) - 1, v).parse().unwrap_or(v);
+    format_f64(rounded)
 }
 
 /// A `#` comment: for `--from hex` a line of `#` then a space, `#` or
@@ -727,17 +711,18 @@ mod tests {
     }
 
     #[test]
-    fn significant_digits_follow_printf_g() {
+    fn significant_digits_round_in_decimal_and_print_the_shortest_form() {
         for (v, n, want) in [
             (6504.38, 4, "6504"),
-            (6504.38, 2, "6.5e3"),
+            (6504.38, 2, "6500"),
             (0.5, 3, "0.5"),
-            (0.000012345, 3, "1.23e-5"),
-            (0.00012345, 3, "0.000123"),
+            (0.000012345, 3, "0.0000123"),
+            (0.0000012345, 3, "1.23e-6"),
             (-53.2408, 4, "-53.24"),
             (0.0, 3, "0"),
             (f64::NAN, 3, "NaN"),
             (99.96, 3, "100"),
+            (0.1 + 0.2, 17, "0.30000000000000004"),
         ] {
             assert_eq!(significant(v, n), want, "{v} to {n} digits");
         }

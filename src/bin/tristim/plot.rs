@@ -590,9 +590,15 @@ pub fn run_gamut(
                     })
                     .collect();
                 let uv_area = Polygon::new(uv).map_or(0.0, |q| q.area());
+                // The name as typed, quoted if it holds a comma or quote.
+                let cell = if name.contains([',', '"']) {
+                    format!("\"{}\"", name.replace('"', "\"\""))
+                } else {
+                    name.clone()
+                };
                 writeln!(
                     out,
-                    "{name},{},{}",
+                    "{cell},{},{}",
                     output.number(p.area()),
                     output.number(uv_area)
                 )?;
