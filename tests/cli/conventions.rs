@@ -606,3 +606,25 @@ fn help_examples_run_as_printed() {
         }
     }
 }
+
+#[test]
+fn delta_e_weights_are_weights_with_k_as_their_older_name() {
+    let pair = ["50", "1", "0", "50", "0", "0"];
+    let with = |flag: &str, method: &str, weights: &str| {
+        let mut a = vec!["delta-e", "--method", method, flag, weights];
+        a.extend(pair);
+        assert_success(&run(&a))
+    };
+    assert_eq!(with("--weights", "cmc", "1,1"), with("--k", "cmc", "1,1"));
+    assert_eq!(
+        with("--weights", "ciede2000", "2,1,1"),
+        with("--k", "ciede2000", "2,1,1")
+    );
+    assert_ne!(
+        with("--weights", "ciede2000", "2,1,1"),
+        with("--weights", "ciede2000", "1,1,1")
+    );
+    let help = assert_success(&run(&["delta-e", "--help"]));
+    assert!(help.contains("--weights <WEIGHTS>"), "{help}");
+    assert!(help.contains("--k is the older"), "{help}");
+}

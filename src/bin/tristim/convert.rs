@@ -497,9 +497,10 @@ pub struct DeltaEArgs {
     #[arg(long, default_value = "ciede2000")]
     method: String,
     /// The method's weights: kL,kC,kH for ciede2000 (default 1,1,1), l,c for
-    /// cmc (default 2,1); the other methods take none.
-    #[arg(long, value_name = "WEIGHTS")]
-    k: Option<String>,
+    /// cmc (default 2,1); the other methods take none. --k is the older
+    /// name.
+    #[arg(long, visible_alias = "k", value_name = "WEIGHTS")]
+    weights: Option<String>,
     #[command(flatten)]
     input: InputArgs,
     #[command(flatten)]
@@ -525,11 +526,11 @@ pub fn run_delta_e(
             a.method
         ))
     })?;
-    if let Some(text) = &a.k {
-        let k = numbers(text, "--k")?;
+    if let Some(text) = &a.weights {
+        let k = numbers(text, "--weights")?;
         if k.iter().any(|&v| v <= 0.0) {
             return Err(CliError::Usage(format!(
-                "--k {text:?}: weights must be positive"
+                "--weights {text:?}: weights must be positive"
             )));
         }
         method = match (method, &k[..]) {
@@ -537,15 +538,17 @@ pub fn run_delta_e(
             (Method::Cmc { .. }, &[l, c]) => Method::Cmc { l, c },
             (Method::Ciede2000 { .. }, _) => {
                 return Err(CliError::Usage(format!(
-                    "--k {text:?}: ciede2000 takes kL,kC,kH"
+                    "--weights {text:?}: ciede2000 takes kL,kC,kH"
                 )));
             }
             (Method::Cmc { .. }, _) => {
-                return Err(CliError::Usage(format!("--k {text:?}: cmc takes l,c")));
+                return Err(CliError::Usage(format!(
+                    "--weights {text:?}: cmc takes l,c"
+                )));
             }
             _ => {
                 return Err(CliError::Usage(format!(
-                    "--k: {} takes no weights (ciede2000 and cmc do)",
+                    "--weights: {} takes no weights (ciede2000 and cmc do)",
                     a.method
                 )));
             }
