@@ -609,7 +609,8 @@ fn help_examples_run_as_printed() {
 
 #[test]
 fn delta_e_weights_are_weights_with_k_as_their_older_name() {
-    let pair = ["50", "1", "0", "50", "0", "0"];
+    // A lightness difference, which kL weighs.
+    let pair = ["50", "1", "0", "55", "0", "0"];
     let with = |flag: &str, method: &str, weights: &str| {
         let mut a = vec!["delta-e", "--method", method, flag, weights];
         a.extend(pair);
