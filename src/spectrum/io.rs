@@ -404,7 +404,7 @@ impl Spectrum {
             return Err(Error::DatasetShape {
                 name: path.display().to_string(),
                 columns: multi.n_columns(),
-                message: "read it with spectrum::io::read_csv".into(),
+                message: "one spectrum was asked for".into(),
             });
         }
         multi.column(0)

@@ -75,7 +75,7 @@ impl Spectrum {
             return Err(Error::DatasetShape {
                 name: dataset.name().to_string(),
                 columns: columns.len(),
-                message: "load it with MultiSpectrum::named".into(),
+                message: "one spectrum was asked for".into(),
             });
         }
         Ok(Spectrum {

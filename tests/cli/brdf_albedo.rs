@@ -28,6 +28,7 @@ fn theta_deg_list_gives_every_angle() {
         "0.5",
         "--theta-deg",
         "1,5",
+        "--header",
     ]);
     assert_eq!(assert_success(&out), "theta_deg,albedo\n1,0.5\n5,0.5\n");
 }
@@ -53,7 +54,7 @@ fn theta_deg_range_is_count_limited() {
         );
     }
     // 1,000 angles are a table of 1,000 lines (10,000 would take a minute
-    // of the adaptive integrator's first grids).
+    // of the adaptive integrator's first grids), after the header.
     let out = run(&[
         "brdf",
         "albedo",
@@ -61,6 +62,7 @@ fn theta_deg_range_is_count_limited() {
         "lambert",
         "--theta-deg",
         "0:9.99:0.01",
+        "--header",
     ]);
     assert_eq!(assert_success(&out).lines().count(), 1_001);
 }

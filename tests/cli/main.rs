@@ -732,7 +732,8 @@ fn brdf_albedo_prints_the_librarys_number_and_ranges() {
     )
     .unwrap();
     assert_eq!(got, want.value);
-    // A range prints a header and theta_deg,albedo lines; Lambert gives R.
+    // A range prints theta_deg,albedo lines, after a header with --header;
+    // Lambert gives R.
     let out = run(&[
         "brdf",
         "albedo",
@@ -742,6 +743,7 @@ fn brdf_albedo_prints_the_librarys_number_and_ranges() {
         "0.25",
         "--theta-deg",
         "0:90:45",
+        "--header",
     ]);
     assert_eq!(
         assert_success(&out),

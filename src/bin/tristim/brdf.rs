@@ -10,13 +10,14 @@ use tristimulus::brdf::{
 use tristimulus::radiometry::hemisphere::direction;
 use tristimulus::spectrum::io::format_f64;
 
+use crate::table::CsvOptions;
 use crate::{CliError, input};
 
 #[derive(Debug, Subcommand)]
 pub enum BrdfCommand {
     /// The directional albedo ∫ f_r cos θi dωi at incidence --theta-deg:
     /// one number, or `theta_deg,albedo` lines for a list A,B,... or a
-    /// range START:STOP:STEP; to --tolerance (1e-6 by default) by the
+    /// range START:END:STEP; to --tolerance (1e-6 by default) by the
     /// adaptive integrator.
     Albedo(AlbedoArgs),
 }
@@ -34,13 +35,17 @@ const MODELS: [&str; 8] = [
 ];
 
 #[derive(Debug, Args)]
+#[command(after_help = "Examples:
+  tristim brdf albedo --model ggx --alpha 0.3 --theta-deg 60
+  tristim brdf albedo --model lambert --reflectance 0.5 --theta-deg 0:90:30 --header
+  tristim brdf albedo --model ggx --fresnel conductor --eta 0.2 --kappa 3.9 --theta-deg 45")]
 pub struct AlbedoArgs {
     /// lambert, phong (energy-normalised), phong-original, blinn-phong,
     /// beckmann, ggx, ashikhmin-shirley, oren-nayar.
     #[arg(long)]
     model: String,
     /// Polar angle of incidence in degrees (0–90), a list A,B,... or an
-    /// inclusive range START:STOP:STEP (at most 10,000 angles).
+    /// inclusive range START:END:STEP (at most 10,000 angles).
     #[arg(long = "theta-deg", allow_hyphen_values = true)]
     theta_deg: String,
     /// Azimuth of incidence in degrees (matters for anisotropic models).
@@ -53,26 +58,48 @@ pub struct AlbedoArgs {
     /// R_s of ashikhmin-shirley [default: 0.05].
     #[arg(long, allow_negative_numbers = true)]
     specular: Option<f64>,
-    /// Microfacet roughness α (α_x when --alpha-y is given) [default: 0.3].
+    /// Microfacet roughness α, along both tangents unless --alpha-u or
+    /// --alpha-v is given [default: 0.3].
     #[arg(long, allow_negative_numbers = true)]
     alpha: Option<f64>,
-    /// Microfacet roughness along y, for an anisotropic surface.
-    #[arg(long = "alpha-y", allow_negative_numbers = true)]
-    alpha_y: Option<f64>,
-    /// Phong / Blinn–Phong exponent [default: 20].
+    /// Microfacet roughness along the tangent u (Mitsuba's alpha_u), for
+    /// an anisotropic surface [default: --alpha].
+    #[arg(long = "alpha-u", allow_negative_numbers = true)]
+    alpha_u: Option<f64>,
+    /// Microfacet roughness along the bitangent v (Mitsuba's alpha_v)
+    /// [default: --alpha]; --alpha-y is the older name.
+    #[arg(
+        long = "alpha-v",
+        visible_alias = "alpha-y",
+        allow_negative_numbers = true
+    )]
+    alpha_v: Option<f64>,
+    /// Phong / Blinn–Phong exponent [default: 20]; Ashikhmin–Shirley's
+    /// along both tangents unless --exponent-u or --exponent-v is given
+    /// [default: 10].
     #[arg(long, allow_negative_numbers = true)]
     exponent: Option<f64>,
-    /// Ashikhmin–Shirley exponent along x [default: 10].
-    #[arg(long, allow_negative_numbers = true)]
-    nu: Option<f64>,
-    /// Ashikhmin–Shirley exponent along y [default: 10].
-    #[arg(long, allow_negative_numbers = true)]
-    nv: Option<f64>,
+    /// Ashikhmin–Shirley exponent along the tangent u [default: --exponent];
+    /// --nu is the older name.
+    #[arg(
+        long = "exponent-u",
+        visible_alias = "nu",
+        allow_negative_numbers = true
+    )]
+    exponent_u: Option<f64>,
+    /// Ashikhmin–Shirley exponent along the bitangent v [default:
+    /// --exponent]; --nv is the older name.
+    #[arg(
+        long = "exponent-v",
+        visible_alias = "nv",
+        allow_negative_numbers = true
+    )]
+    exponent_v: Option<f64>,
     /// Oren–Nayar roughness σ in radians [default: 0.3].
     #[arg(long, allow_negative_numbers = true)]
     sigma: Option<f64>,
     /// Microfacet Fresnel term: none, schlick (--f0), dielectric (--eta),
-    /// conductor (--eta, --k).
+    /// conductor (--eta, --kappa).
     #[arg(long, default_value = "none")]
     fresnel: String,
     /// Schlick's F0 [default: 0.04].
@@ -81,9 +108,10 @@ pub struct AlbedoArgs {
     /// Relative index of refraction [default: 1.5].
     #[arg(long, allow_negative_numbers = true)]
     eta: Option<f64>,
-    /// Conductor extinction coefficient κ [default: 0].
-    #[arg(long, allow_negative_numbers = true)]
-    k: Option<f64>,
+    /// Conductor extinction coefficient κ (the imaginary part of the index
+    /// of refraction) [default: 0]; --k is the older name.
+    #[arg(long, visible_alias = "k", allow_negative_numbers = true)]
+    kappa: Option<f64>,
     /// Smith masking–shadowing: height-correlated or separable.
     #[arg(long, default_value = "height-correlated")]
     smith: String,
@@ -109,6 +137,8 @@ pub struct AlbedoArgs {
     /// after the albedo.
     #[arg(long = "with-error")]
     with_error: bool,
+    #[command(flatten)]
+    csv: CsvOptions,
 }
 
 pub fn run(command: BrdfCommand, out: &mut impl Write) -> Result<(), CliError> {
@@ -123,14 +153,15 @@ fn unused(args: &AlbedoArgs, model: &str, allowed: &[&str]) -> Result<(), CliErr
         ("--reflectance", args.reflectance.is_some()),
         ("--specular", args.specular.is_some()),
         ("--alpha", args.alpha.is_some()),
-        ("--alpha-y", args.alpha_y.is_some()),
+        ("--alpha-u", args.alpha_u.is_some()),
+        ("--alpha-v", args.alpha_v.is_some()),
         ("--exponent", args.exponent.is_some()),
-        ("--nu", args.nu.is_some()),
-        ("--nv", args.nv.is_some()),
+        ("--exponent-u", args.exponent_u.is_some()),
+        ("--exponent-v", args.exponent_v.is_some()),
         ("--sigma", args.sigma.is_some()),
         ("--f0", args.f0.is_some()),
         ("--eta", args.eta.is_some()),
-        ("--k", args.k.is_some()),
+        ("--kappa", args.kappa.is_some()),
         ("--fresnel", args.fresnel != "none"),
         ("--smith", args.smith != "height-correlated"),
     ];
@@ -149,7 +180,7 @@ fn fresnel(args: &AlbedoArgs) -> Result<Fresnel, CliError> {
         "none" => Fresnel::None,
         "schlick" => Fresnel::schlick(args.f0.unwrap_or(0.04))?,
         "dielectric" => Fresnel::dielectric(args.eta.unwrap_or(1.5))?,
-        "conductor" => Fresnel::conductor(args.eta.unwrap_or(1.5), args.k.unwrap_or(0.0))?,
+        "conductor" => Fresnel::conductor(args.eta.unwrap_or(1.5), args.kappa.unwrap_or(0.0))?,
         other => {
             return Err(CliError::Usage(format!(
                 "--fresnel {other:?}: expected none, schlick, dielectric or conductor"
@@ -159,13 +190,13 @@ fn fresnel(args: &AlbedoArgs) -> Result<Fresnel, CliError> {
     let wanted: &[&str] = match args.fresnel.as_str() {
         "schlick" => &["--f0"],
         "dielectric" => &["--eta"],
-        "conductor" => &["--eta", "--k"],
+        "conductor" => &["--eta", "--kappa"],
         _ => &[],
     };
     for (name, set) in [
         ("--f0", args.f0.is_some()),
         ("--eta", args.eta.is_some()),
-        ("--k", args.k.is_some()),
+        ("--kappa", args.kappa.is_some()),
     ] {
         if set && !wanted.contains(&name) {
             return Err(CliError::Usage(format!(
@@ -201,12 +232,13 @@ fn model(args: &AlbedoArgs) -> Result<Box<dyn Brdf>, CliError> {
         "beckmann" | "ggx" => {
             let names = [
                 "--alpha",
-                "--alpha-y",
+                "--alpha-u",
+                "--alpha-v",
                 "--fresnel",
                 "--smith",
                 "--f0",
                 "--eta",
-                "--k",
+                "--kappa",
             ];
             unused(args, m, &names)?;
             let smith = match args.smith.as_str() {
@@ -218,18 +250,27 @@ fn model(args: &AlbedoArgs) -> Result<Box<dyn Brdf>, CliError> {
                     )));
                 }
             };
-            let ax = args.alpha.unwrap_or(0.3);
-            let ay = args.alpha_y.unwrap_or(ax);
+            let alpha = args.alpha.unwrap_or(0.3);
+            let ax = args.alpha_u.unwrap_or(alpha);
+            let ay = args.alpha_v.unwrap_or(alpha);
             let d: Distribution = m.parse()?;
             Box::new(Microfacet::new(d, ax, ay, smith, fresnel(args)?)?)
         }
         "ashikhmin-shirley" => {
-            unused(args, m, &["--reflectance", "--specular", "--nu", "--nv"])?;
+            let names = [
+                "--reflectance",
+                "--specular",
+                "--exponent",
+                "--exponent-u",
+                "--exponent-v",
+            ];
+            unused(args, m, &names)?;
+            let exponent = args.exponent.unwrap_or(10.0);
             Box::new(AshikhminShirley::new(
                 args.specular.unwrap_or(0.05),
                 r,
-                args.nu.unwrap_or(10.0),
-                args.nv.unwrap_or(10.0),
+                args.exponent_u.unwrap_or(exponent),
+                args.exponent_v.unwrap_or(exponent),
             )?)
         }
         other => {
@@ -263,7 +304,7 @@ const MAX_SAMPLES: i64 = 1 << 30;
 const STANDARD_ERRORS: f64 = 5.0;
 
 /// The angles of `--theta-deg`: one, a comma-separated list, or an
-/// inclusive START:STOP:STEP range; whether a table is printed.
+/// inclusive START:END:STEP range; whether a table is printed.
 fn thetas(arg: &str) -> Result<(Vec<f64>, bool), CliError> {
     let check = |t: f64| {
         if (0.0..=90.0).contains(&t) {
@@ -296,7 +337,7 @@ fn thetas(arg: &str) -> Result<(Vec<f64>, bool), CliError> {
                 match input::numbers(p, "--theta-deg")?[..] {
                     [v] => Ok(v),
                     _ => Err(CliError::Usage(format!(
-                        "--theta-deg {arg:?}: expected START:STOP:STEP, three numbers \
+                        "--theta-deg {arg:?}: expected START:END:STEP, three numbers \
                          (a list A,B,... cannot be mixed with a range)"
                     ))),
                 }
@@ -304,7 +345,7 @@ fn thetas(arg: &str) -> Result<(Vec<f64>, bool), CliError> {
             let (start, stop, step) = (check(one(a)?)?, check(one(b)?)?, one(s)?);
             if step <= 0.0 || stop < start {
                 return Err(CliError::Usage(format!(
-                    "--theta-deg {arg:?}: expected START:STOP:STEP with START ≤ STOP and STEP > 0"
+                    "--theta-deg {arg:?}: expected START:END:STEP with START ≤ END and STEP > 0"
                 )));
             }
             // In f64 first: a tiny step must not overflow the count.
@@ -325,7 +366,7 @@ fn thetas(arg: &str) -> Result<(Vec<f64>, bool), CliError> {
             ))
         }
         _ => Err(CliError::Usage(format!(
-            "--theta-deg {arg:?}: expected DEGREES, A,B,... or START:STOP:STEP"
+            "--theta-deg {arg:?}: expected DEGREES, A,B,... or START:END:STEP"
         ))),
     }
 }
@@ -462,35 +503,31 @@ fn run_albedo(args: AlbedoArgs, out: &mut impl Write) -> Result<(), CliError> {
     }
     let (angles, table) = thetas(&args.theta_deg)?;
     // Every angle first, so that a failure leaves no partial table.
-    let mut lines = Vec::with_capacity(angles.len() + 1);
-    if table {
-        lines.push(if args.with_error {
-            "theta_deg,albedo,error,evaluations,integrator".to_string()
-        } else {
-            "theta_deg,albedo".to_string()
-        });
-    }
+    let mut rows = Vec::with_capacity(angles.len());
     for t in angles {
         // 90° is f64's π/2, whose cosine is 6.1e-17: just above the surface.
         let wo = direction(t.to_radians(), args.phi_deg.to_radians());
-        let (value, error, evaluations) = albedo_at(brdf.as_ref(), t, wo, &method, &args)?;
-        let mut line = String::new();
-        if table {
-            line.push_str(&format_f64(t));
-            line.push(',');
-        }
-        line.push_str(&format_f64(value));
-        if args.with_error {
-            line.push_str(&format!(
-                ",{},{evaluations},{}",
-                format_f64(error),
-                args.integrator
-            ));
-        }
-        lines.push(line);
+        rows.push((t, albedo_at(brdf.as_ref(), t, wo, &method, &args)?));
     }
-    for line in lines {
-        writeln!(out, "{line}")?;
+    let csv = args.csv;
+    let mut header = if table { vec!["theta_deg"] } else { vec![] };
+    header.push("albedo");
+    if args.with_error {
+        header.extend(["error", "evaluations", "integrator"]);
+    }
+    csv.write_header(out, &header)?;
+    for (t, (value, error, evaluations)) in rows {
+        let mut cells = Vec::new();
+        if table {
+            cells.push(csv.number(t));
+        }
+        cells.push(csv.number(value));
+        if args.with_error {
+            cells.push(csv.number(error));
+            cells.push(evaluations.to_string());
+            cells.push(args.integrator.clone());
+        }
+        writeln!(out, "{}", cells.join(","))?;
     }
     Ok(())
 }

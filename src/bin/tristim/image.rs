@@ -145,7 +145,11 @@ fn convert_help() -> String {
          when complete (removed on an error or an interrupt); a symbolic link is written through \
          to its target, a FIFO or character device is written through, a directory, block device \
          or socket is refused. IN must be a regular file of at most --max-pixels pixels whose \
-         chunk offsets are sound; reading errors name IN, writing errors OUT (exit 1).",
+         chunk offsets are sound; reading errors name IN, writing errors OUT (exit 1).\n\n\
+         Examples:\n  \
+         tristim image convert --from acescg --to srgb render.exr display.exr\n  \
+         tristim image convert --from srgb --to xyz photo.exr photo-xyz.exr\n  \
+         tristim image convert --from rec2020 --to srgb --encode in.exr out.exr",
         RgbSpace::names().join(" ")
     )
 }

@@ -7,6 +7,7 @@
 //! content of a file or of stdin, or a failed read or write). A closed pipe on
 //! stdout (as in `tristim ... | head`) ends the program quietly with success.
 
+mod adapt;
 mod brdf;
 mod chromaticity;
 mod convert;
@@ -15,13 +16,16 @@ mod input;
 mod output;
 mod plot;
 mod radiometry;
+mod range;
+mod recover;
 mod render;
 mod spectrum;
+mod table;
 
 use std::io::{self, Write};
 use std::process::ExitCode;
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, Parser, Subcommand};
 
 /// Colorimetry and radiometry from the command line.
 #[derive(Debug, Parser)]
@@ -33,13 +37,23 @@ struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
-    /// Spectral distributions: list, show, resample, blackbody, daylight.
-    #[command(subcommand)]
+    /// Spectral distributions: list, show, resample, blackbody, daylight,
+    /// xyz (tristimulus values), photometry.
+    #[command(
+        subcommand,
+        after_help = "Examples:
+  tristim spectrum list --kind illuminant
+  tristim spectrum xyz --to lab colorchecker-ohta/foliage
+  tristim spectrum blackbody --temperature 3000 | tristim spectrum xyz --emissive -"
+    )]
     Spectrum(spectrum::SpectrumCommand),
     /// Convert colours between spaces: one from the arguments, or one per
     /// CSV line from stdin.
     Convert(convert::ConvertArgs),
-    /// Gamuts in xy: area, coverage of one by another, inside, clip.
+    /// Chromatic adaptation of XYZ from one white to another.
+    Adapt(adapt::AdaptArgs),
+    /// Gamuts in xy: area, coverage of one by another, inside, clip (to an
+    /// RGB space's triangle or to `visible`, the spectral locus).
     #[command(subcommand)]
     Gamut(plot::GamutCommand),
     /// Diagrams: `tristim plot chromaticity -o FILE.svg|png`.
@@ -53,19 +67,61 @@ enum Command {
     /// Colour difference of Lab pairs: one from the arguments, or six values
     /// per stdin line.
     DeltaE(convert::DeltaEArgs),
+    /// A reflectance spectrum for a colour (Jakob–Hanika 2019 sigmoid
+    /// polynomial): its coefficients, or the spectrum with --range.
+    Recover(recover::RecoverArgs),
     /// OpenEXR images: convert whole images between RGB spaces and XYZ.
-    #[command(subcommand)]
+    #[command(
+        subcommand,
+        after_help = "Examples:
+  tristim image convert --from acescg --to srgb render.exr display.exr
+  tristim image convert --from srgb --to xyz photo.exr photo-xyz.exr"
+    )]
     Image(image::ImageCommand),
     /// BRDF models: `tristim brdf albedo --model M --theta-deg T`.
-    #[command(subcommand)]
+    #[command(
+        subcommand,
+        after_help = "Examples:
+  tristim brdf albedo --model ggx --alpha 0.3 --theta-deg 60
+  tristim brdf albedo --model lambert --reflectance 0.5 --theta-deg 0:90:30 --header"
+    )]
     Brdf(brdf::BrdfCommand),
     /// Closed-form radiometry and photometry: point-source illuminance,
     /// solid angles, disk and sphere sources, exitance, luminous values.
-    #[command(subcommand)]
+    #[command(
+        subcommand,
+        after_help = "Examples:
+  tristim radiometry illuminance --intensity 100 --distance 2
+  tristim radiometry solid-angle cone --half-angle-deg 30
+  tristim radiometry luminous --quantity flux A"
+    )]
     Radiometry(radiometry::RadiometryCommand),
-    /// Render a Mitsuba 3 scene with the spectral path tracer (in progress:
-    /// diffuse surfaces and area lights): `tristim render SCENE.xml -o OUT.exr`.
+    /// Render a Mitsuba 3 scene with the spectral path tracer (BSDFs diffuse,
+    /// conductor, roughconductor, plastic, roughplastic, dielectric and
+    /// twosided; area, point, spot and constant emitters):
+    /// `tristim render SCENE.xml -o OUT.exr`.
     Render(render::RenderArgs),
+    /// Shell completions, generated from the command definitions: `tristim
+    /// completions bash > ~/.local/share/bash-completion/completions/tristim`.
+    #[command(after_help = "Examples:
+  tristim completions bash > ~/.local/share/bash-completion/completions/tristim
+  tristim completions zsh > ~/.zfunc/_tristim
+  tristim completions fish > ~/.config/fish/completions/tristim.fish")]
+    Completions {
+        /// bash, zsh, fish, elvish or powershell.
+        shell: clap_complete::Shell,
+    },
+    /// The manual page (roff), generated from the command definitions: the
+    /// page of `tristim` on stdout, or one page per command with --out-dir.
+    #[command(after_help = "Examples:
+  tristim man | man -l -
+  tristim man --out-dir ~/.local/share/man/man1")]
+    Man {
+        /// Write tristim.1 and one page per subcommand (tristim-spectrum-xyz.1,
+        /// ...) into this directory (created if need be).
+        #[arg(long, value_name = "DIR")]
+        out_dir: Option<std::path::PathBuf>,
+    },
 }
 
 /// An error of the CLI: the library's, an I/O failure, or a usage mistake.
@@ -158,8 +214,10 @@ fn main() -> ExitCode {
     let stdout = io::stdout();
     let mut out = io::BufWriter::new(stdout.lock());
     let result = match cli.command {
-        Command::Spectrum(command) => spectrum::run(command, &mut out),
+        Command::Spectrum(command) => spectrum::run(command, io::stdin().lock(), &mut out),
         Command::Convert(args) => convert::run_convert(args, io::stdin().lock(), &mut out),
+        Command::Adapt(args) => adapt::run(args, io::stdin().lock(), &mut out),
+        Command::Recover(args) => recover::run(args, io::stdin().lock(), &mut out),
         Command::DeltaE(args) => convert::run_delta_e(args, io::stdin().lock(), &mut out),
         Command::DominantWavelength(args) => {
             chromaticity::run_dominant(args, io::stdin().lock(), &mut out)
@@ -171,6 +229,14 @@ fn main() -> ExitCode {
         Command::Brdf(command) => brdf::run(command, &mut out),
         Command::Radiometry(command) => radiometry::run(command, &mut out),
         Command::Render(args) => render::run(args),
+        Command::Completions { shell } => {
+            // Into memory first: clap_complete panics on a failed write
+            // (a closed pipe), which must end quietly instead.
+            let mut script = Vec::new();
+            clap_complete::generate(shell, &mut Cli::command(), "tristim", &mut script);
+            out.write_all(&script).map_err(CliError::Io)
+        }
+        Command::Man { out_dir } => man(out_dir.as_deref(), &mut out),
     };
     let result = result.and_then(|()| out.flush().map_err(CliError::Io));
     match result {
@@ -203,6 +269,24 @@ fn clap_exit(e: clap::Error) -> ExitCode {
             let text = text.strip_prefix("error: ").unwrap_or(&text);
             eprint!("tristim: error: {text}");
             ExitCode::from(2)
+        }
+    }
+}
+
+/// `tristim man`: the top-level page on `out`, or every page into `dir`.
+fn man(dir: Option<&std::path::Path>, out: &mut impl Write) -> Result<(), CliError> {
+    let command = Cli::command();
+    match dir {
+        None => {
+            clap_mangen::Man::new(command).render(out)?;
+            Ok(())
+        }
+        Some(dir) => {
+            let fail = |e: io::Error| {
+                CliError::Data(format!("--out-dir {}: cannot write: {e}", dir.display()))
+            };
+            std::fs::create_dir_all(dir).map_err(fail)?;
+            clap_mangen::generate_to(command, dir).map_err(fail)
         }
     }
 }

@@ -21,6 +21,9 @@ use crate::{CliError, input};
 pub enum RadiometryCommand {
     /// Illuminance (lx) from a point source of luminous intensity (cd):
     /// E = I cos θ / d². The same numbers hold for W/sr → W/m².
+    #[command(after_help = "Examples:
+  tristim radiometry illuminance --intensity 100 --distance 2
+  tristim radiometry illuminance --intensity 100 --distance 2 --incidence-deg 60")]
     Illuminance {
         /// Luminous intensity, cd.
         #[arg(long, allow_negative_numbers = true)]
@@ -38,6 +41,10 @@ pub enum RadiometryCommand {
     },
     /// Solid angle, sr, of a cone of half-angle --half-angle-deg, a
     /// rectangle W × H seen on-axis from distance D, or a triangle.
+    #[command(after_help = "Examples:
+  tristim radiometry solid-angle cone --half-angle-deg 30
+  tristim radiometry solid-angle rectangle --width 1 --height 0.5 --distance 2
+  tristim radiometry solid-angle triangle --vertices '1,0,1;0,1,1;0,0,1'")]
     SolidAngle {
         /// cone, rectangle or triangle.
         shape: String,
@@ -59,6 +66,9 @@ pub enum RadiometryCommand {
     },
     /// Irradiance on the axis of a uniform Lambertian disk, E = πL r²/(r² + d²):
     /// W/m² from W/(m²·sr), or lx from cd/m².
+    #[command(after_help = "Examples:
+  tristim radiometry disk --radiance 1000 --radius 0.1 --distance 1
+  tristim radiometry disk --radiance 1 --radius 1 --distance 0")]
     Disk {
         /// Radiance of the disk.
         #[arg(long, allow_negative_numbers = true)]
@@ -72,6 +82,9 @@ pub enum RadiometryCommand {
     },
     /// Irradiance from a uniform Lambertian sphere, E = πL (r/d)², d from
     /// its centre: W/m² from W/(m²·sr), or lx from cd/m².
+    #[command(after_help = "Examples:
+  tristim radiometry sphere --radiance 1000 --radius 0.5 --distance 2
+  tristim radiometry sphere --radiance 2e7 --radius 6.96e8 --distance 1.496e11")]
     Sphere {
         /// Radiance of the sphere.
         #[arg(long, allow_negative_numbers = true)]
@@ -85,6 +98,9 @@ pub enum RadiometryCommand {
     },
     /// Exitance of a Lambertian emitter, M = πL: W/m² from W/(m²·sr), or
     /// lm/m² from cd/m².
+    #[command(after_help = "Examples:
+  tristim radiometry exitance --radiance 100
+  tristim radiometry exitance --radiance 1")]
     Exitance {
         /// Radiance.
         #[arg(long, allow_negative_numbers = true)]
@@ -94,6 +110,9 @@ pub enum RadiometryCommand {
     /// column), K_m ∫ V Q_λ dλ: lm from W/nm (flux), lx from W/(m²·nm)
     /// (irradiance), cd from W/(sr·nm) (intensity), cd/m² from
     /// W/(m²·sr·nm) (radiance). Prints `label,value`.
+    #[command(after_help = "Examples:
+  tristim radiometry luminous --quantity flux A
+  tristim radiometry luminous --quantity irradiance --vision scotopic D65")]
     Luminous {
         /// flux, irradiance, intensity or radiance.
         #[arg(long, default_value = "flux")]
@@ -106,6 +125,9 @@ pub enum RadiometryCommand {
     },
     /// The photometric value of monochromatic radiation: K_m V(λ) × power
     /// (lm from W; likewise lx from W/m², cd from W/sr, cd/m² from W/(m²·sr)).
+    #[command(after_help = "Examples:
+  tristim radiometry monochromatic --power 1 --wavelength 555
+  tristim radiometry monochromatic --power 1 --wavelength 507 --vision scotopic")]
     Monochromatic {
         /// Radiometric value, in W (or W/m², W/sr, W/(m²·sr)).
         #[arg(long, allow_negative_numbers = true)]

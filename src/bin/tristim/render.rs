@@ -1,5 +1,5 @@
 //! `tristim render SCENE.xml -o OUT.exr [--xyz] [--spectral-exr FILE.exr]
-//! [--spectral-bins START:END:COUNT] [--preview FILE.png [--exposure EV]]`:
+//! [--spectral-range START:END:STEP] [--preview FILE.png [--exposure EV]]`:
 //! renders a Mitsuba 3 scene with the library's spectral path tracer.
 //!
 //! - `OUT.exr` holds linear Rec.709 RGB (as Mitsuba's `hdrfilm` with
@@ -22,7 +22,8 @@
 //!   `tristimulus::render::film`); wavelengths outside the bins are in the
 //!   RGB only. Bins beyond the range the render draws wavelengths from
 //!   (360–830 nm) hold 0 there, and the command warns of it.
-//! - `--spectral-bins START:END:COUNT` (nm; default `360:830:47`): 47 bins
+//! - `--spectral-range START:END:STEP` (nm, STEP the bins' width; or the
+//!   older `--spectral-bins START:END:COUNT`; default `360:830:10`): 47 bins
 //!   of 10 nm over 360–830 nm, the range the renderer draws wavelengths from
 //!   (pbrt-v4's visible density) and the range of the CIE 1931 tables, so
 //!   that every sampled wavelength is binned, and 10 nm, the interval of
@@ -92,7 +93,12 @@ const OUTPUTS_HELP: &str = "Outputs: -o and --spectral-exr must end in .exr and 
     meshes and spectrum files). Each is written to .NAME.tmp-PID beside it and renamed over it \
     when all are complete (removed on an error or an interrupt); a symbolic link is written \
     through to its target, a FIFO or character device is written through, and a directory, \
-    block device or socket is refused.";
+    block device or socket is refused.
+
+Examples:
+  tristim render cbox.xml -o cbox.exr --spp 64
+  tristim render cbox.xml -o cbox.exr --preview cbox.png --exposure 1
+  tristim render cbox.xml -o cbox.exr --spectral-exr cbox-spectral.exr --spectral-range 400:700:10";
 
 #[derive(Debug, Args)]
 #[command(after_help = OUTPUTS_HELP)]
@@ -127,8 +133,18 @@ pub struct RenderArgs {
     /// S0.CENTREnm such as S0.365,000000nm, plus R, G, B).
     #[arg(long, value_name = "FILE.exr")]
     spectral_exr: Option<PathBuf>,
-    /// The spectral EXR's bins in nm [default: 360:830:47, 10 nm bins over
-    /// the sampled range].
+    /// The spectral EXR's bins as START:END:STEP in nm, STEP the width of
+    /// a bin, which must divide END − START [default: 360:830:10, 47 bins
+    /// over the sampled range].
+    #[arg(
+        long,
+        value_name = "START:END:STEP",
+        allow_hyphen_values = true,
+        conflicts_with = "spectral_bins"
+    )]
+    spectral_range: Option<String>,
+    /// The spectral EXR's bins by their number, START:END:COUNT in nm (the
+    /// older form: 360:830:47 is --spectral-range 360:830:10).
     #[arg(long, value_name = "START:END:COUNT", allow_hyphen_values = true)]
     spectral_bins: Option<String>,
     /// Also write a tone-mapped 8-bit sRGB PNG (exposure, then clamp).
@@ -199,13 +215,20 @@ pub fn run(a: RenderArgs) -> Result<(), CliError> {
             a.exposure
         )));
     }
-    let bins = match (&a.spectral_bins, &spectral_exr) {
-        (Some(b), None) => {
+    let given = match (&a.spectral_range, &a.spectral_bins) {
+        (Some(r), _) => Some(("--spectral-range", r)),
+        (None, Some(b)) => Some(("--spectral-bins", b)),
+        (None, None) => None,
+    };
+    let bins = match (given, &spectral_exr) {
+        (Some((flag, b)), None) => {
             return Err(CliError::Usage(format!(
-                "--spectral-bins {b}: bins are for the spectral image; add --spectral-exr FILE.exr"
+                "{flag} {b}: bins are for the spectral image; add --spectral-exr FILE.exr"
             )));
         }
-        (b, Some(_)) => Some(parse_bins(b.as_deref().unwrap_or(DEFAULT_BINS))?),
+        (Some(("--spectral-range", r)), Some(_)) => Some(parse_bin_range(r)?),
+        (Some((_, b)), Some(_)) => Some(parse_bins(b)?),
+        (None, Some(_)) => Some(parse_bins(DEFAULT_BINS)?),
         (None, None) => None,
     };
     let params = a
@@ -509,6 +532,35 @@ fn parse_bins(text: &str) -> Result<SpectralBins, CliError> {
     SpectralBins::new(start, end, count).map_err(|e| bad(e.to_string()))
 }
 
+/// `START:END:STEP` in nm, STEP the bins' width: the same bins as
+/// `START:END:COUNT` with COUNT = (END − START)/STEP, which must be whole.
+fn parse_bin_range(text: &str) -> Result<SpectralBins, CliError> {
+    let bad = |why: String| {
+        CliError::Usage(format!(
+            "--spectral-range {text}: {why}; expected START:END:STEP in nm, as 360:830:10"
+        ))
+    };
+    let r = crate::range::parse(text, "--spectral-range")?;
+    let Some(step) = r.step else {
+        return Err(bad("the STEP is missing".into()));
+    };
+    if !(step > 0.0) {
+        return Err(bad(format!("STEP {step} is not positive")));
+    }
+    let count = (r.end - r.start) / step;
+    let whole = count.round();
+    if !(whole >= 1.0 && (count - whole).abs() <= 1e-9 * whole.max(1.0)) {
+        return Err(bad(format!(
+            "the step {step} nm does not divide {}–{} nm into whole bins",
+            r.start, r.end
+        )));
+    }
+    if whole > 1e9 {
+        return Err(bad(format!("{whole} bins")));
+    }
+    SpectralBins::new(r.start, r.end, whole as usize).map_err(|e| bad(e.to_string()))
+}
+
 /// An error when an output's name does not end in the extension of what
 /// is written to it, or two outputs are one file.
 fn distinct_outputs(outputs: &[Option<&Output>]) -> Result<(), CliError> {
@@ -757,6 +809,23 @@ mod tests {
         rgb[1][2] = 0.0;
         let fine = Film::new(3, 1, Filter::Box).unwrap();
         assert!(check_fits_f32(&fine, &rgb).is_ok());
+    }
+
+    #[test]
+    fn a_bin_range_by_step_gives_the_bins_of_the_count_form() {
+        let b = parse_bin_range("360:830:10").unwrap();
+        assert_eq!(b, parse_bins(DEFAULT_BINS).unwrap());
+        assert_eq!(parse_bin_range("400:700:50").unwrap().count, 6);
+        for bad in [
+            "400:700:7",
+            "400:700",
+            "400:700:0",
+            "700:400:10",
+            "400:700:-50",
+        ] {
+            let e = parse_bin_range(bad).unwrap_err().to_string();
+            assert!(e.contains("--spectral-range") && e.contains(bad), "{e}");
+        }
     }
 
     #[test]
