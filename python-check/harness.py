@@ -819,7 +819,7 @@ def cli_rows(binary):
          None, SpectralShape(360, 830, 5)),
     ]
     for args, obj, interpolator, shape in cases:
-        got = csv_table(run("spectrum", "resample", *args))
+        got = csv_table(run("spectrum", "resample", "--header", *args))
         ref = obj.copy().align(shape, interpolator=interpolator)
         values = ref.values if ref.values.ndim == 2 else ref.values[:, None]
         compare(row, got, np.concatenate([ref.wavelengths[:, None], values], axis=1))
@@ -870,8 +870,8 @@ def cli_rows(binary):
         sd = SDS_ILLUMINANTS[name]
         for vision, lef, km in [("photopic", PHOT["CIE 1924 Photopic Standard Observer"], 683),
                                 ("scotopic", SCOT["CIE 1951 Scotopic Standard Observer"], 1700)]:
-            got = [line.split(",")[1:] for line in run("spectrum", "photometry", "--vision", vision,
-                                                      name).splitlines()[1:]]
+            got = [line.split(",")[1:] for line in run("spectrum", "photometry", "--header",
+                                                      "--vision", vision, name).splitlines()[1:]]
             compare(row, np.array(got, dtype=float),
                     np.array([[colour.luminous_flux(sd, lef, km), colour.luminous_efficiency(sd, lef),
                                colour.luminous_efficacy(sd, lef)]]))

@@ -619,7 +619,11 @@ def chk_inside(text, p):
 def chk_spectrum_rows(text, p):
     """`wavelength,value...` with a header: wavelengths increasing, finite
     values, optionally non-negative."""
-    rows = numeric_rows(text, header=p.get("header", True))
+    # The header comes with --header only; a first line that is not a
+    # number is one.
+    first = next((ln for ln in text.splitlines() if ln.strip()), "")
+    header = p.get("header", True) and parse_float(first.split(",")[0].strip()) is None
+    rows = numeric_rows(text, header=header)
     if not rows:
         return "no output"
     prev = -math.inf
@@ -656,7 +660,9 @@ def chk_xyz(text, p):
 
 
 def chk_photometry(text, p):
-    lines = [ln for ln in text.splitlines() if ln.strip()][1:]
+    lines = [ln for ln in text.splitlines() if ln.strip()]
+    if lines and lines[0].startswith("spectrum,"):  # --header
+        lines = lines[1:]
     if not lines:
         return "no output"
     for ln in lines:
@@ -709,12 +715,18 @@ def chk_albedo(text, p):
     if not text:
         return "no output"
     lines = text.splitlines()
-    rng = lines[0].startswith("theta_deg")
+    header = lines[0].startswith("theta_deg") or lines[0].startswith("albedo")
+    # A table (a list or range of angles) has theta_deg first: 2 fields, or
+    # 5 with the error columns.
+    fields = lines[-1].count(",") + 1
+    rng = fields == (5 if p.get("with_error") else 2)
+    if header and not rng:
+        lines, text = lines[1:], "\n".join(lines[1:])
     if p.get("with_error"):
         # [theta_deg,]albedo,error,evaluations,integrator: the last field
         # names the integrator used.
         text = "\n".join(ln.rsplit(",", 1)[0] for ln in lines)
-    rows = numeric_rows(text, header=rng)
+    rows = numeric_rows(text, header=header and rng)
     if rng and not rows:
         return "an empty table"
     hi = p.get("hi")

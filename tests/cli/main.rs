@@ -1375,4 +1375,5 @@ mod brdf_albedo;
 mod domains;
 mod outputs;
 mod render_limits;
+mod spectrum_commands;
 mod streams;

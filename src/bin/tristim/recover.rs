@@ -59,7 +59,7 @@ enum Source {
     /// An RGB space: linear values (decoded first when `encoded`) fitted
     /// with the space's primaries and the fitter's white.
     Rgb {
-        space: tristimulus::models::rgb::RgbSpace,
+        space: Box<tristimulus::models::rgb::RgbSpace>,
         encoded: bool,
         hex: bool,
     },
@@ -131,7 +131,7 @@ pub fn run(args: RecoverArgs, input: impl BufRead, out: &mut impl Write) -> Resu
 fn source(from: &str, white: Xyz) -> Result<Source, CliError> {
     if from.trim().eq_ignore_ascii_case("hex") {
         return Ok(Source::Rgb {
-            space: tristimulus::models::rgb::RgbSpace::srgb(),
+            space: Box::new(tristimulus::models::rgb::RgbSpace::srgb()),
             encoded: true,
             hex: true,
         });
@@ -139,7 +139,7 @@ fn source(from: &str, white: Xyz) -> Result<Source, CliError> {
     let space = Space::named(from).map_err(|e| CliError::Usage(format!("--from: {e} hex")))?;
     if let Some((space, encoded)) = space.rgb_space() {
         return Ok(Source::Rgb {
-            space,
+            space: Box::new(space),
             encoded,
             hex: false,
         });

@@ -544,7 +544,8 @@ fn parse_bin_range(text: &str) -> Result<SpectralBins, CliError> {
     let Some(step) = r.step else {
         return Err(bad("the STEP is missing".into()));
     };
-    if !(step > 0.0) {
+    // Finite (range::parse checks it), so not NaN.
+    if step <= 0.0 {
         return Err(bad(format!("STEP {step} is not positive")));
     }
     let count = (r.end - r.start) / step;
