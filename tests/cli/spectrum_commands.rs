@@ -409,6 +409,29 @@ fn names_header_and_digits_shape_the_csv_the_spectrum_commands_print() {
         &bb,
     ));
     assert!(named.starts_with("blackbody_5000K,"), "{named}");
+    // A dataset of one spectrum is named by its name (A's table column is
+    // `value`), in xyz, photometry and radiometry luminous alike.
+    let a = assert_success(&run(&["spectrum", "xyz", "--names", "A"]));
+    assert!(a.starts_with("A,"), "{a}");
+    let a = assert_success(&run(&["spectrum", "photometry", "A"]));
+    assert!(a.starts_with("A,"), "{a}");
+    let lum = assert_success(&run(&["radiometry", "luminous", "--header", "A"]));
+    assert!(lum.starts_with("spectrum,luminous_flux_lm\nA,"), "{lum}");
+    // radiometry luminous reads stdin too: the same number as from the file.
+    let piped = assert_success(&run_with_stdin(
+        &["radiometry", "luminous", "--quantity", "radiance", "-"],
+        &bb,
+    ));
+    let dir = TempDir::new("luminous-pipe");
+    let file = dir.file("bb.csv", &bb);
+    let from_file = assert_success(&run(&[
+        "radiometry",
+        "luminous",
+        "--quantity",
+        "radiance",
+        file.to_str().unwrap(),
+    ]));
+    assert_eq!(piped, from_file);
 }
 
 #[test]

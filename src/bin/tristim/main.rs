@@ -227,7 +227,7 @@ fn main() -> ExitCode {
         Command::Gamut(command) => plot::run_gamut(command, io::stdin().lock(), &mut out),
         Command::Image(command) => image::run(command),
         Command::Brdf(command) => brdf::run(command, &mut out),
-        Command::Radiometry(command) => radiometry::run(command, &mut out),
+        Command::Radiometry(command) => radiometry::run(command, io::stdin().lock(), &mut out),
         Command::Render(args) => render::run(args),
         Command::Completions { shell } => {
             // Into memory first: clap_complete panics on a failed write

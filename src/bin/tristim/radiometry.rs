@@ -15,6 +15,8 @@ use tristimulus::radiometry::spectral::{
 use tristimulus::radiometry::units::{LuminousIntensity, Radiance, RadiantFlux};
 use tristimulus::spectrum::io::format_f64;
 
+use crate::spectrum::{Loaded, Stdin};
+use crate::table::CsvOptions;
 use crate::{CliError, input};
 
 #[derive(Debug, Subcommand)]
@@ -120,8 +122,10 @@ pub enum RadiometryCommand {
         /// photopic (K_m = 683 lm/W) or scotopic (1700 lm/W).
         #[arg(long, default_value = "photopic")]
         vision: String,
-        /// A dataset name or a CSV file.
+        /// A dataset name, a CSV file, or - for stdin.
         source: String,
+        #[command(flatten)]
+        csv: CsvOptions,
     },
     /// The photometric value of monochromatic radiation: K_m V(λ) × power
     /// (lm from W; likewise lx from W/m², cd from W/sr, cd/m² from W/(m²·sr)).
@@ -205,16 +209,28 @@ fn need(what: &str, shape: &str, v: Option<f64>) -> Result<f64, CliError> {
 fn luminous(
     quantity: &str,
     vision: Vision,
-    source: &str,
+    loaded: Loaded,
+    csv: CsvOptions,
     out: &mut impl Write,
 ) -> Result<(), CliError> {
     fn value<Q: Radiometric>(s: Spectral<Q>, vision: Vision) -> tristimulus::Result<f64> {
         Ok(Q::photometric_value(s.luminous(vision)?))
     }
-    let (_, spectra) = input::spectra(source)?;
+    let column = match quantity {
+        "flux" => "luminous_flux_lm",
+        "irradiance" => "illuminance_lx",
+        "intensity" => "luminous_intensity_cd",
+        "radiance" => "luminance_cd_per_m2",
+        other => {
+            return Err(CliError::Usage(format!(
+                "--quantity {other:?}: expected flux, irradiance, intensity or radiance"
+            )));
+        }
+    };
+    let spectra = &loaded.spectra;
     // Every spectrum is checked (by the library's one validation of a
     // photometric spectrum) before anything is printed.
-    let mut lines = Vec::new();
+    let mut values = Vec::new();
     for (j, (s, label)) in spectra
         .to_spectra()
         .into_iter()
@@ -225,18 +241,14 @@ fn luminous(
             "flux" => value(SpectralFlux::new(s), vision),
             "irradiance" => value(SpectralIrradiance::new(s), vision),
             "intensity" => value(SpectralIntensity::new(s), vision),
-            "radiance" => value(SpectralRadiance::new(s), vision),
-            other => {
-                return Err(CliError::Usage(format!(
-                    "--quantity {other:?}: expected flux, irradiance, intensity or radiance"
-                )));
-            }
+            _ => value(SpectralRadiance::new(s), vision),
         }
-        .map_err(|e| crate::spectrum::in_spectrum(source, j, label, e))?;
-        lines.push(format!("{label},{}", format_f64(v)));
+        .map_err(|e| crate::spectrum::in_spectrum(&loaded.name, j, label, e))?;
+        values.push(v);
     }
-    for line in lines {
-        writeln!(out, "{line}")?;
+    csv.write_header(out, &["spectrum", column])?;
+    for (v, label) in values.iter().zip(spectra.labels()) {
+        csv.write_row(out, Some(label), &[*v])?;
     }
     Ok(())
 }
@@ -248,7 +260,11 @@ fn overflow(e: tristimulus::Error, flags: &str) -> CliError {
     CliError::Usage(format!("{flags}: {e}"))
 }
 
-pub fn run(command: RadiometryCommand, out: &mut impl Write) -> Result<(), CliError> {
+pub fn run(
+    command: RadiometryCommand,
+    stdin: impl std::io::Read,
+    out: &mut impl Write,
+) -> Result<(), CliError> {
     let value = match command {
         RadiometryCommand::Illuminance {
             intensity,
@@ -373,7 +389,11 @@ pub fn run(command: RadiometryCommand, out: &mut impl Write) -> Result<(), CliEr
             quantity,
             vision: v,
             source,
-        } => return luminous(&quantity, vision(&v)?, &source, out),
+            csv,
+        } => {
+            let loaded = crate::spectrum::load(&source, &mut Stdin::new(stdin))?;
+            return luminous(&quantity, vision(&v)?, loaded, csv, out);
+        }
         RadiometryCommand::Monochromatic {
             power,
             wavelength,

@@ -198,7 +198,7 @@ pub fn run(
     stdin: impl Read,
     out: &mut impl Write,
 ) -> Result<(), CliError> {
-    let mut stdin = Stdin(Some(Box::new(stdin)));
+    let mut stdin = Stdin::new(stdin);
     match command {
         SpectrumCommand::List { kind } => list(kind.as_deref(), out),
         SpectrumCommand::Show { source } => show(&source, &mut stdin, out),
@@ -306,14 +306,20 @@ pub fn run(
 }
 
 /// Stdin, which one `-` argument of a command may read.
-struct Stdin<'a>(Option<Box<dyn Read + 'a>>);
+pub(crate) struct Stdin<'a>(Option<Box<dyn Read + 'a>>);
+
+impl<'a> Stdin<'a> {
+    pub(crate) fn new(reader: impl Read + 'a) -> Self {
+        Stdin(Some(Box::new(reader)))
+    }
+}
 
 /// Spectra from a `NAME|FILE|-` argument, with the name messages give them
 /// and whether they are data (a file or stdin, whose faults are exit 1)
 /// rather than a built-in dataset.
-struct Loaded {
-    name: String,
-    spectra: MultiSpectrum,
+pub(crate) struct Loaded {
+    pub(crate) name: String,
+    pub(crate) spectra: MultiSpectrum,
     is_data: bool,
     dataset: Option<&'static datasets::Dataset>,
 }
@@ -346,7 +352,7 @@ impl Loaded {
     }
 }
 
-fn load(arg: &str, stdin: &mut Stdin) -> Result<Loaded, CliError> {
+pub(crate) fn load(arg: &str, stdin: &mut Stdin) -> Result<Loaded, CliError> {
     if arg == "-" {
         let Some(mut reader) = stdin.0.take() else {
             return Err(CliError::Usage(
@@ -361,13 +367,28 @@ fn load(arg: &str, stdin: &mut Stdin) -> Result<Loaded, CliError> {
             dataset: None,
         });
     }
-    let (name, spectra) = input::spectra(arg)?;
+    let (name, mut spectra) = input::spectra(arg)?;
     let is_data = input::is_file_argument(arg);
     let dataset = if is_data {
         None
     } else {
         datasets::find(arg).ok()
     };
+    // A dataset of one spectrum is labelled by its name (its table's column
+    // is `value` for some), so that `--names` and `--header` say A, not value.
+    if let Some(d) = dataset.filter(|_| spectra.labels() == ["value"]) {
+        let values = spectra.values(0).unwrap_or_default().to_vec();
+        spectra = MultiSpectrum::new(
+            spectra.wavelengths().to_vec(),
+            vec![values],
+            vec![d.name().to_string()],
+        )
+        .map(|s| {
+            s.with_interpolator(spectra.interpolator())
+                .with_extrapolator(spectra.extrapolator())
+        })
+        .unwrap_or(spectra);
+    }
     Ok(Loaded {
         name,
         spectra,
