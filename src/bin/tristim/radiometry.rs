@@ -15,12 +15,17 @@ use tristimulus::radiometry::spectral::{
 use tristimulus::radiometry::units::{LuminousIntensity, Radiance, RadiantFlux};
 use tristimulus::spectrum::io::format_f64;
 
+use crate::spectrum::{Loaded, Stdin};
+use crate::table::CsvOptions;
 use crate::{CliError, input};
 
 #[derive(Debug, Subcommand)]
 pub enum RadiometryCommand {
     /// Illuminance (lx) from a point source of luminous intensity (cd):
     /// E = I cos θ / d². The same numbers hold for W/sr → W/m².
+    #[command(after_help = "Examples:
+  tristim radiometry illuminance --intensity 100 --distance 2
+  tristim radiometry illuminance --intensity 100 --distance 2 --incidence-deg 60")]
     Illuminance {
         /// Luminous intensity, cd.
         #[arg(long, allow_negative_numbers = true)]
@@ -38,6 +43,10 @@ pub enum RadiometryCommand {
     },
     /// Solid angle, sr, of a cone of half-angle --half-angle-deg, a
     /// rectangle W × H seen on-axis from distance D, or a triangle.
+    #[command(after_help = "Examples:
+  tristim radiometry solid-angle cone --half-angle-deg 30
+  tristim radiometry solid-angle rectangle --width 1 --height 0.5 --distance 2
+  tristim radiometry solid-angle triangle --vertices '1,0,1;0,1,1;0,0,1'")]
     SolidAngle {
         /// cone, rectangle or triangle.
         shape: String,
@@ -59,6 +68,9 @@ pub enum RadiometryCommand {
     },
     /// Irradiance on the axis of a uniform Lambertian disk, E = πL r²/(r² + d²):
     /// W/m² from W/(m²·sr), or lx from cd/m².
+    #[command(after_help = "Examples:
+  tristim radiometry disk --radiance 1000 --radius 0.1 --distance 1
+  tristim radiometry disk --radiance 1 --radius 1 --distance 0")]
     Disk {
         /// Radiance of the disk.
         #[arg(long, allow_negative_numbers = true)]
@@ -72,6 +84,9 @@ pub enum RadiometryCommand {
     },
     /// Irradiance from a uniform Lambertian sphere, E = πL (r/d)², d from
     /// its centre: W/m² from W/(m²·sr), or lx from cd/m².
+    #[command(after_help = "Examples:
+  tristim radiometry sphere --radiance 1000 --radius 0.5 --distance 2
+  tristim radiometry sphere --radiance 2e7 --radius 6.96e8 --distance 1.496e11")]
     Sphere {
         /// Radiance of the sphere.
         #[arg(long, allow_negative_numbers = true)]
@@ -85,6 +100,9 @@ pub enum RadiometryCommand {
     },
     /// Exitance of a Lambertian emitter, M = πL: W/m² from W/(m²·sr), or
     /// lm/m² from cd/m².
+    #[command(after_help = "Examples:
+  tristim radiometry exitance --radiance 100
+  tristim radiometry exitance --radiance 1")]
     Exitance {
         /// Radiance.
         #[arg(long, allow_negative_numbers = true)]
@@ -94,6 +112,9 @@ pub enum RadiometryCommand {
     /// column), K_m ∫ V Q_λ dλ: lm from W/nm (flux), lx from W/(m²·nm)
     /// (irradiance), cd from W/(sr·nm) (intensity), cd/m² from
     /// W/(m²·sr·nm) (radiance). Prints `label,value`.
+    #[command(after_help = "Examples:
+  tristim radiometry luminous --quantity flux A
+  tristim radiometry luminous --quantity irradiance --vision scotopic D65")]
     Luminous {
         /// flux, irradiance, intensity or radiance.
         #[arg(long, default_value = "flux")]
@@ -101,11 +122,16 @@ pub enum RadiometryCommand {
         /// photopic (K_m = 683 lm/W) or scotopic (1700 lm/W).
         #[arg(long, default_value = "photopic")]
         vision: String,
-        /// A dataset name or a CSV file.
+        /// A dataset name, a CSV file, or - for stdin.
         source: String,
+        #[command(flatten)]
+        csv: CsvOptions,
     },
     /// The photometric value of monochromatic radiation: K_m V(λ) × power
     /// (lm from W; likewise lx from W/m², cd from W/sr, cd/m² from W/(m²·sr)).
+    #[command(after_help = "Examples:
+  tristim radiometry monochromatic --power 1 --wavelength 555
+  tristim radiometry monochromatic --power 1 --wavelength 507 --vision scotopic")]
     Monochromatic {
         /// Radiometric value, in W (or W/m², W/sr, W/(m²·sr)).
         #[arg(long, allow_negative_numbers = true)]
@@ -183,16 +209,28 @@ fn need(what: &str, shape: &str, v: Option<f64>) -> Result<f64, CliError> {
 fn luminous(
     quantity: &str,
     vision: Vision,
-    source: &str,
+    loaded: Loaded,
+    csv: CsvOptions,
     out: &mut impl Write,
 ) -> Result<(), CliError> {
     fn value<Q: Radiometric>(s: Spectral<Q>, vision: Vision) -> tristimulus::Result<f64> {
         Ok(Q::photometric_value(s.luminous(vision)?))
     }
-    let (_, spectra) = input::spectra(source)?;
+    let column = match quantity {
+        "flux" => "luminous_flux_lm",
+        "irradiance" => "illuminance_lx",
+        "intensity" => "luminous_intensity_cd",
+        "radiance" => "luminance_cd_per_m2",
+        other => {
+            return Err(CliError::Usage(format!(
+                "--quantity {other:?}: expected flux, irradiance, intensity or radiance"
+            )));
+        }
+    };
+    let spectra = &loaded.spectra;
     // Every spectrum is checked (by the library's one validation of a
     // photometric spectrum) before anything is printed.
-    let mut lines = Vec::new();
+    let mut values = Vec::new();
     for (j, (s, label)) in spectra
         .to_spectra()
         .into_iter()
@@ -203,18 +241,14 @@ fn luminous(
             "flux" => value(SpectralFlux::new(s), vision),
             "irradiance" => value(SpectralIrradiance::new(s), vision),
             "intensity" => value(SpectralIntensity::new(s), vision),
-            "radiance" => value(SpectralRadiance::new(s), vision),
-            other => {
-                return Err(CliError::Usage(format!(
-                    "--quantity {other:?}: expected flux, irradiance, intensity or radiance"
-                )));
-            }
+            _ => value(SpectralRadiance::new(s), vision),
         }
-        .map_err(|e| crate::spectrum::in_spectrum(source, j, label, e))?;
-        lines.push(format!("{label},{}", format_f64(v)));
+        .map_err(|e| crate::spectrum::in_spectrum(&loaded.name, j, label, e))?;
+        values.push(v);
     }
-    for line in lines {
-        writeln!(out, "{line}")?;
+    csv.write_header(out, &["spectrum", column])?;
+    for (v, label) in values.iter().zip(spectra.labels()) {
+        csv.write_row(out, Some(label), &[*v])?;
     }
     Ok(())
 }
@@ -226,7 +260,11 @@ fn overflow(e: tristimulus::Error, flags: &str) -> CliError {
     CliError::Usage(format!("{flags}: {e}"))
 }
 
-pub fn run(command: RadiometryCommand, out: &mut impl Write) -> Result<(), CliError> {
+pub fn run(
+    command: RadiometryCommand,
+    stdin: impl std::io::Read,
+    out: &mut impl Write,
+) -> Result<(), CliError> {
     let value = match command {
         RadiometryCommand::Illuminance {
             intensity,
@@ -351,7 +389,11 @@ pub fn run(command: RadiometryCommand, out: &mut impl Write) -> Result<(), CliEr
             quantity,
             vision: v,
             source,
-        } => return luminous(&quantity, vision(&v)?, &source, out),
+            csv,
+        } => {
+            let loaded = crate::spectrum::load(&source, &mut Stdin::new(stdin))?;
+            return luminous(&quantity, vision(&v)?, loaded, csv, out);
+        }
         RadiometryCommand::Monochromatic {
             power,
             wavelength,
