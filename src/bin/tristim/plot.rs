@@ -210,8 +210,9 @@ fn draw(
     wr(
         &mut s,
         format!(
-            r##"<text x="{}" y="30" font-size="16" text-anchor="middle" fill="#222">CIE xy chromaticity diagram ({observer})</text>"##,
-            W / 2.0
+            r##"<text x="{}" y="30" font-size="16" text-anchor="middle" fill="#222">CIE xy chromaticity diagram ({})</text>"##,
+            W / 2.0,
+            display_name(observer)
         ),
     );
     // Grid.
@@ -352,7 +353,11 @@ fn draw(
             &mut s,
             format!(r#"<polygon points="{d}" fill="none" stroke="{c}" stroke-width="2"/>"#),
         );
-        legend.push((space.name().to_string(), c.to_string(), "line"));
+        legend.push((
+            display_name(space.name()).to_string(),
+            c.to_string(),
+            "line",
+        ));
     }
     // The white and the points with their constructions.
     wr(
@@ -693,4 +698,29 @@ fn not_on_a_terminal_gamut(sub: &str, values: &[String]) -> Result<(), CliError>
             .cloned()
             .unwrap_or_else(|| clap::Command::new("tristim"))
     })
+}
+
+/// The name a chart shows for a space or observer of the CLI's names
+/// (`srgb` → `sRGB`); a name it does not know is shown as given.
+fn display_name(name: &str) -> &str {
+    match name {
+        "srgb" => "sRGB",
+        "linear-srgb" => "linear sRGB",
+        "display-p3" => "Display P3",
+        "dci-p3" => "DCI-P3",
+        "rec2020" => "Rec. 2020",
+        "rec709" => "Rec. 709",
+        "adobe-rgb" => "Adobe RGB (1998)",
+        "prophoto-rgb" => "ProPhoto RGB",
+        "acescg" => "ACEScg",
+        "aces2065-1" => "ACES2065-1",
+        "cie-rgb" => "CIE RGB",
+        "ntsc1953" => "NTSC (1953)",
+        "smpte-c" => "SMPTE C",
+        "cie1931-2" => "CIE 1931 2°",
+        "cie1964-10" => "CIE 1964 10°",
+        "cie2015-2" => "CIE 2015 2°",
+        "cie2015-10" => "CIE 2015 10°",
+        other => other,
+    }
 }
