@@ -22,8 +22,7 @@ through ``examples/spectrum_speed.rs``, ``bulk_speed.rs`` and
 
 colour-science's ``interpolate`` and ``align`` work in place, so its side
 times ``sd.copy().interpolate(...)``: tristimulus returns a new spectrum, and
-the copy (about 7 % of colour-science's time for a 401-point spectrum) is
-part of the comparable operation.
+the copy is part of the comparable operation.
 """
 
 from __future__ import annotations
